@@ -1,0 +1,199 @@
+#include "cli/cli.hpp"
+
+#include "cli/commands.hpp"
+#include "cablecell/model/cell_io.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <ostream>
+#include <sstream>
+
+#ifndef CABLECELL_VERSION
+#define CABLECELL_VERSION "0.0.0"
+#endif
+
+namespace cablecell::cli {
+
+std::optional<std::string> Arguments::value(std::string_view option) const {
+  const auto it = values.find(option);
+  if (it == values.end()) return std::nullopt;
+  return it->second;
+}
+
+std::string_view version() { return CABLECELL_VERSION; }
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> all = {
+      make_validate_command(),
+      make_example_command(),
+      make_info_command(),
+  };
+  return all;
+}
+
+std::string help_text(const Command& command) {
+  std::ostringstream s;
+  s << "Usage: cablecell " << command.name;
+  if (!command.synopsis.empty()) s << ' ' << command.synopsis;
+  s << "\n\n" << command.description << "\n";
+  if (!command.options.empty()) {
+    s << "\nOptions:\n";
+    for (const auto& o : command.options) {
+      std::string left = "  " + o.name + (o.value_name.empty() ? "" : " " + o.value_name);
+      if (left.size() < 30) left.resize(30, ' ');
+      s << left << ' ' << o.help << '\n';
+    }
+  }
+  s << "  --help                       this text\n";
+  s << "\nExit status: 0 success, 1 infeasible, 2 bad input or usage.\n";
+  return s.str();
+}
+
+std::string program_help() {
+  std::ostringstream s;
+  s << "Usage: cablecell [COMMAND] [ARGS...]\n\n"
+       "Cablecell designs workcells for reconfigurable suspended cable-driven parallel robots.\n"
+       "Without a command it opens the designer on the bundled paper cell (GUI builds).\n\n"
+       "Commands:\n";
+  for (const auto& c : commands()) {
+    std::string name = "  " + c.name;
+    if (name.size() < 16) name.resize(16, ' ');
+    const auto first_sentence = c.description.substr(0, c.description.find(". ") + 1);
+    s << name << first_sentence << '\n';
+  }
+  s << "\nGeneral options:\n  --help       this text; `cablecell COMMAND --help` for one command\n"
+       "  --version    the program version\n\n"
+       "Exit status: 0 success, 1 infeasible, 2 bad input or usage.\n";
+  return s.str();
+}
+
+std::optional<std::vector<double>> parse_numbers(std::string_view option, std::string_view text, int count,
+                                                 Context& ctx) {
+  std::vector<double> values;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const auto end = std::min(text.find(',', start), text.size());
+    const auto item = text.substr(start, end - start);
+    double v = 0;
+    const auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), v);
+    if (item.empty() || ec != std::errc() || ptr != item.data() + item.size() || !std::isfinite(v)) {
+      ctx.err << "cablecell: " << option << ": '" << std::string(item) << "' in '" << std::string(text)
+              << "' is not a finite number\n";
+      return std::nullopt;
+    }
+    values.push_back(v);
+    start = end + 1;
+  }
+  if (count >= 0 && static_cast<int>(values.size()) != count) {
+    ctx.err << "cablecell: " << option << ": '" << std::string(text) << "' has " << values.size()
+            << " values, expected " << count << '\n';
+    return std::nullopt;
+  }
+  return values;
+}
+
+std::optional<model::Cell> load_cell_argument(const std::string& path, Context& ctx, std::filesystem::path* base_dir) {
+  auto loaded = model::load_cell(path);
+  if (!loaded.ok()) {
+    ctx.err << "cablecell: " << path << ": " << loaded.problems.size() << " problem"
+            << (loaded.problems.size() == 1 ? "" : "s") << ":\n";
+    for (const auto& p : loaded.problems) ctx.err << "  " << p.to_string() << '\n';
+    return std::nullopt;
+  }
+  if (base_dir != nullptr) *base_dir = std::filesystem::path(path).parent_path();
+  return std::move(loaded.value);
+}
+
+namespace {
+
+const Command* find_command(std::string_view name) {
+  for (const auto& c : commands()) {
+    if (c.name == name) return &c;
+  }
+  return nullptr;
+}
+
+const OptionSpec* find_option(const Command& c, std::string_view name) {
+  for (const auto& o : c.options) {
+    if (o.name == name) return &o;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool terminal) {
+  Context ctx{out, err, terminal};
+  if (args.size() < 2) {
+    err << program_help();
+    return kBadInput;
+  }
+  const std::string& name = args[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    out << program_help();
+    return kOk;
+  }
+  if (name == "--version") {
+    out << "cablecell " << version() << '\n';
+    return kOk;
+  }
+  const Command* command = find_command(name);
+  if (command == nullptr) {
+    err << "cablecell: unknown command '" << name << "'; `cablecell --help` lists the commands\n";
+    return kBadInput;
+  }
+  Arguments parsed;
+  for (std::size_t i = 2; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--help" || a == "-h") {
+      out << help_text(*command);
+      return kOk;
+    }
+    if (a.size() > 1 && a[0] == '-' && !(a.size() > 1 && (std::isdigit(static_cast<unsigned char>(a[1])) != 0 || a[1] == '.'))) {
+      std::string option = a;
+      std::optional<std::string> inline_value;
+      if (const auto eq = a.find('='); eq != std::string::npos) {
+        option = a.substr(0, eq);
+        inline_value = a.substr(eq + 1);
+      }
+      const OptionSpec* spec = find_option(*command, option);
+      if (spec == nullptr) {
+        err << "cablecell " << command->name << ": unknown option '" << option << "'; see `cablecell "
+            << command->name << " --help`\n";
+        return kBadInput;
+      }
+      if (spec->value_name.empty()) {
+        if (inline_value) {
+          err << "cablecell " << command->name << ": option '" << option << "' takes no value\n";
+          return kBadInput;
+        }
+        parsed.values[option] = "";
+      } else if (inline_value) {
+        parsed.values[option] = *inline_value;
+      } else {
+        if (i + 1 >= args.size()) {
+          err << "cablecell " << command->name << ": option '" << option << "' needs a value ("
+              << spec->value_name << ")\n";
+          return kBadInput;
+        }
+        parsed.values[option] = args[++i];
+      }
+      continue;
+    }
+    parsed.positional.push_back(a);
+  }
+  const auto count = static_cast<int>(parsed.positional.size());
+  if (count < command->positional_min || count > command->positional_max) {
+    err << "cablecell " << command->name << ": expected " << command->synopsis << "\n\n" << help_text(*command);
+    return kBadInput;
+  }
+  try {
+    return command->run(parsed, ctx);
+  } catch (const std::exception& e) {
+    // Exceptions mean a broken invariant; report and fail without a crash.
+    err << "cablecell " << command->name << ": internal error: " << e.what() << '\n';
+    return kBadInput;
+  }
+}
+
+}  // namespace cablecell::cli

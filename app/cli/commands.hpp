@@ -1,0 +1,21 @@
+// One factory per subcommand; each lives in command_<name>.cpp.
+#pragma once
+
+#include "cli/cli.hpp"
+#include "cablecell/model/cell.hpp"
+
+#include <filesystem>
+#include <optional>
+
+namespace cablecell::cli {
+
+Command make_validate_command();
+Command make_example_command();
+Command make_info_command();
+
+// Loads and validates a cell file; on problems prints each (one a line) to ctx.err and
+// returns nullopt. `base_dir` receives the file's folder (for relative mesh paths).
+std::optional<model::Cell> load_cell_argument(const std::string& path, Context& ctx,
+                                              std::filesystem::path* base_dir = nullptr);
+
+}  // namespace cablecell::cli

@@ -1,0 +1,27 @@
+// `cablecell`: without arguments opens the designer (GUI builds); otherwise the command line.
+#include "cli/cli.hpp"
+
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#ifdef CABLECELL_WITH_GUI
+#include "gui/gui_main.hpp"
+#endif
+
+int main(int argc, char** argv) {
+  const std::vector<std::string> args(argv, argv + argc);
+  const bool open_designer = argc == 1 || (argc >= 2 && std::string(argv[1]) == "open");
+#ifdef CABLECELL_WITH_GUI
+  if (open_designer) return cablecell::gui::run(argc, argv);
+#else
+  if (open_designer) {
+    std::cerr << "cablecell: this build has no designer (configured with CABLECELL_GUI=OFF);\n"
+                 "           `cablecell --help` lists the command-line tools\n";
+    return cablecell::cli::kBadInput;
+  }
+#endif
+  return cablecell::cli::run(args, std::cout, std::cerr, isatty(STDERR_FILENO) != 0);
+}

@@ -1,0 +1,9 @@
+# Kinematics, dynamics, cable models, tension distribution, interference, bounds, offline and
+# online optimisation, trajectories, energy. C++20 + Eigen + NLopt + FCL + oneTBB. No Qt, no VTK.
+file(GLOB CABLECELL_COMPUTE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(cablecell_compute STATIC ${CABLECELL_COMPUTE_SOURCES})
+add_library(Cablecell::compute ALIAS cablecell_compute)
+target_include_directories(cablecell_compute PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(cablecell_compute PUBLIC cablecell_model PRIVATE NLopt::nlopt fcl TBB::tbb Threads::Threads)
+set_target_properties(cablecell_compute PROPERTIES POSITION_INDEPENDENT_CODE ON)
+cablecell_warnings(cablecell_compute)

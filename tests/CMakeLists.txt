@@ -1,0 +1,38 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One executable per test file: a newcomer finds a failing test by its file name, and a broken
+# file does not stop the others from building.
+function(cablecell_add_tests folder)
+  cmake_parse_arguments(ARG "" "LABEL" "LIBRARIES;ENVIRONMENT" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
+  foreach(source IN LISTS sources)
+    get_filename_component(stem ${source} NAME_WE)
+    set(target ${folder}_${stem})
+    add_executable(${target} ${source})
+    target_link_libraries(${target} PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gmock GTest::gtest_main)
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+    target_compile_definitions(${target} PRIVATE
+      CABLECELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      CABLECELL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+      CABLECELL_BINARY="$<$<TARGET_EXISTS:cablecell>:$<TARGET_FILE:cablecell>>")
+    cablecell_warnings(${target})
+    gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST TEST_PREFIX "${folder}." PROPERTIES LABELS ${ARG_LABEL}
+      ENVIRONMENT "${ARG_ENVIRONMENT}" DISCOVERY_TIMEOUT 60)
+  endforeach()
+endfunction()
+
+cablecell_add_tests(model LABEL model LIBRARIES cablecell_model)
+cablecell_add_tests(compute LABEL compute LIBRARIES cablecell_compute TBB::tbb fcl NLopt::nlopt)
+cablecell_add_tests(cli LABEL cli LIBRARIES cablecell_cli)
+if(CABLECELL_GUI)
+  cablecell_add_tests(widgets LABEL widgets LIBRARIES cablecell_widgets Qt6::Test
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  # Render tests need a real GL context: the test command runs them under Xvfb (label render).
+  cablecell_add_tests(render LABEL render LIBRARIES cablecell_widgets Qt6::Test
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+endif()
+
+if(CABLECELL_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
