@@ -1,0 +1,29 @@
+// Triangle meshes for obstacles and platform collision shapes, read from STL (ASCII or binary)
+// and Wavefront OBJ files. Coordinates are taken as written (metres in the cell's frame before
+// the MeshShape placement is applied).
+#pragma once
+
+#include "cablecell/model/diagnostics.hpp"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <filesystem>
+#include <vector>
+
+namespace cablecell::model {
+
+struct TriangleMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::array<int, 3>> triangles;  // indices into vertices, counter-clockwise outward
+};
+
+// Reads an STL (.stl, ASCII or binary, told apart by content, not by the "solid" prefix) or an
+// OBJ (.obj: v and f lines; polygons fan-triangulated; negative and v/vt/vn indices) file.
+// On failure, value is empty and each Problem has: pointer "" (the caller knows which field
+// named the file and sets it), value = the path as given, message = "<file>[, line N]: what is
+// wrong". A mesh without triangles, a non-finite coordinate or an out-of-range index is a
+// Problem. Never throws for bad content; allocation is bounded by the file size.
+Loaded<TriangleMesh> read_mesh(const std::filesystem::path& path);
+
+}  // namespace cablecell::model
