@@ -1,0 +1,48 @@
+// Energy along a trajectory (paper eq. 18-19): E_on(s) = Σ_i τ_i(s) · Δl_i(s), counted in the
+// chosen mode, for a fixed configuration or for configurations that change per sample.
+#pragma once
+
+#include "cablecell/compute/cell_geometry.hpp"
+#include "cablecell/compute/tension_distribution.hpp"
+#include "cablecell/compute/trajectory.hpp"
+#include "cablecell/model/cell.hpp"
+
+#include <string>
+#include <vector>
+
+namespace cablecell::compute {
+
+using model::EnergyMode;
+const char* to_string(EnergyMode mode);
+
+// Energy of one sample period for tensions τ and length changes Δl (m):
+// Absolute Σ τ|Δl| (reeling in and paying out both cost), Motoring Σ τ·max(0, -Δl) (only
+// reeling in against the tension), Regenerative Σ -τ·Δl (signed: paying out gives energy back).
+double sample_energy(const CableVector& tension, const CableVector& length_change, EnergyMode mode);
+
+struct SampleResult {
+  double time = 0;
+  ParameterVector r;
+  CableVector tension;     // chord tension τ (N)
+  CableVector length;      // chord length l (m)
+  double energy = 0;       // E_on(s) for the period ending at this sample (0 for the first)
+  bool feasible = true;
+  double seconds = 0;      // time spent choosing r for this sample (online only)
+};
+
+struct TrajectoryEnergy {
+  std::string label;       // "r_min", "r_opt", "online", ...
+  EnergyMode mode = EnergyMode::Absolute;
+  std::vector<SampleResult> samples;
+  double total = 0;        // eq. 19
+  bool feasible = true;    // every sample feasible
+  int first_infeasible = -1;  // sample index, -1 when all feasible
+  std::string message;     // why it stopped, when it did
+};
+
+// The energy with the configuration fixed at r for the whole trajectory.
+TrajectoryEnergy energy_at_fixed_configuration(const CellGeometry& geometry, const SampledTrajectory& trajectory,
+                                               const ParameterVector& r, model::CableModel cable_model,
+                                               EnergyMode mode, std::string label = {});
+
+}  // namespace cablecell::compute

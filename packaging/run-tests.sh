@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# The test command (README, .ci/run): installs what is missing, builds everything with warnings
+# as errors, and runs every test; render tests run under Xvfb because a QOpenGLWidget needs a
+# real GL context.
+set -euo pipefail
+top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$top"
+bash packaging/install-deps.sh
+jobs=$(nproc 2>/dev/null || echo 2)
+
+echo "== configure and build (preset ci)"
+cmake --preset ci
+cmake --build --preset ci -j"$jobs"
+
+echo "== tests (ctest under Xvfb)"
+# One ctest run, so its closing line counts every test.
+xvfb-run -a -s "-screen 0 1280x1024x24" ctest --preset ci -j"$jobs" --timeout 600
