@@ -4,6 +4,11 @@ function(cablecell_warnings target)
     target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
       -Wsign-conversion -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Wnull-dereference
       -Wdouble-promotion -Wformat=2 -Wimplicit-fallthrough)
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      # GCC 12 false positives on Eigen's fixed-capacity (max-size) matrices: it cannot see that
+      # the run-time size is bounded by the capacity (GCC bugs 106199, 107986).
+      target_compile_options(${target} PRIVATE -Wno-stringop-overflow -Wno-array-bounds)
+    endif()
     if(CABLECELL_WERROR)
       target_compile_options(${target} PRIVATE -Werror)
     endif()

@@ -5,12 +5,15 @@ file(GLOB CABLECELL_EXAMPLE_CELLS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resour
 # The example cells are compiled into the library so that `cablecell example` and the GUI's
 # Examples menu work from any install location.
 set(CABLECELL_EMBEDDED ${CMAKE_CURRENT_BINARY_DIR}/embedded_examples.cpp)
+# The list travels '|'-separated: a ';' would split the shell command.
+string(REPLACE ";" "|" CABLECELL_EXAMPLE_LIST "${CABLECELL_EXAMPLE_CELLS}")
 add_custom_command(
   OUTPUT ${CABLECELL_EMBEDDED}
-  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CABLECELL_EMBEDDED} "-DINPUTS=${CABLECELL_EXAMPLE_CELLS}"
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${CABLECELL_EMBEDDED} "-DINPUTS=${CABLECELL_EXAMPLE_LIST}"
           -P ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
   DEPENDS ${CABLECELL_EXAMPLE_CELLS} ${PROJECT_SOURCE_DIR}/cmake/EmbedFiles.cmake
-  COMMENT "Embedding example cells")
+  COMMENT "Embedding example cells"
+  VERBATIM)
 
 add_library(cablecell_model STATIC ${CABLECELL_MODEL_SOURCES} ${CABLECELL_EMBEDDED})
 add_library(Cablecell::model ALIAS cablecell_model)

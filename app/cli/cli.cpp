@@ -27,6 +27,10 @@ const std::vector<Command>& commands() {
       make_validate_command(),
       make_example_command(),
       make_info_command(),
+      make_tensions_command(),
+      make_feasibility_command(),
+      make_bounds_command(),
+      make_offline_command(),
   };
   return all;
 }

@@ -1,0 +1,136 @@
+#include "cli/analysis_support.hpp"
+
+#include "cli/commands.hpp"
+#include "cablecell/model/cell_io.hpp"
+#include "cablecell/model/examples.hpp"
+
+#include <numbers>
+#include <ostream>
+#include <sstream>
+
+namespace cablecell::cli {
+
+OptionSpec example_option() { return {"--example", "NAME", "use a bundled example cell instead of CELL.json"}; }
+
+std::optional<LoadedCell> cell_from_arguments(const Arguments& args, Context& ctx) {
+  if (const auto name = args.value("--example")) {
+    if (!args.positional.empty()) {
+      ctx.err << "cablecell: give either CELL.json or --example NAME, not both\n";
+      return std::nullopt;
+    }
+    if (model::example_json(*name).empty()) {
+      ctx.err << "cablecell: --example: unknown example '" << *name << "'; known:";
+      for (const auto& n : model::example_names()) ctx.err << ' ' << n;
+      ctx.err << '\n';
+      return std::nullopt;
+    }
+    return LoadedCell{model::example_cell(*name), {}, "example " + *name};
+  }
+  if (args.positional.empty()) {
+    ctx.err << "cablecell: a cell is needed: CELL.json or --example NAME\n";
+    return std::nullopt;
+  }
+  LoadedCell loaded;
+  auto cell = load_cell_argument(args.positional.front(), ctx, &loaded.base_dir);
+  if (!cell) return std::nullopt;
+  loaded.cell = std::move(*cell);
+  loaded.source = args.positional.front();
+  return loaded;
+}
+
+Analysis::Analysis(const LoadedCell& loaded)
+    : geometry(loaded.cell),
+      interference(loaded.cell, geometry, loaded.base_dir),
+      evaluator(geometry, interference, compute::discretise(loaded.cell.performance)) {}
+
+std::unique_ptr<Analysis> make_analysis(const LoadedCell& loaded, Context& ctx) {
+  try {
+    return std::make_unique<Analysis>(loaded);
+  } catch (const std::exception& e) {
+    ctx.err << "cablecell: " << loaded.source << ": " << e.what() << '\n';
+    return nullptr;
+  }
+}
+
+std::optional<compute::ParameterVector> configuration_from_arguments(const Arguments& args, const model::Cell& cell,
+                                                                     Context& ctx) {
+  const auto p = static_cast<int>(cell.parameters.size());
+  compute::ParameterVector r(p);
+  if (const auto text = args.value("--r")) {
+    const auto values = parse_numbers("--r", *text, p, ctx);
+    if (!values) return std::nullopt;
+    for (int k = 0; k < p; ++k) {
+      const auto& param = cell.parameters[static_cast<std::size_t>(k)];
+      const double v = (*values)[static_cast<std::size_t>(k)];
+      if (v < param.lower || v > param.upper) {
+        ctx.err << "cablecell: --r: " << param.id << " = " << v << " is outside its limits [" << param.lower << ", "
+                << param.upper << "] m\n";
+        return std::nullopt;
+      }
+      r[k] = v;
+    }
+    return r;
+  }
+  for (int k = 0; k < p; ++k) r[k] = cell.parameters[static_cast<std::size_t>(k)].initial;
+  return r;
+}
+
+const char* to_string(model::CableModel model) {
+  switch (model) {
+    case model::CableModel::Straight: return "straight";
+    case model::CableModel::Hefty: return "hefty";
+    case model::CableModel::Catenary: return "catenary";
+  }
+  return "?";
+}
+
+std::optional<model::CableModel> cable_model_from_arguments(const Arguments& args, const model::Cell& cell,
+                                                            Context& ctx) {
+  const auto text = args.value("--model");
+  if (!text) return cell.analysis.cable_model;
+  if (*text == "straight") return model::CableModel::Straight;
+  if (*text == "hefty") return model::CableModel::Hefty;
+  if (*text == "catenary") return model::CableModel::Catenary;
+  ctx.err << "cablecell: --model: '" << *text << "' is not a cable model (straight, hefty or catenary)\n";
+  return std::nullopt;
+}
+
+nlohmann::json vector_json(const Eigen::Ref<const Eigen::VectorXd>& r) {
+  auto j = nlohmann::json::array();
+  for (Eigen::Index k = 0; k < r.size(); ++k) j.push_back(r[k]);
+  return j;
+}
+
+nlohmann::json matrix_json(const Eigen::Ref<const Eigen::MatrixXd>& m) {
+  auto rows = nlohmann::json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    auto row = nlohmann::json::array();
+    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+nlohmann::json pose_to_json(const compute::Pose& pose) {
+  const double deg = 180.0 / std::numbers::pi;
+  return {{"position", {pose.position.x(), pose.position.y(), pose.position.z()}},
+          {"angles_deg", {pose.angles.x() * deg, pose.angles.y() * deg, pose.angles.z() * deg}}};
+}
+
+nlohmann::json parameters_to_json(const model::Cell& cell, const compute::ParameterVector& r) {
+  auto j = nlohmann::json::object();
+  for (Eigen::Index k = 0; k < r.size(); ++k) j[cell.parameters[static_cast<std::size_t>(k)].id] = r[k];
+  return j;
+}
+
+std::string format_vector(const compute::ParameterVector& r, int precision) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(precision);
+  s << '(';
+  for (Eigen::Index k = 0; k < r.size(); ++k) s << (k ? ", " : "") << r[k];
+  s << ')';
+  return s.str();
+}
+
+}  // namespace cablecell::cli

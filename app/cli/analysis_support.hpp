@@ -1,0 +1,57 @@
+// What the analysis subcommands share: reading a cell (file or --example), configurations,
+// poses and cable models from options, and JSON forms of compute results.
+#pragma once
+
+#include "cli/cli.hpp"
+#include "cablecell/compute/bounds.hpp"
+#include "cablecell/compute/cell_geometry.hpp"
+#include "cablecell/compute/feasibility.hpp"
+#include "cablecell/model/cell.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace cablecell::cli {
+
+struct LoadedCell {
+  model::Cell cell;
+  std::filesystem::path base_dir;
+  std::string source;  // file path or "example NAME"
+};
+
+// CELL.json from the first positional argument, or the embedded example named by --example.
+std::optional<LoadedCell> cell_from_arguments(const Arguments& args, Context& ctx);
+OptionSpec example_option();
+
+// The compute objects every analysis command needs, built once from the cell. Not movable:
+// the evaluator refers to the geometry and the interference checker.
+struct Analysis {
+  explicit Analysis(const LoadedCell& loaded);
+  Analysis(const Analysis&) = delete;
+  Analysis& operator=(const Analysis&) = delete;
+  compute::CellGeometry geometry;
+  compute::InterferenceChecker interference;
+  compute::FeasibilityEvaluator evaluator;
+};
+// nullptr with a message when the cell cannot be prepared (e.g. an obstacle mesh vanished).
+std::unique_ptr<Analysis> make_analysis(const LoadedCell& loaded, Context& ctx);
+
+// --r r1,...,rp (p = the cell's parameter count); without --r, the cell's initial values.
+std::optional<compute::ParameterVector> configuration_from_arguments(const Arguments& args, const model::Cell& cell,
+                                                                     Context& ctx);
+// --model straight|hefty|catenary; without it the cell's analysis setting.
+std::optional<model::CableModel> cable_model_from_arguments(const Arguments& args, const model::Cell& cell,
+                                                            Context& ctx);
+const char* to_string(model::CableModel model);
+
+nlohmann::json vector_json(const Eigen::Ref<const Eigen::VectorXd>& v);
+nlohmann::json matrix_json(const Eigen::Ref<const Eigen::MatrixXd>& m);  // rows of columns
+nlohmann::json pose_to_json(const compute::Pose& pose);            // angles in degrees
+nlohmann::json parameters_to_json(const model::Cell& cell, const compute::ParameterVector& r);
+std::string format_vector(const compute::ParameterVector& r, int precision = 4);
+
+}  // namespace cablecell::cli

@@ -1,0 +1,124 @@
+// `cablecell feasibility`: one configuration over the whole discretised performance set.
+#include "cli/analysis_support.hpp"
+#include "cli/commands.hpp"
+
+#include <chrono>
+#include <iomanip>
+#include <ostream>
+
+namespace cablecell::cli {
+namespace {
+
+std::string cables_of(const compute::CellGeometry& g, std::uint32_t mask) {
+  std::string s;
+  for (int i = 0; i < g.cable_count(); ++i) {
+    if (((mask >> i) & 1U) == 0) continue;
+    if (!s.empty()) s += ", ";
+    s += g.cable_ids()[static_cast<std::size_t>(i)];
+  }
+  return s.empty() ? "-" : s;
+}
+
+int run_feasibility(const Arguments& args, Context& ctx) {
+  auto loaded = cell_from_arguments(args, ctx);
+  if (!loaded) return kBadInput;
+  const auto r = configuration_from_arguments(args, loaded->cell, ctx);
+  const auto cable_model = cable_model_from_arguments(args, loaded->cell, ctx);
+  if (!r || !cable_model) return kBadInput;
+  auto analysis = make_analysis(*loaded, ctx);
+  if (!analysis) return kBadInput;
+  compute::FeasibilityOptions options;
+  options.cable_model = *cable_model;
+  options.check_interference = !args.has("--no-interference");
+  const auto t0 = std::chrono::steady_clock::now();
+  const compute::FeasibilityReport report = analysis->evaluator.evaluate(*r, options);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto& cases = analysis->evaluator.cases();
+  const auto& g = analysis->geometry;
+
+  if (args.has("--json")) {
+    nlohmann::json j;
+    j["cell"] = loaded->source;
+    j["model"] = to_string(*cable_model);
+    j["configuration"] = parameters_to_json(loaded->cell, *r);
+    j["feasible"] = report.feasible();
+    j["cases"] = report.case_count;
+    j["poses"] = report.pose_count;
+    j["tension_failures"] = report.tension_failures;
+    j["interference_failures"] = report.interference_failures;
+    j["tension_margin"] = report.tension_margin;
+    j["interference_margin"] = report.interference_margin;
+    j["seconds"] = seconds;
+    auto failures = nlohmann::json::array();
+    for (const auto& f : report.failures) {
+      nlohmann::json e;
+      e["kind"] = compute::to_string(f.kind);
+      e["pose"] = pose_to_json(cases.poses[static_cast<std::size_t>(f.pose)]);
+      if (f.motion >= 0) {
+        const auto& m = cases.motions[static_cast<std::size_t>(f.motion)];
+        e["acceleration"] = {m.acceleration.x(), m.acceleration.y(), m.acceleration.z()};
+        e["angular_acceleration"] = {m.angular_acceleration.x(), m.angular_acceleration.y(), m.angular_acceleration.z()};
+      } else {
+        e["contact"] = compute::to_string(f.contact);
+        e["other"] = f.other;
+      }
+      auto ids = nlohmann::json::array();
+      for (int i = 0; i < g.cable_count(); ++i) {
+        if (((f.cables >> i) & 1U) != 0) ids.push_back(g.cable_ids()[static_cast<std::size_t>(i)]);
+      }
+      e["cables"] = ids;
+      e["margin"] = f.margin;
+      failures.push_back(e);
+    }
+    j["failures"] = failures;
+    ctx.out << j.dump(2) << '\n';
+    return report.feasible() ? kOk : kInfeasible;
+  }
+
+  auto& o = ctx.out;
+  o << "cell " << loaded->source << ", model " << to_string(*cable_model) << ", r = " << format_vector(*r, 3) << '\n';
+  o << report.case_count << " cases (" << report.pose_count << " poses x " << cases.motions.size() << " motions) in "
+    << std::fixed << std::setprecision(1) << seconds * 1e3 << " ms\n";
+  o << (report.feasible() ? "FEASIBLE" : "INFEASIBLE") << ": " << report.tension_failures << " cases fail the tension limits, "
+    << report.interference_failures << " poses interfere\n";
+  o << "tension margin " << std::setprecision(1) << report.tension_margin << " N, clearance margin "
+    << std::setprecision(4) << report.interference_margin << " m\n";
+  if (!report.failures.empty()) {
+    o << "\nfailing cases (first " << report.failures.size() << "):\n";
+    for (const auto& f : report.failures) {
+      const auto& pose = cases.poses[static_cast<std::size_t>(f.pose)];
+      o << "  " << std::left << std::setw(13) << compute::to_string(f.kind) << std::right << " pose ("
+        << std::setprecision(2) << pose.position.x() << ", " << pose.position.y() << ", " << pose.position.z() << "; "
+        << pose.angles.x() * 57.29577951308232 << ", " << pose.angles.y() * 57.29577951308232 << ", "
+        << pose.angles.z() * 57.29577951308232 << " deg)";
+      if (f.motion >= 0) {
+        const auto& m = cases.motions[static_cast<std::size_t>(f.motion)];
+        o << " a (" << m.acceleration.x() << ", " << m.acceleration.y() << ", " << m.acceleration.z() << ") α ("
+          << m.angular_acceleration.x() << ", " << m.angular_acceleration.y() << ", " << m.angular_acceleration.z() << ")";
+      } else {
+        o << ' ' << compute::to_string(f.contact);
+      }
+      o << " cables " << cables_of(g, f.cables) << ", margin " << std::setprecision(3) << f.margin << '\n';
+    }
+  }
+  return report.feasible() ? kOk : kInfeasible;
+}
+
+}  // namespace
+
+Command make_feasibility_command() {
+  return Command{"feasibility",
+                 "CELL.json [--r r1,...,rp] [options]",
+                 "Checks one configuration over the whole discretised performance set: wrench feasibility of every "
+                 "case and interference at every pose, with counts, failing cases and margins.",
+                 {example_option(),
+                  {"--r", "r1,...,rp", "the configuration (m); default: the cell's initial values"},
+                  {"--model", "straight|hefty|catenary", "cable model; default: the cell's"},
+                  {"--no-interference", "", "check the tension limits only"},
+                  {"--json", "", "print JSON (fields in docs/cli.md)"}},
+                 0,
+                 1,
+                 run_feasibility};
+}
+
+}  // namespace cablecell::cli

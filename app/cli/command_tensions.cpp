@@ -1,0 +1,156 @@
+// `cablecell tensions`: the tension distribution of one configuration at one pose.
+#include "cli/analysis_support.hpp"
+#include "cli/commands.hpp"
+#include "cablecell/compute/cable_models.hpp"
+#include "cablecell/compute/dynamics.hpp"
+#include "cablecell/compute/feasibility.hpp"
+#include "cablecell/compute/rotation.hpp"
+#include "cablecell/compute/wrench_matrix.hpp"
+
+#include <iomanip>
+#include <numbers>
+#include <ostream>
+
+namespace cablecell::cli {
+namespace {
+
+std::optional<compute::Vec3> vec3_option(const Arguments& args, std::string_view option, double scale, Context& ctx,
+                                         bool& ok) {
+  const auto text = args.value(option);
+  if (!text) return compute::Vec3::Zero();
+  const auto v = parse_numbers(option, *text, 3, ctx);
+  if (!v) {
+    ok = false;
+    return std::nullopt;
+  }
+  return compute::Vec3((*v)[0], (*v)[1], (*v)[2]) * scale;
+}
+
+int run_tensions(const Arguments& args, Context& ctx) {
+  auto loaded = cell_from_arguments(args, ctx);
+  if (!loaded) return kBadInput;
+  const model::Cell& cell = loaded->cell;
+  const auto r = configuration_from_arguments(args, cell, ctx);
+  const auto cable_model = cable_model_from_arguments(args, cell, ctx);
+  if (!r || !cable_model) return kBadInput;
+  const auto pose_text = args.value("--pose");
+  if (!pose_text) {
+    ctx.err << "cablecell tensions: --pose x,y,z,θx,θy,θz is required (m and degrees)\n";
+    return kBadInput;
+  }
+  const auto pose_values = parse_numbers("--pose", *pose_text, 6, ctx);
+  if (!pose_values) return kBadInput;
+  const double rad = std::numbers::pi / 180.0;
+  const auto& pv = *pose_values;
+  const compute::Pose pose{compute::Vec3(pv[0], pv[1], pv[2]), compute::Vec3(pv[3], pv[4], pv[5]) * rad};
+  bool ok = true;
+  compute::Motion motion;
+  motion.acceleration = vec3_option(args, "--acc", 1.0, ctx, ok).value_or(compute::Vec3::Zero());
+  motion.angular_acceleration = vec3_option(args, "--alpha", 1.0, ctx, ok).value_or(compute::Vec3::Zero());
+  motion.angular_velocity = vec3_option(args, "--omega", 1.0, ctx, ok).value_or(compute::Vec3::Zero());
+  if (!ok) return kBadInput;
+
+  const compute::CellGeometry geometry(cell);
+  const compute::PoseTensions solved = compute::solve_pose(geometry, *r, pose, motion, *cable_model);
+  const auto& chords = solved.chords;
+  const auto& d = solved.distribution;
+  const compute::WrenchMatrix w = compute::wrench_matrix(chords);
+  const compute::Vec6 f = compute::required_wrench(geometry.platform(), compute::rotation_matrix(pose.angles), motion);
+  const compute::CableLoading loading = compute::cable_loading(geometry, chords, *cable_model);
+  const int m = geometry.cable_count();
+  compute::CableState state;
+  if (d.feasible()) state = compute::cable_state(geometry, chords, d.tension, *cable_model);
+
+  if (args.has("--json")) {
+    nlohmann::json j;
+    j["cell"] = loaded->source;
+    j["model"] = to_string(*cable_model);
+    j["configuration"] = parameters_to_json(cell, *r);
+    j["pose"] = pose_to_json(pose);
+    j["feasible"] = d.feasible();
+    j["status"] = compute::to_string(d.status);
+    j["margin"] = d.margin;
+    j["polygon_area"] = d.area;
+    j["required_wrench"] = vector_json(f);
+    j["cable_weight_wrench"] = vector_json(loading.weight_wrench);
+    j["wrench_matrix"] = matrix_json(w);
+    auto cables = nlohmann::json::array();
+    for (int i = 0; i < m; ++i) {
+      nlohmann::json c;
+      c["id"] = geometry.cable_ids()[static_cast<std::size_t>(i)];
+      c["exit_point"] = {chords.exit_points(0, i), chords.exit_points(1, i), chords.exit_points(2, i)};
+      c["anchor"] = {chords.anchors(0, i), chords.anchors(1, i), chords.anchors(2, i)};
+      c["chord_length"] = chords.lengths[i];
+      c["binding"] = ((d.binding_mask >> i) & 1U) != 0;
+      c["in_conflict"] = ((d.conflict_mask >> i) & 1U) != 0;
+      if (d.feasible()) {
+        c["tension"] = d.tension[i];
+        c["tension_platform"] = state.tension_platform[i];
+        c["tension_exit"] = state.tension_exit[i];
+        c["unstrained_length"] = state.unstrained_length[i];
+        c["sag"] = state.sag[i];
+      }
+      cables.push_back(c);
+    }
+    j["cables"] = cables;
+    ctx.out << j.dump(2) << '\n';
+    return d.feasible() ? kOk : kInfeasible;
+  }
+
+  auto& o = ctx.out;
+  o << "cell " << loaded->source << ", model " << to_string(*cable_model) << ", r = " << format_vector(*r, 3) << '\n';
+  o << std::fixed << std::setprecision(3);
+  o << "pose (" << pv[0] << ", " << pv[1] << ", " << pv[2] << ") m, (" << pv[3] << ", " << pv[4] << ", " << pv[5]
+    << ") deg\n";
+  o << (d.feasible() ? "feasible" : "NOT feasible") << " (" << compute::to_string(d.status) << "), margin "
+    << std::setprecision(1) << d.margin << " N\n";
+  o << std::setprecision(1) << "required wrench  F = (" << f[0] << ", " << f[1] << ", " << f[2] << ") N, M = (" << f[3]
+    << ", " << f[4] << ", " << f[5] << ") N m\n\n";
+  o << "cable        tension N   at platform   at exit   chord m  unstrained m   exit point (world)        anchor (world)\n";
+  for (int i = 0; i < m; ++i) {
+    o << std::left << std::setw(12) << geometry.cable_ids()[static_cast<std::size_t>(i)] << std::right;
+    if (d.feasible()) {
+      o << std::setprecision(1) << std::setw(10) << d.tension[i] << std::setw(14) << state.tension_platform[i]
+        << std::setw(10) << state.tension_exit[i];
+    } else {
+      o << std::setw(10) << "-" << std::setw(14) << "-" << std::setw(10) << "-";
+    }
+    o << std::setprecision(4) << std::setw(10) << chords.lengths[i] << std::setw(14)
+      << (d.feasible() ? state.unstrained_length[i] : chords.lengths[i]);
+    o << std::setprecision(3) << "   (" << chords.exit_points(0, i) << ", " << chords.exit_points(1, i) << ", "
+      << chords.exit_points(2, i) << ")   (" << chords.anchors(0, i) << ", " << chords.anchors(1, i) << ", "
+      << chords.anchors(2, i) << ")";
+    if (((d.conflict_mask >> i) & 1U) != 0) o << "  in conflict";
+    o << '\n';
+  }
+  o << "\nwrench matrix W (rows Fx Fy Fz Mx My Mz):\n" << std::setprecision(4);
+  for (int row = 0; row < 6; ++row) {
+    for (int i = 0; i < m; ++i) o << std::setw(9) << w(row, i);
+    o << '\n';
+  }
+  return d.feasible() ? kOk : kInfeasible;
+}
+
+}  // namespace
+
+Command make_tensions_command() {
+  return Command{
+      "tensions",
+      "CELL.json --pose x,y,z,θx,θy,θz [--r r1,...,rp] [options]",
+      "The tension distribution of one configuration at one pose: feasible or not, the tension of every cable at "
+      "both ends, exit points and anchors in the world, chord and unstrained lengths, the wrench matrix and the "
+      "required wrench. Angles in degrees.",
+      {example_option(),
+       {"--r", "r1,...,rp", "the configuration (m); default: the cell's initial values"},
+       {"--pose", "x,y,z,θx,θy,θz", "platform pose (m, degrees)"},
+       {"--acc", "ax,ay,az", "linear acceleration (m/s²)"},
+       {"--alpha", "αx,αy,αz", "angular acceleration (rad/s²)"},
+       {"--omega", "ωx,ωy,ωz", "angular velocity (rad/s)"},
+       {"--model", "straight|hefty|catenary", "cable model; default: the cell's"},
+       {"--json", "", "print JSON (fields in docs/cli.md)"}},
+      0,
+      1,
+      run_tensions};
+}
+
+}  // namespace cablecell::cli

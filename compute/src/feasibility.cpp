@@ -1,0 +1,166 @@
+#include "cablecell/compute/feasibility.hpp"
+
+#include "cablecell/compute/dynamics.hpp"
+#include "cablecell/compute/rotation.hpp"
+#include "cablecell/compute/wrench_matrix.hpp"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+#include <limits>
+
+namespace cablecell::compute {
+
+const char* to_string(FailureKind kind) {
+  switch (kind) {
+    case FailureKind::Tension: return "tension";
+    case FailureKind::RankDeficient: return "rank-deficient";
+    case FailureKind::Interference: return "interference";
+  }
+  return "?";
+}
+
+PoseTensions solve_pose(const CellGeometry& geometry, const ParameterVector& r, const Pose& pose,
+                        const Motion& motion, model::CableModel cable_model) {
+  PoseTensions out;
+  out.chords = cable_chords(geometry, r, pose);
+  const CableLoading loading = cable_loading(geometry, out.chords, cable_model);
+  // The half-weights of the cables load the platform too: the chords balance f minus them.
+  const Vec6 f = required_wrench(geometry.platform(), rotation_matrix(pose.angles), motion) - loading.weight_wrench;
+  out.distribution = distribute_tensions(wrench_matrix(out.chords), f, loading.chord_min, loading.chord_max);
+  return out;
+}
+
+FeasibilityEvaluator::FeasibilityEvaluator(const CellGeometry& geometry, const InterferenceChecker& interference,
+                                           PerformanceCases cases)
+    : geometry_(geometry), interference_(interference), cases_(std::move(cases)) {}
+
+namespace {
+
+struct PoseOutcome {
+  std::vector<FailingCase> failures;  // capped per pose
+  std::size_t tension_failures = 0;
+  bool interference_failure = false;
+  double tension_margin = std::numeric_limits<double>::infinity();
+  double interference_margin = std::numeric_limits<double>::infinity();
+  bool evaluated = false;
+};
+
+std::uint32_t mask_of(int a, int b) {
+  std::uint32_t m = 0;
+  if (a >= 0) m |= 1U << static_cast<unsigned>(a);
+  if (b >= 0) m |= 1U << static_cast<unsigned>(b);
+  return m;
+}
+
+}  // namespace
+
+FeasibilityReport FeasibilityEvaluator::evaluate(const ParameterVector& r, const FeasibilityOptions& options,
+                                                 std::stop_token stop) const {
+  const auto pose_count = cases_.poses.size();
+  const auto motion_count = cases_.motions.size();
+  std::vector<PoseOutcome> outcomes(pose_count);
+  std::atomic<bool> failed{false};
+  const CablePoints exits = geometry_.exit_points(r);
+
+  auto evaluate_pose = [&](std::size_t p) {
+    if (stop.stop_requested() || (options.first_failure_only && failed.load(std::memory_order_relaxed))) return;
+    PoseOutcome& out = outcomes[p];
+    out.evaluated = true;
+    const Pose& pose = cases_.poses[p];
+    const CableChords chords = cable_chords(exits, geometry_.anchors(), pose);
+    const Mat3 rot = rotation_matrix(pose.angles);
+    const CableLoading loading = cable_loading(geometry_, chords, options.cable_model);
+    TensionSolver solver;
+    const bool full_rank = solver.factor(wrench_matrix(chords));
+    for (std::size_t k = 0; k < motion_count; ++k) {
+      const Vec6 f = required_wrench(geometry_.platform(), rot, cases_.motions[k]) - loading.weight_wrench;
+      FailingCase failure;
+      failure.pose = static_cast<int>(p);
+      failure.motion = static_cast<int>(k);
+      if (!full_rank) {
+        failure.kind = FailureKind::RankDeficient;
+        failure.margin = -std::numeric_limits<double>::infinity();
+      } else if (options.first_failure_only) {
+        if (solver.feasible(f, loading.chord_min, loading.chord_max)) continue;
+        failure.kind = FailureKind::Tension;
+      } else {
+        const TensionDistribution d = solver.solve(f, loading.chord_min, loading.chord_max);
+        out.tension_margin = std::min(out.tension_margin, d.margin);
+        if (d.feasible()) continue;
+        failure.kind = FailureKind::Tension;
+        failure.cables = d.conflict_mask;
+        failure.margin = d.margin;
+      }
+      ++out.tension_failures;
+      if (out.failures.size() < options.max_listed) out.failures.push_back(failure);
+      if (options.first_failure_only) {
+        failed = true;
+        return;
+      }
+    }
+    if (options.check_interference) {
+      const InterferenceResult contact = interference_.check(chords, pose, options.first_failure_only);
+      out.interference_margin = contact.margin;
+      if (!contact.free()) {
+        out.interference_failure = true;
+        for (const Contact& c : contact.contacts) {
+          if (out.failures.size() >= options.max_listed) break;
+          FailingCase failure;
+          failure.kind = FailureKind::Interference;
+          failure.pose = static_cast<int>(p);
+          failure.contact = c.kind;
+          const bool second_is_cable = c.kind == ContactKind::CableCable;
+          failure.cables = mask_of(c.first, second_is_cable ? c.second : -1);
+          failure.other = c.second;
+          failure.margin = c.clearance;
+          out.failures.push_back(failure);
+        }
+        if (options.first_failure_only) failed = true;
+      }
+    }
+  };
+
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pose_count), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t p = range.begin(); p != range.end(); ++p) evaluate_pose(p);
+  });
+
+  // Merge in pose order so the report does not depend on the thread count.
+  FeasibilityReport report;
+  report.case_count = cases_.case_count();
+  report.pose_count = pose_count;
+  report.tension_margin = std::numeric_limits<double>::infinity();
+  report.interference_margin = std::numeric_limits<double>::infinity();
+  for (const PoseOutcome& out : outcomes) {
+    if (!out.evaluated) {
+      report.complete = false;
+      continue;
+    }
+    report.tension_failures += out.tension_failures;
+    report.interference_failures += out.interference_failure ? 1 : 0;
+    report.tension_margin = std::min(report.tension_margin, out.tension_margin);
+    report.interference_margin = std::min(report.interference_margin, out.interference_margin);
+    for (const FailingCase& f : out.failures) {
+      if (report.failures.size() < options.max_listed) report.failures.push_back(f);
+    }
+  }
+  if (options.first_failure_only && report.tension_failures + report.interference_failures > 0) {
+    // The answer (infeasible) is final, but counts and margins cover only what was evaluated.
+    report.complete = false;
+  }
+  if (!options.check_interference) report.interference_margin = 0;
+  return report;
+}
+
+bool FeasibilityEvaluator::feasible(const ParameterVector& r, model::CableModel cable_model,
+                                    std::stop_token stop) const {
+  FeasibilityOptions options;
+  options.cable_model = cable_model;
+  options.first_failure_only = true;
+  options.max_listed = 1;
+  return evaluate(r, options, std::move(stop)).feasible();
+}
+
+}  // namespace cablecell::compute
