@@ -1,0 +1,132 @@
+#include "cablecell/compute/feasibility.hpp"
+
+#include "paper_cell.hpp"
+#include "ring_cell.hpp"
+
+#include <gtest/gtest.h>
+#include <tbb/global_control.h>
+
+namespace cablecell::compute {
+namespace {
+
+struct Setup {
+  explicit Setup(const model::Cell& c)
+      : cell(c), geometry(cell), interference(cell, geometry), evaluator(geometry, interference, discretise(cell.performance)) {}
+  model::Cell cell;
+  CellGeometry geometry;
+  InterferenceChecker interference;
+  FeasibilityEvaluator evaluator;
+};
+
+ParameterVector params(std::initializer_list<double> v) {
+  ParameterVector r(static_cast<Eigen::Index>(v.size()));
+  Eigen::Index k = 0;
+  for (const double x : v) r[k++] = x;
+  return r;
+}
+
+TEST(PerformanceSet, PaperCellHas9216CasesAnd144BoundaryPoses) {
+  const auto cell = testing::paper_cell();
+  const PerformanceCases cases = discretise(cell.performance);
+  EXPECT_EQ(cases.poses.size(), 144u);
+  EXPECT_EQ(cases.motions.size(), 64u);
+  EXPECT_EQ(cases.case_count(), 9216u);
+  EXPECT_EQ(cell.performance_case_count(), 9216u);
+  // Every position of the 3 x 3 x 2 grid touches the top or bottom face: all are boundary poses.
+  EXPECT_EQ(boundary_poses(cell.performance).size(), 144u);
+  // The motions are the corners of the acceleration boxes.
+  for (const Motion& m : cases.motions) {
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_DOUBLE_EQ(std::abs(m.acceleration[i]), 0.7);
+      EXPECT_DOUBLE_EQ(std::abs(m.angular_acceleration[i]), 0.7);
+    }
+  }
+}
+
+TEST(PerformanceSet, BoundaryPosesSkipInteriorPositions) {
+  auto cell = testing::paper_cell();
+  cell.performance.z = {0, 2.5, 3};  // adds the interior position (0, -1, 1.25)
+  EXPECT_EQ(discretise(cell.performance).poses.size(), 27u * 8u);
+  EXPECT_EQ(boundary_poses(cell.performance).size(), 26u * 8u);
+}
+
+TEST(Feasibility, RingCellTensionFailureNamesTheCasesAndMargins) {
+  const testing::RingCellSpec spec;
+  Setup s(testing::ring_cell(spec));
+  const double limit = testing::ring_cell_radius_limit(spec);
+  FeasibilityOptions options;
+  options.cable_model = model::CableModel::Straight;
+  const FeasibilityReport ok = s.evaluator.evaluate(params({limit - 0.5}), options);
+  EXPECT_TRUE(ok.feasible());
+  EXPECT_EQ(ok.case_count, 1u);
+  EXPECT_GT(ok.tension_margin, 0.0);
+  EXPECT_GT(ok.interference_margin, 0.0);
+
+  const FeasibilityReport bad = s.evaluator.evaluate(params({limit + 0.5}), options);
+  EXPECT_FALSE(bad.feasible());
+  EXPECT_EQ(bad.tension_failures, 1u);
+  ASSERT_EQ(bad.failures.size(), 1u);
+  EXPECT_EQ(bad.failures[0].kind, FailureKind::Tension);
+  EXPECT_EQ(bad.failures[0].pose, 0);
+  EXPECT_LT(bad.tension_margin, 0.0);
+}
+
+TEST(Feasibility, PaperCellAtTheCentreOfTheTravelIsFeasibleOnAll9216Cases) {
+  Setup s(testing::paper_cell());
+  const FeasibilityReport report = s.evaluator.evaluate(params({4, 4, 4, 4}), FeasibilityOptions{});
+  EXPECT_EQ(report.case_count, 9216u);
+  EXPECT_TRUE(report.feasible()) << report.tension_failures << " tension failures, " << report.interference_failures
+                                 << " interfering poses";
+  EXPECT_GT(report.tension_margin, 0.0);
+  EXPECT_TRUE(s.evaluator.feasible(params({4, 4, 4, 4}), model::CableModel::Hefty));
+}
+
+TEST(Feasibility, PaperCellWithBasesPushedTogetherFailsAndTheReportIsThreadCountIndependent) {
+  Setup s(testing::paper_cell());
+  // All bases 7.5 m inwards: the exit-point span no longer covers the workspace.
+  const ParameterVector r = params({7.5, 7.5, 7.5, 7.5});
+  FeasibilityReport one, two;
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    one = s.evaluator.evaluate(r, FeasibilityOptions{});
+  }
+  {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+    two = s.evaluator.evaluate(r, FeasibilityOptions{});
+  }
+  ASSERT_FALSE(one.feasible());
+  EXPECT_GT(one.tension_failures + one.interference_failures, 0u);
+  EXPECT_EQ(one.tension_failures, two.tension_failures);
+  EXPECT_EQ(one.interference_failures, two.interference_failures);
+  EXPECT_EQ(one.tension_margin, two.tension_margin);
+  ASSERT_EQ(one.failures.size(), two.failures.size());
+  for (std::size_t i = 0; i < one.failures.size(); ++i) {
+    EXPECT_EQ(one.failures[i].pose, two.failures[i].pose);
+    EXPECT_EQ(one.failures[i].motion, two.failures[i].motion);
+    EXPECT_EQ(one.failures[i].cables, two.failures[i].cables);
+  }
+  // The yes/no query agrees and stops early.
+  EXPECT_FALSE(s.evaluator.feasible(r, model::CableModel::Hefty));
+  FeasibilityOptions first;
+  first.first_failure_only = true;
+  const FeasibilityReport quick = s.evaluator.evaluate(r, first);
+  EXPECT_FALSE(quick.feasible());
+  EXPECT_FALSE(quick.complete);
+}
+
+TEST(Feasibility, SolvePoseBalancesTheRequiredWrench) {
+  const auto cell = testing::paper_cell();
+  const CellGeometry geometry(cell);
+  const Pose pose{Vec3(1, -1, 1), Vec3(0, -0.05, 0.4)};
+  Motion motion;
+  motion.acceleration = Vec3(0.3, -0.2, 0.5);
+  const PoseTensions t = solve_pose(geometry, params({5, 5, 5, 5}), pose, motion, model::CableModel::Straight);
+  ASSERT_TRUE(t.distribution.feasible());
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_GE(t.distribution.tension[i], 100.0 - 1e-6);
+    EXPECT_LE(t.distribution.tension[i], 31000.0 + 1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace cablecell::compute
