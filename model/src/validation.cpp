@@ -1,0 +1,674 @@
+#include "cablecell/model/validation.hpp"
+
+#include "cablecell/model/units.hpp"
+
+#if __has_include("cablecell/model/mesh.hpp")
+#include "cablecell/model/mesh.hpp"
+#define CABLECELL_HAVE_MESH_READER 1
+#endif
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <sstream>
+
+namespace cablecell::model {
+namespace {
+
+std::string number_text(double v) {
+  if (std::isnan(v)) return "NaN";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return ec == std::errc() ? std::string(buffer, end) : std::string("?");
+}
+
+std::string vector_text(const Vec3& v) {
+  return "[" + number_text(v.x()) + ", " + number_text(v.y()) + ", " + number_text(v.z()) + "]";
+}
+
+std::string index(std::size_t i) { return "/" + std::to_string(i); }
+
+// Accumulates problems; every check names the field as the file names it.
+class Checker {
+ public:
+  explicit Checker(Problems& out) : out_(out) {}
+
+  void add(std::string pointer, std::string value, std::string message) {
+    out_.push_back(Problem{std::move(pointer), std::move(value), std::move(message)});
+  }
+
+  bool finite(const std::string& pointer, double v, const char* display_unit = "") {
+    if (std::isfinite(v)) return true;
+    add(pointer, number_text(v), std::string("must be a finite number") + display_unit);
+    return false;
+  }
+
+  // A coordinate or signed length: finite and not absurdly large.
+  bool coordinate(const std::string& pointer, double v) {
+    if (!finite(pointer, v)) return false;
+    if (std::abs(v) > kMaxLength) {
+      add(pointer, number_text(v),
+          "must be at most " + number_text(kMaxLength) + " m in size (lengths are in metres)");
+      return false;
+    }
+    return true;
+  }
+
+  void coordinates(const std::string& pointer, const Vec3& v) {
+    for (int i = 0; i < 3; ++i) coordinate(pointer + index(static_cast<std::size_t>(i)), v[i]);
+  }
+
+  // A length that must be > 0 (or >= 0 when zero_allowed).
+  bool length(const std::string& pointer, double v, bool zero_allowed = false) {
+    if (!coordinate(pointer, v)) return false;
+    if (zero_allowed ? v < 0 : v <= 0) {
+      add(pointer, number_text(v), zero_allowed ? "must be >= 0 m" : "must be > 0 m (a length)");
+      return false;
+    }
+    return true;
+  }
+
+  // Any other strictly positive physical quantity.
+  bool positive(const std::string& pointer, double v, const std::string& what) {
+    if (!finite(pointer, v)) return false;
+    if (v <= 0) {
+      add(pointer, number_text(v), "must be > 0 (" + what + ")");
+      return false;
+    }
+    return true;
+  }
+
+  bool non_negative(const std::string& pointer, double v, const std::string& what) {
+    if (!finite(pointer, v)) return false;
+    if (v < 0) {
+      add(pointer, number_text(v), "must be >= 0 (" + what + ")");
+      return false;
+    }
+    return true;
+  }
+
+  // Angles are radians in memory and degrees in the file: show what the file shows.
+  void angles(const std::string& pointer, const Vec3& radians) {
+    for (int i = 0; i < 3; ++i)
+      finite(pointer + index(static_cast<std::size_t>(i)), radians[i], " (degrees)");
+  }
+
+  void id(const std::string& pointer, const std::string& value) {
+    if (value.empty()) {
+      add(pointer, "\"\"", "must be a non-empty id");
+      return;
+    }
+    const auto [it, inserted] = ids_.emplace(value, pointer);
+    if (!inserted) {
+      add(pointer, "\"" + value + "\"",
+          "duplicate id: already used by " + it->second + " (ids are unique across the cell)");
+    }
+  }
+
+  // The 3x3 inertia about the centre of mass must be symmetric positive definite.
+  void inertia(const std::string& pointer, const Mat3& m) {
+    bool ok = true;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) {
+        ok = finite(pointer + index(static_cast<std::size_t>(r)) + index(static_cast<std::size_t>(c)),
+                    m(r, c)) &&
+             ok;
+      }
+    }
+    if (!ok) return;
+    const double scale = std::max(m.cwiseAbs().maxCoeff(), 1e-300);
+    if ((m - m.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) {
+      add(pointer, "", "must be symmetric (kg m², about the centre of mass)");
+      return;
+    }
+    const Eigen::SelfAdjointEigenSolver<Mat3> solver(m, Eigen::EigenvaluesOnly);
+    if (solver.eigenvalues().minCoeff() <= 0) {
+      add(pointer, "smallest principal moment " + number_text(solver.eigenvalues().minCoeff()),
+          "must be positive definite (every principal moment > 0 kg m²)");
+    }
+  }
+
+  void range(const std::string& pointer, const Range& r, bool angle, bool is_length) {
+    const auto show = [&](double v) { return number_text(angle ? degrees_from_radians(v) : v); };
+    bool ok = finite(pointer + "/min", r.min, angle ? " (degrees)" : "");
+    ok = finite(pointer + "/max", r.max, angle ? " (degrees)" : "") && ok;
+    if (ok && is_length) {
+      ok = coordinate(pointer + "/min", r.min) && ok;
+      ok = coordinate(pointer + "/max", r.max) && ok;
+    }
+    if (r.samples < 1) {
+      add(pointer + "/samples", std::to_string(r.samples), "must be >= 1");
+    } else if (ok && r.samples == 1 && r.min != r.max) {
+      add(pointer + "/samples", "1",
+          "one sample needs min == max (here min " + show(r.min) + ", max " + show(r.max) +
+              "); use samples >= 2 to sample the interval");
+    }
+    if (ok && r.min > r.max) {
+      add(pointer + "/min", show(r.min), "must be <= max (" + show(r.max) + ")");
+    }
+  }
+
+ private:
+  Problems& out_;
+  std::map<std::string, std::string, std::less<>> ids_;  // id -> pointer of its first use
+};
+
+std::filesystem::path resolve(const std::string& path, const std::filesystem::path& base_dir) {
+  const std::filesystem::path p(path);
+  return p.is_relative() && !base_dir.empty() ? base_dir / p : p;
+}
+
+#ifndef CABLECELL_HAVE_MESH_READER
+std::string lowercase_extension(const std::filesystem::path& p) {
+  std::string ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+// Structural check of an STL or OBJ file until the mesh reader (mesh.hpp) exists.
+std::optional<std::string> local_mesh_problem(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return "cannot open '" + file.string() + "': " + std::strerror(errno);
+  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) return "cannot read '" + file.string() + "'";
+  const std::string ext = lowercase_extension(file);
+  if (ext == ".stl") {
+    if (data.size() >= 84) {
+      std::uint32_t count = 0;
+      std::memcpy(&count, data.data() + 80, sizeof count);
+      if (count > 0 && data.size() == 84 + 50 * static_cast<std::size_t>(count)) return std::nullopt;
+    }
+    if (data.rfind("solid", 0) == 0) {
+      std::istringstream s(data);
+      std::string word;
+      std::size_t vertices = 0;
+      while (s >> word) {
+        if (word != "vertex") continue;
+        double x = 0, y = 0, z = 0;
+        if (!(s >> x >> y >> z) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
+          return "'" + file.string() + "' is a corrupt ASCII STL file (bad vertex " +
+                 std::to_string(vertices + 1) + ")";
+        }
+        ++vertices;
+      }
+      if (vertices > 0 && vertices % 3 == 0) return std::nullopt;
+      return "'" + file.string() + "' is a corrupt ASCII STL file (" + std::to_string(vertices) +
+             " vertices, expected a positive multiple of 3)";
+    }
+    return "'" + file.string() + "' is neither a binary STL (size 84 + 50·triangles) nor an ASCII STL";
+  }
+  if (ext == ".obj") {
+    std::istringstream s(data);
+    std::string line;
+    long vertices = 0;
+    long faces = 0;
+    long line_number = 0;
+    while (std::getline(s, line)) {
+      ++line_number;
+      std::istringstream l(line);
+      std::string tag;
+      l >> tag;
+      if (tag == "v") {
+        double x = 0, y = 0, z = 0;
+        if (!(l >> x >> y >> z))
+          return "'" + file.string() + "' line " + std::to_string(line_number) + ": bad vertex";
+        ++vertices;
+      } else if (tag == "f") {
+        std::string corner;
+        int corners = 0;
+        while (l >> corner) {
+          long k = 0;
+          const auto [p, ec] = std::from_chars(corner.data(), corner.data() + corner.size(), k);
+          if (ec != std::errc() || k == 0 || k > vertices || -k > vertices) {
+            return "'" + file.string() + "' line " + std::to_string(line_number) +
+                   ": face refers to vertex '" + corner + "' of " + std::to_string(vertices);
+          }
+          ++corners;
+        }
+        if (corners < 3)
+          return "'" + file.string() + "' line " + std::to_string(line_number) + ": face with < 3 corners";
+        ++faces;
+      }
+    }
+    if (faces == 0) return "'" + file.string() + "' has no faces";
+    return std::nullopt;
+  }
+  return "'" + file.string() + "' has an unsupported extension (expected .stl or .obj)";
+}
+#endif
+
+void check_mesh(Checker& check, const std::string& pointer, const MeshShape& mesh,
+                const std::filesystem::path& base_dir) {
+  if (mesh.path.empty()) {
+    check.add(pointer + "/path", "\"\"", "must name an STL or OBJ file");
+  } else if (auto why = mesh_problem(mesh.path, base_dir)) {
+    check.add(pointer + "/path", "\"" + mesh.path + "\"", "unreadable mesh: " + *why);
+  }
+  check.coordinates(pointer + "/translation", mesh.translation);
+  check.angles(pointer + "/rotation", mesh.rotation);
+  check.positive(pointer + "/scale", mesh.scale, "a scale factor");
+}
+
+void check_box(Checker& check, const std::string& pointer, const BoxShape& box) {
+  check.coordinates(pointer + "/center", box.center);
+  for (int i = 0; i < 3; ++i)
+    check.length(pointer + "/size" + index(static_cast<std::size_t>(i)), box.size[i]);
+  check.angles(pointer + "/rotation", box.rotation);
+}
+
+void check_building(Checker& check, const Cell& cell, const std::filesystem::path& base_dir) {
+  const auto& b = cell.building;
+  check.coordinates("/building/min_corner", b.min_corner);
+  for (int i = 0; i < 3; ++i) check.length("/building/size" + index(static_cast<std::size_t>(i)), b.size[i]);
+  for (std::size_t k = 0; k < b.obstacles.size(); ++k) {
+    const auto& o = b.obstacles[k];
+    const std::string pointer = "/building/obstacles" + index(k);
+    check.id(pointer + "/id", o.id);
+    const std::string shape = pointer + "/shape";
+    if (const auto* box = std::get_if<BoxShape>(&o.shape)) {
+      check_box(check, shape, *box);
+    } else if (const auto* cylinder = std::get_if<CylinderShape>(&o.shape)) {
+      check.coordinates(shape + "/center", cylinder->center);
+      check.length(shape + "/radius", cylinder->radius);
+      check.length(shape + "/height", cylinder->height);
+      check.angles(shape + "/rotation", cylinder->rotation);
+    } else {
+      check_mesh(check, shape, std::get<MeshShape>(o.shape), base_dir);
+    }
+  }
+}
+
+// Directions are stored unit; a zero or non-unit vector is an editing mistake.
+bool check_direction(Checker& check, const std::string& pointer, const Vec3& v) {
+  bool ok = true;
+  for (int i = 0; i < 3; ++i) ok = check.finite(pointer + index(static_cast<std::size_t>(i)), v[i]) && ok;
+  if (!ok) return false;
+  const double n = v.norm();
+  if (n < 1e-9) {
+    check.add(pointer, vector_text(v), "must be a non-zero direction");
+    return false;
+  }
+  if (std::abs(n - 1.0) > 1e-9) {
+    check.add(pointer, vector_text(v), "must be a unit vector (length " + number_text(n) + ")");
+    return false;
+  }
+  return true;
+}
+
+void check_cranes(Checker& check, const Cell& cell) {
+  for (std::size_t k = 0; k < cell.cranes.size(); ++k) {
+    const auto& c = cell.cranes[k];
+    const std::string pointer = "/cranes" + index(k);
+    check.id(pointer + "/id", c.id);
+    check.coordinates(pointer + "/bridge_origin", c.bridge_origin);
+    const bool along = check_direction(check, pointer + "/bridge_direction", c.bridge_direction);
+    const bool rail = check_direction(check, pointer + "/rail_direction", c.rail_direction);
+    if (along && rail && std::abs(c.bridge_direction.dot(c.rail_direction)) > 1e-6) {
+      check.add(pointer + "/rail_direction", vector_text(c.rail_direction),
+                "must be orthogonal to bridge_direction " + vector_text(c.bridge_direction) +
+                    " (dot product " + number_text(c.bridge_direction.dot(c.rail_direction)) + ")");
+    }
+    check.length(pointer + "/bridge_length", c.bridge_length);
+    const bool stops = check.coordinate(pointer + "/rail_min", c.rail_min) &
+                       check.coordinate(pointer + "/rail_max", c.rail_max);
+    if (stops && c.rail_min > c.rail_max) {
+      check.add(pointer + "/rail_min", number_text(c.rail_min),
+                "must be <= rail_max (" + number_text(c.rail_max) + ")");
+    } else if (stops && check.coordinate(pointer + "/rail_position", c.rail_position) &&
+               (c.rail_position < c.rail_min || c.rail_position > c.rail_max)) {
+      check.add(pointer + "/rail_position", number_text(c.rail_position),
+                "must lie within the rail end stops [" + number_text(c.rail_min) + ", " +
+                    number_text(c.rail_max) + "] m");
+    }
+  }
+}
+
+void check_bases(Checker& check, const Cell& cell) {
+  for (std::size_t k = 0; k < cell.bases.size(); ++k) {
+    const auto& b = cell.bases[k];
+    const std::string pointer = "/bases" + index(k);
+    check.id(pointer + "/id", b.id);
+    const Crane* crane = cell.find_crane(b.crane);
+    if (crane == nullptr)
+      check.add(pointer + "/crane", "\"" + b.crane + "\"", "must be the id of a crane in /cranes");
+    const bool stops = check.coordinate(pointer + "/travel_min", b.travel_min) &
+                       check.coordinate(pointer + "/travel_max", b.travel_max);
+    if (stops && b.travel_min > b.travel_max) {
+      check.add(pointer + "/travel_min", number_text(b.travel_min),
+                "must be <= travel_max (" + number_text(b.travel_max) + ")");
+    } else if (stops) {
+      if (check.coordinate(pointer + "/position", b.position) &&
+          (b.position < b.travel_min || b.position > b.travel_max)) {
+        check.add(pointer + "/position", number_text(b.position),
+                  "must lie within the travel [" + number_text(b.travel_min) + ", " +
+                      number_text(b.travel_max) + "] m");
+      }
+      if (crane != nullptr && std::isfinite(crane->bridge_length)) {
+        constexpr double slack = 1e-9;
+        if (b.travel_min < -slack) {
+          check.add(pointer + "/travel_min", number_text(b.travel_min),
+                    "must be >= 0 (the start of the bridge)");
+        }
+        if (b.travel_max > crane->bridge_length + slack) {
+          check.add(pointer + "/travel_max", number_text(b.travel_max),
+                    "must be <= the bridge length of " + crane->id + " (" +
+                        number_text(crane->bridge_length) + " m)");
+        }
+      }
+    }
+    for (std::size_t e = 0; e < b.exit_points.size(); ++e) {
+      const std::string exit = pointer + "/exit_points" + index(e);
+      check.id(exit + "/id", b.exit_points[e].id);
+      check.coordinates(exit + "/offset", b.exit_points[e].offset);
+    }
+  }
+}
+
+void check_parameters(Checker& check, const Cell& cell) {
+  std::map<std::string, std::string, std::less<>> driven;  // "base:id" -> pointer of the drive
+  for (std::size_t k = 0; k < cell.parameters.size(); ++k) {
+    const auto& p = cell.parameters[k];
+    const std::string pointer = "/parameters" + index(k);
+    check.id(pointer + "/id", p.id);
+    const bool limits =
+        check.coordinate(pointer + "/lower", p.lower) & check.coordinate(pointer + "/upper", p.upper);
+    const bool ordered = limits && p.lower <= p.upper;
+    if (limits && !ordered) {
+      check.add(pointer + "/lower", number_text(p.lower), "must be <= upper (" + number_text(p.upper) + ")");
+    }
+    if (check.coordinate(pointer + "/initial", p.initial) && ordered &&
+        (p.initial < p.lower || p.initial > p.upper)) {
+      check.add(
+          pointer + "/initial", number_text(p.initial),
+          "must lie within [lower, upper] = [" + number_text(p.lower) + ", " + number_text(p.upper) + "]");
+    }
+    if (p.drives.empty())
+      check.add(pointer + "/drives", "[]", "must hold at least one drive (a base or crane it moves)");
+    for (std::size_t d = 0; d < p.drives.size(); ++d) {
+      const auto& drive = p.drives[d];
+      const std::string dp = pointer + "/drives" + index(d);
+      const bool is_base = drive.target == Drive::Target::Base;
+      const bool origin = check.coordinate(dp + "/origin", drive.origin);
+      const bool direction = check.finite(dp + "/direction", drive.direction);
+      if (direction && drive.direction != 1.0 && drive.direction != -1.0) {
+        check.add(dp + "/direction", number_text(drive.direction), "must be 1 or -1");
+      }
+      double stop_min = 0;
+      double stop_max = 0;
+      const char* interval = "";
+      if (is_base) {
+        const MobileBase* base = cell.find_base(drive.id);
+        if (base == nullptr) {
+          check.add(dp + "/target_id", "\"" + drive.id + "\"", "must be the id of a base in /bases");
+          continue;
+        }
+        stop_min = base->travel_min;
+        stop_max = base->travel_max;
+        interval = "its travel interval";
+      } else {
+        const Crane* crane = cell.find_crane(drive.id);
+        if (crane == nullptr) {
+          check.add(dp + "/target_id", "\"" + drive.id + "\"", "must be the id of a crane in /cranes");
+          continue;
+        }
+        stop_min = crane->rail_min;
+        stop_max = crane->rail_max;
+        interval = "its rail interval";
+      }
+      const std::string key = (is_base ? "base:" : "crane:") + drive.id;
+      const auto [it, inserted] = driven.emplace(key, dp);
+      if (!inserted) {
+        check.add(dp + "/target_id", "\"" + drive.id + "\"",
+                  std::string(is_base ? "base" : "crane") + " is already driven by " + it->second +
+                      "; a base or crane follows one parameter only");
+      }
+      if (!(origin && direction && ordered)) continue;
+      // The coordinate is affine in r: checking both limits covers the whole interval.
+      constexpr double slack = 1e-9;
+      for (const auto& [field, r] :
+           {std::pair<const char*, double>{"/lower", p.lower}, {"/upper", p.upper}}) {
+        const double coordinate = drive.origin + drive.direction * r;
+        if (coordinate < stop_min - slack || coordinate > stop_max + slack) {
+          check.add(pointer + field, number_text(r),
+                    "moves " + drive.id + " to " + number_text(coordinate) + " m, outside " + interval +
+                        " [" + number_text(stop_min) + ", " + number_text(stop_max) + "] m");
+        }
+      }
+    }
+  }
+}
+
+void check_platform(Checker& check, const Cell& cell, const std::filesystem::path& base_dir) {
+  const auto& p = cell.platform;
+  check.id("/platform/id", p.id);
+  if (check.positive("/platform/mass", p.mass, "a mass in kg") && p.mass > kMaxMass) {
+    check.add("/platform/mass", number_text(p.mass), "must be at most " + number_text(kMaxMass) + " kg");
+  }
+  check.coordinates("/platform/center_of_mass", p.center_of_mass);
+  check.inertia("/platform/inertia", p.inertia);
+  if (p.anchors.empty()) check.add("/platform/anchors", "[]", "must hold at least one anchor point");
+  for (std::size_t k = 0; k < p.anchors.size(); ++k) {
+    const std::string pointer = "/platform/anchors" + index(k);
+    check.id(pointer + "/id", p.anchors[k].id);
+    check.coordinates(pointer + "/position", p.anchors[k].position);
+  }
+  if (const auto* box = std::get_if<BoxShape>(&p.shape)) {
+    check_box(check, "/platform/shape", *box);
+  } else {
+    check_mesh(check, "/platform/shape", std::get<MeshShape>(p.shape), base_dir);
+  }
+}
+
+void check_cables(Checker& check, const Cell& cell) {
+  for (std::size_t k = 0; k < cell.cable_types.size(); ++k) {
+    const auto& t = cell.cable_types[k];
+    const std::string pointer = "/cable_types" + index(k);
+    check.id(pointer + "/id", t.id);
+    check.positive(pointer + "/young_modulus", t.young_modulus, "Young's modulus in Pa");
+    check.positive(pointer + "/area", t.area, "a cross-section in m²");
+    check.positive(pointer + "/weight_per_length", t.weight_per_length, "a weight per length in N/m");
+    check.length(pointer + "/diameter", t.diameter);
+    const bool low = check.non_negative(pointer + "/tension_min", t.tension_min, "a tension in N");
+    const bool high = check.positive(pointer + "/tension_max", t.tension_max, "a tension in N");
+    if (low && high && t.tension_min >= t.tension_max) {
+      check.add(pointer + "/tension_min", number_text(t.tension_min),
+                "must be < tension_max (" + number_text(t.tension_max) + " N)");
+    }
+  }
+  const auto count = cell.cables.size();
+  if (count < 1 || count > static_cast<std::size_t>(kMaxCellCables)) {
+    check.add("/cables", std::to_string(count) + " cables",
+              "must hold 1 to " + std::to_string(kMaxCellCables) + " cables");
+  }
+  std::map<std::string, std::string, std::less<>> used_exit_points;
+  for (std::size_t k = 0; k < count; ++k) {
+    const auto& c = cell.cables[k];
+    const std::string pointer = "/cables" + index(k);
+    check.id(pointer + "/id", c.id);
+    if (cell.find_exit_point(c.exit_point).second == nullptr) {
+      check.add(pointer + "/exit_point", "\"" + c.exit_point + "\"",
+                "must be the id of an exit point of a base in /bases");
+    } else if (const auto [it, inserted] = used_exit_points.emplace(c.exit_point, pointer); !inserted) {
+      check.add(pointer + "/exit_point", "\"" + c.exit_point + "\"", "is already used by " + it->second);
+    }
+    if (cell.find_anchor(c.anchor) == nullptr) {
+      check.add(pointer + "/anchor", "\"" + c.anchor + "\"",
+                "must be the id of an anchor in /platform/anchors");
+    }
+    if (cell.find_cable_type(c.type) == nullptr) {
+      check.add(pointer + "/type", "\"" + c.type + "\"", "must be the id of a cable type in /cable_types");
+    }
+  }
+}
+
+void check_performance(Checker& check, const Cell& cell) {
+  const auto& p = cell.performance;
+  struct Named {
+    const char* name;
+    const Range* range;
+    bool angle;
+    bool length;
+  };
+  const std::array<Named, 12> ranges{{{"x", &p.x, false, true},
+                                      {"y", &p.y, false, true},
+                                      {"z", &p.z, false, true},
+                                      {"theta_x", &p.theta_x, true, false},
+                                      {"theta_y", &p.theta_y, true, false},
+                                      {"theta_z", &p.theta_z, true, false},
+                                      {"acc_x", &p.acc_x, false, false},
+                                      {"acc_y", &p.acc_y, false, false},
+                                      {"acc_z", &p.acc_z, false, false},
+                                      {"alpha_x", &p.alpha_x, false, false},
+                                      {"alpha_y", &p.alpha_y, false, false},
+                                      {"alpha_z", &p.alpha_z, false, false}}};
+  double cases = 1;
+  bool counted = true;
+  for (const auto& r : ranges) {
+    check.range(std::string("/performance/") + r.name, *r.range, r.angle, r.length);
+    if (r.range->samples < 1) counted = false;
+    cases *= static_cast<double>(r.range->samples);
+  }
+  if (counted && cases > kMaxPerformanceCases) {
+    std::ostringstream s;
+    s.precision(15);
+    s << cases << " cases";
+    check.add(
+        "/performance", s.str(),
+        "is too large: at most 5e7 cases (the product of all samples) can be analysed; use fewer samples");
+  }
+  for (int i = 0; i < 3; ++i)
+    check.finite("/performance/angular_velocity" + index(static_cast<std::size_t>(i)), p.angular_velocity[i]);
+  for (int i = 0; i < 6; ++i)
+    check.finite("/performance/external_wrench" + index(static_cast<std::size_t>(i)), p.external_wrench[i]);
+}
+
+// Cables hang down from their exit points: an exit point below the platform's highest anchor
+// at the top of the workspace would pull the platform upwards into the bridge.
+void check_exit_point_heights(Checker& check, const Cell& cell) {
+  const auto& anchors = cell.platform.anchors;
+  if (anchors.empty() || !std::isfinite(cell.performance.z.max)) return;
+  const Anchor* highest = &anchors.front();
+  for (const auto& a : anchors) {
+    if (a.position.z() > highest->position.z()) highest = &a;
+  }
+  const double top = cell.performance.z.max + highest->position.z();
+  if (!std::isfinite(top)) return;
+  for (std::size_t k = 0; k < cell.bases.size(); ++k) {
+    const auto& b = cell.bases[k];
+    const Crane* crane = cell.find_crane(b.crane);
+    if (crane == nullptr) continue;
+    for (std::size_t e = 0; e < b.exit_points.size(); ++e) {
+      const Vec3& offset = b.exit_points[e].offset;
+      // Heights are affine in s and p: the lowest is at one of the end stops.
+      double lowest = INFINITY;
+      for (double s : {b.travel_min, b.travel_max, b.position}) {
+        for (double rail : {crane->rail_min, crane->rail_max, crane->rail_position}) {
+          const double z = crane->bridge_origin.z() + rail * crane->rail_direction.z() +
+                           (s + offset.x()) * crane->bridge_direction.z() +
+                           offset.y() * crane->rail_direction.z() + offset.z();
+          lowest = std::min(lowest, z);
+        }
+      }
+      if (std::isfinite(lowest) && lowest <= top) {
+        check.add("/bases" + index(k) + "/exit_points" + index(e) + "/offset",
+                  "z = " + number_text(lowest) + " m",
+                  "exit point must be above the highest platform position: performance z max " +
+                      number_text(cell.performance.z.max) + " m + anchor " + highest->id + " at " +
+                      number_text(highest->position.z()) + " m = " + number_text(top) + " m");
+      }
+    }
+  }
+}
+
+void check_trajectories(Checker& check, const Cell& cell) {
+  for (std::size_t k = 0; k < cell.trajectories.size(); ++k) {
+    const auto& t = cell.trajectories[k];
+    const std::string pointer = "/trajectories" + index(k);
+    check.id(pointer + "/id", t.id);
+    if (t.via_points.size() < 2) {
+      check.add(pointer + "/via_points", std::to_string(t.via_points.size()) + " via points",
+                "must hold at least 2 via points");
+    }
+    for (std::size_t v = 0; v < t.via_points.size(); ++v) {
+      const std::string vp = pointer + "/via_points" + index(v);
+      for (int i = 0; i < 3; ++i)
+        check.coordinate(vp + index(static_cast<std::size_t>(i)), t.via_points[v][i]);
+      for (int i = 3; i < 6; ++i)
+        check.finite(vp + index(static_cast<std::size_t>(i)), t.via_points[v][i], " (degrees)");
+    }
+    for (int i = 0; i < 6; ++i) {
+      check.positive(pointer + "/max_acceleration" + index(static_cast<std::size_t>(i)),
+                     t.max_acceleration[i],
+                     i < 3 ? "an acceleration in m/s²" : "an angular acceleration in rad/s²");
+    }
+    check.positive(pointer + "/time_to_max_velocity", t.time_to_max_velocity, "a time in s");
+    check.non_negative(pointer + "/smoothing_time", t.smoothing_time, "a time in s");
+    check.positive(pointer + "/sample_time", t.sample_time, "a time in s");
+  }
+}
+
+void check_analysis(Checker& check, const Cell& cell) {
+  const auto& a = cell.analysis;
+  check.length("/analysis/bound_step", a.bound_step);
+  check.length("/analysis/bound_tolerance", a.bound_tolerance);
+  check.length("/analysis/online_step", a.online_step);
+  if (a.online_iterations < 1)
+    check.add("/analysis/online_iterations", std::to_string(a.online_iterations), "must be >= 1");
+  if (a.offline_max_evaluations < 1) {
+    check.add("/analysis/offline_max_evaluations", std::to_string(a.offline_max_evaluations), "must be >= 1");
+  }
+  check.length("/analysis/cable_clearance", a.cable_clearance, true);
+  check.length("/analysis/obstacle_clearance", a.obstacle_clearance, true);
+  if (a.certification_samples < 0) {
+    check.add("/analysis/certification_samples", std::to_string(a.certification_samples), "must be >= 0");
+  }
+}
+
+}  // namespace
+
+std::optional<std::string> mesh_problem(const std::string& path, const std::filesystem::path& base_dir) {
+  const auto file = resolve(path, base_dir);
+#ifdef CABLECELL_HAVE_MESH_READER
+  const auto mesh = read_mesh(file);
+  if (mesh.ok()) return std::nullopt;
+  if (mesh.problems.empty()) return "'" + file.string() + "' could not be read";
+  std::string why;
+  for (const auto& p : mesh.problems) {
+    if (!why.empty()) why += "; ";
+    why += p.value.empty() ? p.message : p.value + ": " + p.message;
+  }
+  return why;
+#else
+  return local_mesh_problem(file);
+#endif
+}
+
+Problems validate(const Cell& cell, const std::filesystem::path& base_dir) {
+  Problems problems;
+  Checker check(problems);
+  check_building(check, cell, base_dir);
+  check_cranes(check, cell);
+  check_bases(check, cell);
+  check_parameters(check, cell);
+  check_platform(check, cell, base_dir);
+  check_cables(check, cell);
+  check_performance(check, cell);
+  check_exit_point_heights(check, cell);
+  check_trajectories(check, cell);
+  check_analysis(check, cell);
+  return problems;
+}
+
+}  // namespace cablecell::model
