@@ -3,6 +3,7 @@
 #include "cli/commands.hpp"
 #include "cablecell/model/cell_io.hpp"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <ostream>
@@ -126,6 +127,57 @@ const OptionSpec* find_option(const Command& c, std::string_view name) {
 
 }  // namespace
 
+ParseOutcome parse_arguments(const Command& command, const std::vector<std::string>& args) {
+  ParseOutcome outcome;
+  Arguments parsed;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--help" || a == "-h") {
+      outcome.help = true;
+      return outcome;
+    }
+    // "-4.5" is a number (a negative coordinate), not an option.
+    const bool looks_numeric = a.size() > 1 && (std::isdigit(static_cast<unsigned char>(a[1])) != 0 || a[1] == '.');
+    if (a.size() > 1 && a[0] == '-' && !looks_numeric) {
+      std::string option = a;
+      std::optional<std::string> inline_value;
+      if (const auto eq = a.find('='); eq != std::string::npos) {
+        option = a.substr(0, eq);
+        inline_value = a.substr(eq + 1);
+      }
+      const OptionSpec* spec = find_option(command, option);
+      if (spec == nullptr) {
+        outcome.error = "unknown option '" + option + "'; see `cablecell " + command.name + " --help`";
+        return outcome;
+      }
+      if (spec->value_name.empty()) {
+        if (inline_value) {
+          outcome.error = "option '" + option + "' takes no value";
+          return outcome;
+        }
+        parsed.values[option] = "";
+      } else if (inline_value) {
+        parsed.values[option] = *inline_value;
+      } else {
+        if (i + 1 >= args.size()) {
+          outcome.error = "option '" + option + "' needs a value (" + spec->value_name + ")";
+          return outcome;
+        }
+        parsed.values[option] = args[++i];
+      }
+      continue;
+    }
+    parsed.positional.push_back(a);
+  }
+  const auto count = static_cast<int>(parsed.positional.size());
+  if (count < command.positional_min || count > command.positional_max) {
+    outcome.error = "expected " + command.synopsis + "; see `cablecell " + command.name + " --help`";
+    return outcome;
+  }
+  outcome.arguments = std::move(parsed);
+  return outcome;
+}
+
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool terminal) {
   Context ctx{out, err, terminal};
   if (args.size() < 2) {
@@ -146,51 +198,17 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     err << "cablecell: unknown command '" << name << "'; `cablecell --help` lists the commands\n";
     return kBadInput;
   }
-  Arguments parsed;
-  for (std::size_t i = 2; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--help" || a == "-h") {
-      out << help_text(*command);
-      return kOk;
-    }
-    if (a.size() > 1 && a[0] == '-' && !(a.size() > 1 && (std::isdigit(static_cast<unsigned char>(a[1])) != 0 || a[1] == '.'))) {
-      std::string option = a;
-      std::optional<std::string> inline_value;
-      if (const auto eq = a.find('='); eq != std::string::npos) {
-        option = a.substr(0, eq);
-        inline_value = a.substr(eq + 1);
-      }
-      const OptionSpec* spec = find_option(*command, option);
-      if (spec == nullptr) {
-        err << "cablecell " << command->name << ": unknown option '" << option << "'; see `cablecell "
-            << command->name << " --help`\n";
-        return kBadInput;
-      }
-      if (spec->value_name.empty()) {
-        if (inline_value) {
-          err << "cablecell " << command->name << ": option '" << option << "' takes no value\n";
-          return kBadInput;
-        }
-        parsed.values[option] = "";
-      } else if (inline_value) {
-        parsed.values[option] = *inline_value;
-      } else {
-        if (i + 1 >= args.size()) {
-          err << "cablecell " << command->name << ": option '" << option << "' needs a value ("
-              << spec->value_name << ")\n";
-          return kBadInput;
-        }
-        parsed.values[option] = args[++i];
-      }
-      continue;
-    }
-    parsed.positional.push_back(a);
+  const std::vector<std::string> rest(args.begin() + 2, args.end());
+  ParseOutcome outcome = parse_arguments(*command, rest);
+  if (outcome.help) {
+    out << help_text(*command);
+    return kOk;
   }
-  const auto count = static_cast<int>(parsed.positional.size());
-  if (count < command->positional_min || count > command->positional_max) {
-    err << "cablecell " << command->name << ": expected " << command->synopsis << "\n\n" << help_text(*command);
+  if (!outcome.arguments) {
+    err << "cablecell " << command->name << ": " << outcome.error << '\n';
     return kBadInput;
   }
+  const Arguments& parsed = *outcome.arguments;
   try {
     return command->run(parsed, ctx);
   } catch (const std::exception& e) {

@@ -48,6 +48,15 @@ struct Command {
 // Every subcommand, in the order `--help` lists them.
 const std::vector<Command>& commands();
 
+// Parses the arguments of one subcommand (args after the command name). Returns the parsed
+// arguments, or the usage error to print; `help` is set when --help was asked for.
+struct ParseOutcome {
+  std::optional<Arguments> arguments;
+  std::string error;
+  bool help = false;
+};
+ParseOutcome parse_arguments(const Command& command, const std::vector<std::string>& args);
+
 // Runs the command line; argv[0] is the program name.
 int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool terminal = false);
 
