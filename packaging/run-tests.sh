@@ -8,6 +8,12 @@ cd "$top"
 bash packaging/install-deps.sh
 jobs=$(nproc 2>/dev/null || echo 2)
 
+# Sanitizers and fuzzers first, so that ctest's summary of the main suite closes the output.
+# CABLECELL_QUICK=1 skips them on a developer's machine; CI always runs them.
+if [ "${CABLECELL_QUICK:-0}" != 1 ] || [ "${CI:-}" = true ]; then
+  bash packaging/run-sanitizers.sh
+fi
+
 echo "== configure and build (preset ci)"
 cmake --preset ci
 cmake --build --preset ci -j"$jobs"
