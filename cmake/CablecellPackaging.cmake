@@ -1,3 +1,24 @@
+# Install layout (GNUInstallDirs) and the Debian package (CPack, dependencies from shlibdeps).
+install(FILES ${PROJECT_SOURCE_DIR}/packaging/linux/cablecell.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/cablecell.svg
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+install(FILES ${PROJECT_SOURCE_DIR}/packaging/linux/cablecell-mime.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages
+        RENAME cablecell.xml)
+file(GLOB CABLECELL_INSTALLED_CELLS ${PROJECT_SOURCE_DIR}/resources/cells/*.json)
+install(FILES ${CABLECELL_INSTALLED_CELLS} DESTINATION ${CMAKE_INSTALL_DATADIR}/cablecell/cells)
+file(GLOB CABLECELL_INSTALLED_DOCS ${PROJECT_SOURCE_DIR}/docs/*.md)
+install(FILES ${PROJECT_SOURCE_DIR}/README.md ${CABLECELL_INSTALLED_DOCS} DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+# The man page is generated from the program's --help, after the program is built.
+set(CABLECELL_MANPAGE ${PROJECT_BINARY_DIR}/cablecell.1)
+add_custom_command(OUTPUT ${CABLECELL_MANPAGE}
+  COMMAND ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=offscreen
+          bash ${PROJECT_SOURCE_DIR}/packaging/make-manpage.sh $<TARGET_FILE:cablecell> ${CABLECELL_MANPAGE}
+  DEPENDS cablecell ${PROJECT_SOURCE_DIR}/packaging/make-manpage.sh
+  COMMENT "Writing the cablecell(1) man page from --help" VERBATIM)
+add_custom_target(manpage ALL DEPENDS ${CABLECELL_MANPAGE})
+install(FILES ${CABLECELL_MANPAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+
 set(CPACK_PACKAGE_NAME "cablecell")
 set(CPACK_PACKAGE_VENDOR "Cablecell developers")
 set(CPACK_PACKAGE_CONTACT "Cablecell developers <cablecell@example.invalid>")
@@ -6,4 +27,5 @@ set(CPACK_GENERATOR "DEB")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION "science")
+set(CPACK_PACKAGING_INSTALL_PREFIX "/usr")
 include(CPack)
