@@ -18,6 +18,9 @@ echo "== configure and build (preset ci)"
 cmake --preset ci
 cmake --build --preset ci -j"$jobs"
 
+echo "== package: build the .deb, install it into a temporary root, run it there"
+bash packaging/test-package.sh build/ci
+
 echo "== tests (ctest under Xvfb)"
 # One ctest run, so its closing line counts every test.
 xvfb-run -a -s "-screen 0 1280x1024x24" ctest --preset ci -j"$jobs" --timeout 600

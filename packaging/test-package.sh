@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Builds the .deb from a configured build folder, unpacks it into a temporary root and runs the
+# installed program there: --version, and the paper report on the installed example cell.
+# Usage: test-package.sh BUILD_DIR
+set -euo pipefail
+build=$1
+root=$(mktemp -d)
+trap 'rm -rf "$root"' EXIT
+(cd "$build" && cpack -G DEB >/dev/null)
+deb=$(ls -t "$build"/cablecell_*.deb | head -n 1)
+echo "package: $(basename "$deb")"
+dpkg-deb --info "$deb" | grep -E '^ (Package|Version|Depends):' || true
+dpkg-deb -x "$deb" "$root"
+bin="$root/usr/bin/cablecell"
+test -x "$bin"
+for f in usr/share/applications/cablecell.desktop usr/share/icons/hicolor/scalable/apps/cablecell.svg \
+         usr/share/mime/packages/cablecell.xml usr/share/man/man1/cablecell.1 \
+         usr/share/cablecell/cells/paper-2014.json; do
+  test -s "$root/$f" || { echo "test-package: $f missing from the package" >&2; exit 1; }
+done
+"$bin" --version
+"$bin" validate "$root/usr/share/cablecell/cells/paper-2014.json"
+"$bin" report "$root/usr/share/cablecell/cells/paper-2014.json" --out "$root/report" > "$root/report.txt"
+grep -q "E_OffM" "$root/report.txt" || { echo "test-package: the installed report printed no energies" >&2; cat "$root/report.txt"; exit 1; }
+echo "test-package: the installed cablecell works"
