@@ -100,6 +100,9 @@ enum class Need { Required, Optional };
 // Collects the problems of one load.
 struct Reader {
   Problems problems;
+  // Objects and arrays that lost elements (not an object, no id): references into them cannot
+  // be judged, so "unknown id" problems pointing there are not reported on top.
+  std::vector<std::string> incomplete;
   void add(std::string pointer, std::string value, std::string message) {
     problems.push_back(Problem{std::move(pointer), std::move(value), std::move(message)});
   }
@@ -277,21 +280,34 @@ class Object {
   template <typename F>
   void object(std::string_view key, Need need, F&& f) {
     const json* j = get(key, need);
-    if (j == nullptr) return;
+    if (j == nullptr) {
+      if (need == Need::Required) reader_.incomplete.push_back(at(key));
+      return;
+    }
     Object nested(reader_, j, at(key));
-    if (nested.valid()) f(nested);
+    if (nested.valid()) {
+      f(nested);
+    } else {
+      reader_.incomplete.push_back(at(key));
+    }
   }
   // Calls f(Object&) for every element of an array of objects.
   template <typename F>
   void objects(std::string_view key, Need need, F&& f) {
     const json* j = get(key, need);
-    if (j == nullptr) return;
+    if (j == nullptr) {
+      if (need == Need::Required) reader_.incomplete.push_back(at(key));
+      return;
+    }
     if (!j->is_array()) {
       reader_.add(at(key), value_text(*j), "must be an array, not " + type_name(*j));
+      reader_.incomplete.push_back(at(key));
       return;
     }
     for (std::size_t i = 0; i < j->size(); ++i) {
-      Object element(reader_, &(*j)[i], child(at(key), i));
+      const json& e = (*j)[i];
+      if (!e.is_object() || !e.contains("id") || !e["id"].is_string()) reader_.incomplete.push_back(at(key));
+      Object element(reader_, &e, child(at(key), i));
       if (element.valid()) f(element);
     }
   }
@@ -588,6 +604,7 @@ void read_cell(Object& root, Cell& c) {
 // collapses) and knows where in the document it was when it stopped.
 class SyntaxCheck final : public nlohmann::json_sax<json> {
  public:
+  explicit SyntaxCheck(std::size_t size) : size_(size) {}
   Problems problems;
 
   bool null() override { return value(); }
@@ -634,11 +651,13 @@ class SyntaxCheck final : public nlohmann::json_sax<json> {
     }
     if (ex.id == 406) {
       // An out-of-range number (1e999) parses to infinity: name the field it belongs to.
-      problems.push_back(Problem{pointer(), last_token, "must be a finite number (" + what + ")"});
+      problems.push_back(Problem{pointer(true), last_token, "must be a finite number (" + what + ")"});
     } else {
-      const std::string where = pointer();
+      // nlohmann counts the characters read, the failing one included (and EOF as one more).
+      const std::size_t byte = std::min(position > 0 ? position - 1 : 0, size_);
+      const std::string where = pointer(true);
       problems.push_back(Problem{"", last_token,
-                                 "not valid JSON at byte " + std::to_string(position) +
+                                 "not valid JSON at byte " + std::to_string(byte) +
                                      (where.empty() ? std::string() : " (inside " + where + ")") + ": " +
                                      what});
     }
@@ -659,15 +678,24 @@ class SyntaxCheck final : public nlohmann::json_sax<json> {
     return true;
   }
 
-  std::string pointer() const {
+  // The pointer of the value being read. At a parse error the innermost array's failing
+  // element has not been counted yet (its callback never ran).
+  std::string pointer(bool failing = false) const {
     std::string p;
-    for (const auto& f : frames_) {
-      if (f.array && f.count > 0) p += "/" + std::to_string(f.count - 1);
+    for (std::size_t i = 0; i < frames_.size(); ++i) {
+      const auto& f = frames_[i];
+      const bool innermost = i + 1 == frames_.size();
+      if (f.array && failing && innermost) {
+        p += "/" + std::to_string(f.count);
+      } else if (f.array && f.count > 0) {
+        p += "/" + std::to_string(f.count - 1);
+      }
       if (!f.array && f.has_key) p += "/" + escape_token(f.key);
     }
     return p;
   }
 
+  std::size_t size_;
   std::vector<Frame> frames_;
 };
 
@@ -996,13 +1024,23 @@ Loaded<Cell> cell_from_json(const json& j, const std::filesystem::path& base_dir
   }
   Problems parse_problems = std::move(reader.problems);
   // Semantic checks run even after parse problems so that one load reports everything; checks
-  // on a field that already failed to parse would only repeat it.
+  // on a field that already failed to parse, or references into a collection that lost
+  // elements, would only repeat it.
+  const auto within = [](const std::string& inner, const std::string& outer) {
+    return inner == outer || inner.rfind(outer + "/", 0) == 0;
+  };
   Problems semantic = validate(cell, base_dir);
   for (auto& p : semantic) {
-    const bool repeats = std::any_of(parse_problems.begin(), parse_problems.end(), [&](const Problem& q) {
-      return p.pointer == q.pointer || p.pointer.rfind(q.pointer + "/", 0) == 0;
-    });
-    if (!repeats) parse_problems.push_back(std::move(p));
+    const bool repeats = std::any_of(parse_problems.begin(), parse_problems.end(),
+                                     [&](const Problem& q) { return within(p.pointer, q.pointer); });
+    // Reference problems say "must be the id of ... in /collection".
+    const auto in = p.message.find(" in /");
+    const std::string collection = in == std::string::npos ? std::string() : p.message.substr(in + 4);
+    const bool unjudgeable =
+        !collection.empty() &&
+        std::any_of(reader.incomplete.begin(), reader.incomplete.end(),
+                    [&](const std::string& i) { return within(i, collection) || within(collection, i); });
+    if (!repeats && !unjudgeable) parse_problems.push_back(std::move(p));
   }
   result.problems = std::move(parse_problems);
   if (result.problems.empty()) result.value = std::move(cell);
@@ -1010,7 +1048,7 @@ Loaded<Cell> cell_from_json(const json& j, const std::filesystem::path& base_dir
 }
 
 Loaded<Cell> cell_from_json_text(std::string_view text, const std::filesystem::path& base_dir) {
-  SyntaxCheck syntax;
+  SyntaxCheck syntax(text.size());
   const bool well_formed = json::sax_parse(text, &syntax);
   if (!well_formed) {
     Loaded<Cell> result;

@@ -355,7 +355,8 @@ void check_bases(Checker& check, const Cell& cell) {
                   "must lie within the travel [" + number_text(b.travel_min) + ", " +
                       number_text(b.travel_max) + "] m");
       }
-      if (crane != nullptr && std::isfinite(crane->bridge_length)) {
+      // An invalid bridge length is reported on the crane; comparing with it would repeat that.
+      if (crane != nullptr && crane->bridge_length > 0 && crane->bridge_length <= kMaxLength) {
         constexpr double slack = 1e-9;
         if (b.travel_min < -slack) {
           check.add(pointer + "/travel_min", number_text(b.travel_min),
@@ -454,7 +455,7 @@ void check_platform(Checker& check, const Cell& cell, const std::filesystem::pat
   const auto& p = cell.platform;
   check.id("/platform/id", p.id);
   if (check.positive("/platform/mass", p.mass, "a mass in kg") && p.mass > kMaxMass) {
-    check.add("/platform/mass", number_text(p.mass), "must be at most " + number_text(kMaxMass) + " kg");
+    check.add("/platform/mass", number_text(p.mass), "must be at most 1e7 kg (a mass in kg, not g)");
   }
   check.coordinates("/platform/center_of_mass", p.center_of_mass);
   check.inertia("/platform/inertia", p.inertia);
