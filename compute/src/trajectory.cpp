@@ -22,26 +22,46 @@ std::string number(double value) {
 // The unsmoothed trapezoid s₀, extended by 0 before the segment and 1 after it, and its derivatives.
 double base_position(const TrajectorySegment& g, double u) {
   const double a = g.rate_acceleration, ta = g.acceleration_time, t0 = g.base_duration;
-  if (u <= 0) return 0.0;
-  if (u <= ta) return 0.5 * a * u * u;
-  if (u <= t0 - ta) return 0.5 * a * ta * ta + g.peak_rate * (u - ta);
-  if (u < t0) return 1.0 - 0.5 * a * (t0 - u) * (t0 - u);
+  if (u <= 0) {
+    return 0.0;
+  }
+  if (u <= ta) {
+    return 0.5 * a * u * u;
+  }
+  if (u <= t0 - ta) {
+    return 0.5 * a * ta * ta + g.peak_rate * (u - ta);
+  }
+  if (u < t0) {
+    return 1.0 - 0.5 * a * (t0 - u) * (t0 - u);
+  }
   return 1.0;
 }
 
 double base_rate(const TrajectorySegment& g, double u) {
   const double ta = g.acceleration_time, t0 = g.base_duration;
-  if (u <= 0 || u >= t0) return 0.0;
-  if (u <= ta) return g.rate_acceleration * u;
-  if (u <= t0 - ta) return g.peak_rate;
+  if (u <= 0 || u >= t0) {
+    return 0.0;
+  }
+  if (u <= ta) {
+    return g.rate_acceleration * u;
+  }
+  if (u <= t0 - ta) {
+    return g.peak_rate;
+  }
   return g.rate_acceleration * (t0 - u);
 }
 
 double base_rate_acceleration(const TrajectorySegment& g, double u) {
   const double ta = g.acceleration_time, t0 = g.base_duration;
-  if (u <= 0 || u >= t0) return 0.0;
-  if (u < ta) return g.rate_acceleration;
-  if (u <= t0 - ta) return 0.0;
+  if (u <= 0 || u >= t0) {
+    return 0.0;
+  }
+  if (u < ta) {
+    return g.rate_acceleration;
+  }
+  if (u <= t0 - ta) {
+    return 0.0;
+  }
   return -g.rate_acceleration;
 }
 
@@ -57,7 +77,9 @@ void moving_average(const TrajectorySegment& g, double u, double& s, double& rat
   s = rate = rate_acceleration = 0.0;
   for (std::size_t i = 0; i + 1 < bounds.size(); ++i) {
     const double x0 = std::max(lo, bounds[i]), x1 = std::min(hi, bounds[i + 1]);
-    if (!(x1 > x0)) continue;
+    if (!(x1 > x0)) {
+      continue;
+    }
     const double length = x1 - x0, middle = 0.5 * (x0 + x1);
     s += length * (base_position(g, x0) + 4.0 * base_position(g, middle) + base_position(g, x1)) / 6.0;
     rate += length * base_rate(g, middle);
@@ -78,12 +100,16 @@ TrajectorySegment make_segment(const Vec6& from, const Vec6& to, const Vec6& max
   bool moves = false;
   for (int j = 0; j < 6; ++j) {
     const double distance = std::abs(to[j] - from[j]);
-    if (distance == 0.0) continue;
+    if (distance == 0.0) {
+      continue;
+    }
     moves = true;
     rate_acceleration = std::min(rate_acceleration, max_acceleration[j] / distance);
     rate = std::min(rate, max_velocity[j] / distance);
   }
-  if (!moves) return g;  // zero length: duration 0, skipped in time
+  if (!moves) {
+    return g;  // zero length: duration 0, skipped in time
+  }
   g.rate_acceleration = rate_acceleration;
   g.smoothing_time = smoothing_time;
   if (rate * rate >= rate_acceleration) {
@@ -113,7 +139,9 @@ void add_breakpoints(const TrajectorySegment& g, double w0, double w1, std::vect
   for (const double b : base) {
     for (const double shift : {0.0, g.smoothing_time}) {
       const double t = g.start_time + b + shift;
-      if (t > w0 && t < w1) points.push_back(t);
+      if (t > w0 && t < w1) {
+        points.push_back(t);
+      }
     }
   }
 }
@@ -150,7 +178,9 @@ bool blend_limits_hold(const TrajectorySegment& a, const TrajectorySegment& b, d
   std::sort(points.begin(), points.end());
   for (std::size_t i = 0; i + 1 < points.size(); ++i) {
     const double p = points[i], q = points[i + 1];
-    if (!(q > p)) continue;
+    if (!(q > p)) {
+      continue;
+    }
     const Rates rp = superposed_rates(a, b, p);
     const Rates rq = superposed_rates(a, b, q);
     const Rates r1 = superposed_rates(a, b, p + (q - p) / 3.0);
@@ -158,11 +188,17 @@ bool blend_limits_hold(const TrajectorySegment& a, const TrajectorySegment& b, d
     for (int j = 0; j < 6; ++j) {
       const double step = r2.acceleration[j] - r1.acceleration[j];
       const double acc_p = r1.acceleration[j] - step, acc_q = r2.acceleration[j] + step;
-      if (!within(acc_p, max_acceleration[j]) || !within(acc_q, max_acceleration[j])) return false;
-      if (!within(rp.velocity[j], max_velocity[j]) || !within(rq.velocity[j], max_velocity[j])) return false;
+      if (!within(acc_p, max_acceleration[j]) || !within(acc_q, max_acceleration[j])) {
+        return false;
+      }
+      if (!within(rp.velocity[j], max_velocity[j]) || !within(rq.velocity[j], max_velocity[j])) {
+        return false;
+      }
       if ((acc_p < 0) != (acc_q < 0) && acc_p != acc_q) {
         const double t = p + (q - p) * acc_p / (acc_p - acc_q);
-        if (!within(superposed_rates(a, b, t).velocity[j], max_velocity[j])) return false;
+        if (!within(superposed_rates(a, b, t).velocity[j], max_velocity[j])) {
+          return false;
+        }
       }
     }
   }
@@ -175,7 +211,9 @@ bool blend_limits_hold(const TrajectorySegment& a, const TrajectorySegment& b, d
 double blend_overlap(const TrajectorySegment& previous, TrajectorySegment next, const Vec6& max_velocity,
                      const Vec6& max_acceleration) {
   const double longest = std::min(ramp_length(previous), ramp_length(next));
-  if (!(longest > 0)) return 0.0;
+  if (!(longest > 0)) {
+    return 0.0;
+  }
   auto holds = [&](double overlap) {
     next.start_time = previous.end_time() - overlap;
     return blend_limits_hold(previous, next, next.start_time, previous.end_time(), max_velocity,
@@ -186,8 +224,12 @@ double blend_overlap(const TrajectorySegment& previous, TrajectorySegment next, 
   constexpr int kCandidates = 32;
   for (int i = 0; i < kCandidates; ++i) {
     const double overlap = longest * (1.0 - static_cast<double>(i) / kCandidates);
-    if (!holds(overlap)) continue;
-    if (i == 0) return overlap;
+    if (!holds(overlap)) {
+      continue;
+    }
+    if (i == 0) {
+      return overlap;
+    }
     double lo = overlap, hi = longest * (1.0 - static_cast<double>(i - 1) / kCandidates);
     for (int k = 0; k < 40; ++k) {
       const double mid = 0.5 * (lo + hi);
@@ -203,7 +245,9 @@ double blend_overlap(const TrajectorySegment& previous, TrajectorySegment next, 
 std::size_t regular_sample_count(double duration, double dt) {
   const double steps = duration / dt;
   const double nearest = std::round(steps);
-  if (std::abs(steps - nearest) <= 1e-12 * std::max(1.0, steps)) return static_cast<std::size_t>(nearest);
+  if (std::abs(steps - nearest) <= 1e-12 * std::max(1.0, steps)) {
+    return static_cast<std::size_t>(nearest);
+  }
   return static_cast<std::size_t>(std::floor(steps)) + 1;
 }
 
@@ -247,7 +291,9 @@ TrajectorySample TrajectoryPlan::at(double time) const {
   TrajectorySample sample;
   const double t = std::clamp(time, 0.0, duration());
   sample.time = t;
-  if (segments.empty()) return sample;
+  if (segments.empty()) {
+    return sample;
+  }
   // Segment ends never decrease, so the finished segments are a prefix.
   const auto first = std::partition_point(segments.begin(), segments.end(),
                                           [t](const TrajectorySegment& g) { return g.end_time() <= t; });
@@ -264,7 +310,9 @@ TrajectorySample TrajectoryPlan::at(double time) const {
     sample.velocity = rate * delta;
     sample.acceleration = rate_acceleration * delta;
     for (auto g = first + 1; g != segments.end() && g->start_time <= t; ++g) {
-      if (g->duration == 0.0) continue;
+      if (g->duration == 0.0) {
+        continue;
+      }
       sample.segment = static_cast<int>(g - segments.begin());
       g->profile(t - g->start_time, s, rate, rate_acceleration);
       delta = g->to - g->from;
@@ -283,7 +331,9 @@ TrajectorySample TrajectoryPlan::at(double time) const {
 }
 
 std::size_t TrajectoryPlan::sample_count() const {
-  if (via_times.empty() || !(sample_time > 0)) return 0;
+  if (via_times.empty() || !(sample_time > 0)) {
+    return 0;
+  }
   return regular_sample_count(duration(), sample_time) + 1;
 }
 
@@ -328,7 +378,9 @@ model::Loaded<TrajectoryPlan> plan_trajectory(const model::Trajectory& trajector
   if (!(std::isfinite(dt) && dt > 0)) {
     problems.push_back({"/sample_time", number(dt), "must be a finite time > 0 (s)"});
   }
-  if (!problems.empty()) return result;
+  if (!problems.empty()) {
+    return result;
+  }
 
   TrajectoryPlan plan;
   plan.max_acceleration = trajectory.max_acceleration;
@@ -345,7 +397,9 @@ model::Loaded<TrajectoryPlan> plan_trajectory(const model::Trajectory& trajector
       start = previous.end_time() - overlap;
       via_time = start + 0.5 * overlap;
     }
-    if (k > 0) plan.via_times.push_back(via_time);
+    if (k > 0) {
+      plan.via_times.push_back(via_time);
+    }
     g.start_time = start;
     start = g.end_time();
     plan.segments.push_back(g);
@@ -376,7 +430,9 @@ model::Loaded<SampledTrajectory> sample_trajectory(const model::Trajectory& traj
   model::Loaded<SampledTrajectory> result;
   auto planned = plan_trajectory(trajectory);
   result.problems = std::move(planned.problems);
-  if (!planned.value) return result;
+  if (!planned.value) {
+    return result;
+  }
   const TrajectoryPlan& plan = *planned.value;
   SampledTrajectory sampled;
   sampled.via_times = plan.via_times;

@@ -486,6 +486,16 @@ TEST(TrajectoryProblems, NameTheFieldAndValue) {
   r = sample_trajectory(t);
   EXPECT_TRUE(has_problem(r.problems, "/time_to_max_velocity", "0 —"));
 
+  // Via points so far apart that the duration overflows.
+  t = line(vec(-1e308, 0, 0, 0, 0, 0), vec(1e308, 0, 0, 0, 0, 0), 0.1);
+  r = sample_trajectory(t);
+  EXPECT_FALSE(r.ok());
+  EXPECT_TRUE(has_problem(r.problems, "/via_points", "inf s — the via points are too far apart"));
+  // Far apart but finite: refused for the sample count, not allocated.
+  t = line(vec(-1e300, 0, 0, 0, 0, 0), vec(1e300, 0, 0, 0, 0, 0), 0.1);
+  r = sample_trajectory(t);
+  EXPECT_TRUE(has_problem(r.problems, "/sample_time", "samples over 5.71428571429e+300 s"));
+
   t = paper_trajectory();
   t.sample_time = 1e-6;  // 41.8 s at 1 µs
   r = sample_trajectory(t);
