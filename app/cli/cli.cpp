@@ -32,6 +32,7 @@ const std::vector<Command>& commands() {
       make_feasibility_command(),
       make_bounds_command(),
       make_offline_command(),
+      make_report_command(),
   };
   return all;
 }

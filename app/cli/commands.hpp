@@ -16,6 +16,7 @@ Command make_tensions_command();
 Command make_feasibility_command();
 Command make_bounds_command();
 Command make_offline_command();
+Command make_report_command();
 
 // Loads and validates a cell file; on problems prints each (one a line) to ctx.err and
 // returns nullopt. `base_dir` receives the file's folder (for relative mesh paths).
