@@ -1,14 +1,15 @@
 # Qt6 widgets, the VTK 3D view (through our own QOpenGLWidget bridge), undo commands.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGLWidgets OpenGL Concurrent Charts Svg Test)
+# GLOBAL: the widget and render tests (tests/) link these imported targets too.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGLWidgets OpenGL Concurrent Charts Svg Test GLOBAL)
 # Debian's VTK config needs MPI::MPI_C (../shared/guides/debian12.md).
-find_package(MPI COMPONENTS C QUIET)
+find_package(MPI COMPONENTS C QUIET GLOBAL)
 if(NOT TARGET MPI::MPI_C)
-  add_library(MPI::MPI_C INTERFACE IMPORTED)
+  add_library(MPI::MPI_C INTERFACE IMPORTED GLOBAL)
 endif()
 # Never GUISupportQt/RenderingQt/ViewsQt: Debian built them against Qt5.
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel CommonColor FiltersSources FiltersCore
   FiltersGeneral FiltersModeling InteractionStyle InteractionWidgets RenderingCore RenderingOpenGL2
-  RenderingFreeType RenderingAnnotation IOGeometry IOImage ImagingCore)
+  RenderingFreeType RenderingAnnotation IOGeometry IOImage ImagingCore GLOBAL)
 
 set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)

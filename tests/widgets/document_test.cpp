@@ -1,0 +1,216 @@
+// The document: edits through commands, undo/redo, drags merged into one step, refused values,
+// open/save/modified tracking, stale results.
+#include "qt_test_app.hpp"
+
+#include "cablecell/model/cell_io.hpp"
+#include "cablecell/model/examples.hpp"
+#include "paper_cell.hpp"
+#include "widgets/document/cell_document.hpp"
+#include "widgets/document/properties.hpp"
+
+#include <QSignalSpy>
+#include <QTemporaryDir>
+
+#include <numbers>
+
+namespace cablecell::widgets {
+namespace {
+
+const ElementRef kPlatform{ElementKind::Platform, {}};
+const ElementRef kR1{ElementKind::Parameter, "r1"};
+
+TEST(CellDocument, ExampleIsThePaperCell) {
+  EXPECT_EQ(model::example_cell("paper-2014"), testing::paper_cell());
+}
+
+TEST(CellDocument, EditUndoRedoRoundTrip) {
+  CellDocument doc;
+  doc.reset(testing::paper_cell(), {});
+  EXPECT_FALSE(doc.isModified());
+  QSignalSpy modified(&doc, &CellDocument::modifiedChanged);
+  QSignalSpy changed(&doc, &CellDocument::propertyChanged);
+
+  QString error;
+  ASSERT_TRUE(doc.setProperty(kPlatform, "mass", 2500.0, &error)) << error.toStdString();
+  EXPECT_DOUBLE_EQ(doc.cell().platform.mass, 2500.0);
+  EXPECT_TRUE(doc.isModified());
+  EXPECT_EQ(modified.count(), 1);
+  EXPECT_EQ(changed.count(), 1);
+  EXPECT_EQ(doc.undoStack()->count(), 1);
+
+  doc.undoStack()->undo();
+  EXPECT_DOUBLE_EQ(doc.cell().platform.mass, 2000.0);
+  EXPECT_FALSE(doc.isModified());
+  EXPECT_EQ(doc.cell(), testing::paper_cell());
+  doc.undoStack()->redo();
+  EXPECT_DOUBLE_EQ(doc.cell().platform.mass, 2500.0);
+  EXPECT_TRUE(doc.isModified());
+}
+
+TEST(CellDocument, EveryKindOfPropertyRoundTrips) {
+  CellDocument doc;
+  const model::Cell original = testing::paper_cell();
+  doc.reset(original, {});
+  ASSERT_TRUE(doc.setProperty({ElementKind::Cell, {}}, "name", QString("renamed")));
+  ASSERT_TRUE(doc.setProperty({ElementKind::Crane, "crane-a"}, "bridge_origin.z", 6.2));
+  ASSERT_TRUE(doc.setProperty({ElementKind::Anchor, "B3"}, "position.x", 1.1));
+  ASSERT_TRUE(doc.setProperty({ElementKind::Cable, "cable-2"}, "anchor", QString("B2")));
+  ASSERT_TRUE(
+      doc.setProperty({ElementKind::Performance, {}}, "theta_z.max", 60.0 * std::numbers::pi / 180.0));
+  ASSERT_TRUE(doc.setProperty({ElementKind::Analysis, {}}, "cable_model", QString("straight")));
+  ASSERT_TRUE(doc.setProperty({ElementKind::Trajectory, "paper-trajectory"}, "blend", true));
+  ASSERT_TRUE(doc.setProperty({ElementKind::Performance, {}}, "x.samples", 5));
+  EXPECT_EQ(doc.cell().name, "renamed");
+  EXPECT_DOUBLE_EQ(doc.cell().cranes[0].bridge_origin.z(), 6.2);
+  EXPECT_DOUBLE_EQ(doc.cell().platform.anchors[2].position.x(), 1.1);
+  EXPECT_EQ(doc.cell().analysis.cable_model, model::CableModel::Straight);
+  EXPECT_TRUE(doc.cell().trajectories[0].blend);
+  EXPECT_EQ(doc.cell().performance.x.samples, 5);
+  // cable-2 already used B2: setting it again pushes nothing.
+  EXPECT_EQ(doc.undoStack()->count(), 7);
+  const model::Cell edited = doc.cell();
+  while (doc.undoStack()->canUndo()) doc.undoStack()->undo();
+  EXPECT_EQ(doc.cell(), original);
+  while (doc.undoStack()->canRedo()) doc.undoStack()->redo();
+  EXPECT_EQ(doc.cell(), edited);
+}
+
+TEST(CellDocument, RefusedValueIsNotApplied) {
+  CellDocument doc;
+  doc.reset(testing::paper_cell(), {});
+  QString error;
+  EXPECT_FALSE(doc.setProperty(kPlatform, "mass", -3.0, &error));
+  EXPECT_TRUE(error.contains("/platform/mass")) << error.toStdString();
+  EXPECT_TRUE(error.contains("-3")) << error.toStdString();
+  EXPECT_DOUBLE_EQ(doc.cell().platform.mass, 2000.0);
+  // A value within the field's own limits that model::validate refuses: r1 outside [0, 8].
+  error.clear();
+  EXPECT_FALSE(doc.setProperty(kR1, "initial", 9.0, &error));
+  EXPECT_TRUE(error.contains("/parameters/0/initial")) << error.toStdString();
+  EXPECT_DOUBLE_EQ(doc.cell().parameters[0].initial, 4.0);
+  EXPECT_FALSE(doc.setProperty(kPlatform, "mass", QString("heavy"), &error));
+  EXPECT_TRUE(error.contains("not a number"));
+  EXPECT_EQ(doc.undoStack()->count(), 0);
+  EXPECT_FALSE(doc.isModified());
+}
+
+TEST(CellDocument, NoOpEditPushesNothing) {
+  CellDocument doc;
+  doc.reset(testing::paper_cell(), {});
+  EXPECT_TRUE(doc.setProperty(kPlatform, "mass", 2000.0));
+  EXPECT_EQ(doc.undoStack()->count(), 0);
+  EXPECT_FALSE(doc.isModified());
+}
+
+TEST(CellDocument, DragIsOneUndoStep) {
+  CellDocument doc;
+  doc.reset(testing::paper_cell(), {});
+  const int drag = doc.beginDrag();
+  for (double r : {4.1, 4.3, 4.6, 5.0}) ASSERT_TRUE(doc.setProperty(kR1, "initial", r, nullptr, drag));
+  EXPECT_EQ(doc.undoStack()->count(), 1);
+  EXPECT_DOUBLE_EQ(doc.cell().parameters[0].initial, 5.0);
+  doc.undoStack()->undo();
+  EXPECT_DOUBLE_EQ(doc.cell().parameters[0].initial, 4.0);
+  doc.undoStack()->redo();
+  EXPECT_DOUBLE_EQ(doc.cell().parameters[0].initial, 5.0);
+
+  // A second drag is a second step; a drag that returns to where it started is no step.
+  const int second = doc.beginDrag();
+  ASSERT_TRUE(doc.setProperty(kR1, "initial", 6.0, nullptr, second));
+  EXPECT_EQ(doc.undoStack()->count(), 2);
+  const int third = doc.beginDrag();
+  ASSERT_TRUE(doc.setProperty(kR1, "initial", 6.5, nullptr, third));
+  ASSERT_TRUE(doc.setProperty(kR1, "initial", 6.0, nullptr, third));
+  EXPECT_EQ(doc.undoStack()->count(), 2);
+  EXPECT_DOUBLE_EQ(doc.cell().parameters[0].initial, 6.0);
+}
+
+TEST(CellDocument, StructuralEditUndoes) {
+  CellDocument doc;
+  doc.reset(testing::paper_cell(), {});
+  model::Cell cell = doc.cell();
+  cell.building.obstacles.push_back(
+      {"pillar", "Pillar", model::BoxShape{model::Vec3(8, 4, 1), model::Vec3(1, 1, 2), model::Vec3::Zero()}});
+  QSignalSpy reset(&doc, &CellDocument::cellReset);
+  ASSERT_TRUE(doc.replaceCell(cell, "Add pillar"));
+  EXPECT_EQ(doc.cell().building.obstacles.size(), 1u);
+  EXPECT_EQ(reset.count(), 1);
+  ASSERT_TRUE(doc.setProperty({ElementKind::Obstacle, "pillar"}, "size.z", 3.0));
+  EXPECT_DOUBLE_EQ(std::get<model::BoxShape>(doc.cell().building.obstacles[0].shape).size.z(), 3.0);
+  doc.undoStack()->undo();
+  doc.undoStack()->undo();
+  EXPECT_TRUE(doc.cell().building.obstacles.empty());
+  EXPECT_FALSE(doc.isModified());
+}
+
+TEST(CellDocument, OpenSaveAndModifiedTracking) {
+  QTemporaryDir dir;
+  ASSERT_TRUE(dir.isValid());
+  const QString path = dir.filePath("cell.json");
+  CellDocument doc;
+  doc.reset(testing::paper_cell(), {});
+  ASSERT_TRUE(doc.setProperty(kPlatform, "mass", 2100.0));
+  EXPECT_TRUE(doc.isModified());
+  QString error;
+  ASSERT_TRUE(doc.save(path, &error)) << error.toStdString();
+  EXPECT_FALSE(doc.isModified());
+  EXPECT_EQ(doc.filePath(), path);
+  EXPECT_EQ(doc.displayName(), "cell.json");
+  // Undo past the save point is a modification again; redo returns to the saved state.
+  doc.undoStack()->undo();
+  EXPECT_TRUE(doc.isModified());
+  doc.undoStack()->redo();
+  EXPECT_FALSE(doc.isModified());
+
+  CellDocument other;
+  ASSERT_TRUE(other.load(path, &error)) << error.toStdString();
+  EXPECT_DOUBLE_EQ(other.cell().platform.mass, 2100.0);
+  EXPECT_EQ(other.cell(), doc.cell());
+  EXPECT_FALSE(other.isModified());
+
+  // A file that does not parse leaves the document as it was and says why.
+  QFile bad(dir.filePath("bad.json"));
+  ASSERT_TRUE(bad.open(QIODevice::WriteOnly));
+  bad.write("{\"format\": \"cablecell\", \"version\": 1, \"platform\": {\"mass\": -1}}");
+  bad.close();
+  EXPECT_FALSE(other.load(dir.filePath("bad.json"), &error));
+  EXPECT_FALSE(error.isEmpty());
+  EXPECT_EQ(other.filePath(), path);
+  EXPECT_DOUBLE_EQ(other.cell().platform.mass, 2100.0);
+
+  // A save that cannot happen keeps the document modified.
+  ASSERT_TRUE(other.setProperty(kPlatform, "mass", 2200.0));
+  EXPECT_FALSE(other.save(dir.filePath("missing-folder/cell.json"), &error));
+  EXPECT_TRUE(other.isModified());
+}
+
+TEST(CellDocument, ResultsGoStaleAfterAnEdit) {
+  CellDocument doc;
+  doc.reset(testing::paper_cell(), {});
+  doc.setResult("bounds", std::any(42), doc.revision());
+  EXPECT_FALSE(doc.resultIsStale("bounds"));
+  ASSERT_NE(doc.result("bounds"), nullptr);
+  EXPECT_EQ(std::any_cast<int>(*doc.result("bounds")), 42);
+  ASSERT_TRUE(doc.setProperty(kPlatform, "mass", 2400.0));
+  EXPECT_TRUE(doc.resultIsStale("bounds"));
+}
+
+TEST(Properties, AnglesAreStoredInRadians) {
+  model::Cell cell = testing::paper_cell();
+  const auto info = property_info(cell, {ElementKind::Performance, {}}, "theta_z.max");
+  ASSERT_TRUE(info);
+  EXPECT_TRUE(info->degrees);
+  EXPECT_EQ(info->unit, QStringLiteral("°"));
+  const auto value = property_value(cell, {ElementKind::Performance, {}}, "theta_z.max");
+  ASSERT_TRUE(value);
+  EXPECT_DOUBLE_EQ(value->toDouble(), 70.0 * std::numbers::pi / 180.0);
+  QString error;
+  EXPECT_FALSE(set_property_value(cell, {ElementKind::CableType, "steel-7.5"}, "diameter", 0.0, &error));
+  EXPECT_TRUE(error.contains("must be > 0")) << error.toStdString();
+  EXPECT_FALSE(set_property_value(cell, {ElementKind::Cable, "cable-1"}, "anchor", QString("B99"), &error));
+  EXPECT_TRUE(error.contains("B99"));
+  EXPECT_TRUE(element_properties(cell, {ElementKind::Cable, "cable-99"}).empty());
+}
+
+}  // namespace
+}  // namespace cablecell::widgets

@@ -1,0 +1,169 @@
+// Without OpenGL (QT_QPA_PLATFORM=offscreen) the 3D view shows a message in its place and the
+// rest of the designer works: tree, property editor, pose panel, tension chart, title, saving.
+#include "qt_test_app.hpp"
+
+#include "paper_cell.hpp"
+#include "widgets/charts/tension_chart.hpp"
+#include "widgets/document/cell_document.hpp"
+#include "widgets/main_window/main_window.hpp"
+#include "widgets/pose/pose_panel.hpp"
+#include "widgets/properties/property_editor.hpp"
+#include "widgets/tree/cell_tree.hpp"
+#include "widgets/view/cell_view.hpp"
+#include "widgets/view/vtk_opengl_widget.hpp"
+
+#include <QBarSet>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QLabel>
+#include <QListWidget>
+#include <QSlider>
+#include <QTemporaryDir>
+#include <QTest>
+
+namespace cablecell::widgets {
+namespace {
+
+TEST(CellView, FallsBackToAMessageWithoutOpenGL) {
+  ASSERT_EQ(QGuiApplication::platformName(), "offscreen");
+  QString reason;
+  EXPECT_FALSE(VtkOpenGLWidget::openGLAvailable(&reason));
+  EXPECT_TRUE(reason.contains("offscreen")) << reason.toStdString();
+  CellDocument doc;
+  doc.reset(testing::paper_cell(), {});
+  CellView view;
+  view.setDocument(&doc);
+  view.resize(400, 300);
+  view.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
+  EXPECT_FALSE(view.hasOpenGL());
+  auto* message = view.findChild<QLabel*>("noOpenGLMessage");
+  ASSERT_NE(message, nullptr);
+  EXPECT_TRUE(message->isVisible());
+  EXPECT_TRUE(message->text().contains("not available"));
+  EXPECT_TRUE(view.grabImage().isNull());
+  EXPECT_FALSE(view.pickAt(QPoint(10, 10)).valid());
+  // The tensions are still computed for the chart.
+  EXPECT_EQ(view.evaluation().status, PoseEvaluation::Status::Feasible)
+      << view.evaluation().message.toStdString();
+  ASSERT_EQ(view.evaluation().tension.size(), 8u);
+  for (double t : view.evaluation().tension) {
+    EXPECT_GE(t, 100.0 - 1e-6);
+    EXPECT_LE(t, 31000.0 + 1e-6);
+  }
+}
+
+class MainWindowTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    window_ = std::make_unique<MainWindow>();
+    window_->askSaveChanges = [this] {
+      ++questions_;
+      return answer_;
+    };
+    window_->document()->reset(testing::paper_cell(), {});
+    window_->resize(1200, 800);
+    window_->show();
+  }
+  void TearDown() override {
+    window_->askSaveChanges = [] { return QMessageBox::Discard; };
+    window_->close();
+    window_.reset();
+  }
+  std::unique_ptr<MainWindow> window_;
+  int questions_ = 0;
+  QMessageBox::StandardButton answer_ = QMessageBox::Cancel;
+};
+
+TEST_F(MainWindowTest, WorksWithoutOpenGL) {
+  EXPECT_FALSE(window_->view()->hasOpenGL());
+  EXPECT_GE(window_->logList()->count(), 1);  // the fallback is logged
+  // Selecting in the tree drives the property editor.
+  window_->tree()->selectElement({ElementKind::Platform, {}});
+  EXPECT_EQ(window_->propertyEditor()->element(), (ElementRef{ElementKind::Platform, {}}));
+  EXPECT_NE(window_->propertyEditor()->editorFor("mass"), nullptr);
+  // The tension chart shows eight feasible bars.
+  const QBarSet* bars = window_->tensionChart()->bars();
+  ASSERT_EQ(bars->count(), 8);
+  for (int i = 0; i < 8; ++i) EXPECT_GT(bars->at(i), 99.0);
+}
+
+TEST_F(MainWindowTest, PoseSlidersMoveThePlatformAndUpdateTensions) {
+  const double before = window_->tensionChart()->bars()->at(0);
+  QSlider* x = window_->posePanel()->poseSlider(0);
+  ASSERT_NE(x, nullptr);
+  x->setValue(x->value() + 120);  // about 2.6 m along x on the 22 m cell
+  EXPECT_GT(window_->document()->pose().position.x(), 2.0);
+  EXPECT_NE(window_->tensionChart()->bars()->at(0), before);
+  EXPECT_EQ(window_->document()->undoStack()->count(), 0);  // the pose shown is not an edit
+}
+
+TEST_F(MainWindowTest, ParameterSliderDragIsOneUndoStep) {
+  QSlider* r1 = window_->posePanel()->parameterSlider(0);
+  ASSERT_NE(r1, nullptr);
+  r1->setSliderDown(true);  // sliderPressed
+  for (int step = 1; step <= 10; ++step) r1->setValue(500 + step * 20);
+  r1->setSliderDown(false);  // sliderReleased
+  EXPECT_EQ(window_->document()->undoStack()->count(), 1);
+  EXPECT_NEAR(window_->document()->cell().parameters[0].initial, 8.0 * 700 / 1000, 1e-9);
+  window_->document()->undoStack()->undo();
+  EXPECT_DOUBLE_EQ(window_->document()->cell().parameters[0].initial, 4.0);
+  EXPECT_EQ(r1->value(), 500);  // the slider follows the undo
+}
+
+TEST_F(MainWindowTest, TitleShowsFileAndModifiedMark) {
+  EXPECT_TRUE(window_->windowTitle().startsWith("untitled"));
+  EXPECT_FALSE(window_->isWindowModified());
+  ASSERT_TRUE(window_->document()->setProperty({ElementKind::Platform, {}}, "mass", 2500.0));
+  EXPECT_TRUE(window_->isWindowModified());
+  QTemporaryDir dir;
+  const QString path = dir.filePath("mine.json");
+  ASSERT_TRUE(window_->saveTo(path));
+  EXPECT_TRUE(window_->windowTitle().startsWith("mine.json"));
+  EXPECT_FALSE(window_->isWindowModified());
+  EXPECT_TRUE(QFile::exists(path));
+}
+
+TEST_F(MainWindowTest, ClosingWithChangesAsks) {
+  ASSERT_TRUE(window_->document()->setProperty({ElementKind::Platform, {}}, "mass", 2500.0));
+  answer_ = QMessageBox::Cancel;
+  EXPECT_FALSE(window_->close());
+  EXPECT_EQ(questions_, 1);
+  EXPECT_TRUE(window_->isVisible());
+  answer_ = QMessageBox::Discard;
+  EXPECT_TRUE(window_->close());
+  EXPECT_EQ(questions_, 2);
+}
+
+TEST_F(MainWindowTest, AutosaveCanBeRecovered) {
+  ASSERT_TRUE(window_->document()->setProperty({ElementKind::Platform, {}}, "mass", 2600.0));
+  window_->autosaveNow();
+  const QString file = window_->autosavePath();
+  ASSERT_TRUE(QFile::exists(file));
+  EXPECT_TRUE(MainWindow::pendingRecoveries().contains(file));
+
+  MainWindow other;
+  ASSERT_TRUE(other.recover(file));
+  EXPECT_DOUBLE_EQ(other.document()->cell().platform.mass, 2600.0);
+  EXPECT_TRUE(other.document()->isModified());  // recovered, not saved yet
+  other.askSaveChanges = [] { return QMessageBox::Discard; };
+  other.close();
+  // Saving removes the autosave.
+  window_->autosaveNow();
+  ASSERT_TRUE(QFile::exists(file));
+  QTemporaryDir dir;
+  ASSERT_TRUE(window_->saveTo(dir.filePath("saved.json")));
+  EXPECT_FALSE(QFile::exists(file));
+}
+
+TEST_F(MainWindowTest, ExamplesOpen) {
+  window_->openExample("paper-2014-movable-cranes");
+  EXPECT_EQ(window_->document()->cell().parameters.size(), 6u);
+  EXPECT_FALSE(window_->document()->isModified());
+  EXPECT_NE(window_->tree()->itemFor({ElementKind::Parameter, "r6"}), nullptr);
+  EXPECT_NE(window_->posePanel()->parameterSlider(5), nullptr);
+}
+
+}  // namespace
+}  // namespace cablecell::widgets

@@ -1,0 +1,31 @@
+// Cable tensions at the pose shown and the current r, for the 3D view and the tension chart.
+// Static equilibrium (no acceleration) with the performance set's external wrench and the
+// cell's cable model, through compute::solve_pose.
+#pragma once
+
+#include "cablecell/compute/types.hpp"
+#include "cablecell/model/cell.hpp"
+
+#include <QString>
+#include <QStringList>
+
+#include <cstdint>
+#include <vector>
+
+namespace cablecell::widgets {
+
+struct PoseEvaluation {
+  enum class Status { NotComputed, Feasible, Infeasible };
+  Status status = Status::NotComputed;
+  QString message;                  // why not computed, or which cables conflict
+  std::vector<double> tension;      // chord tension τ per cable (N); empty unless Feasible
+  std::vector<double> tension_min;  // per cable (N), from its cable type
+  std::vector<double> tension_max;
+  std::uint32_t conflict_mask = 0;  // bit i: cable i cannot meet its limits (Infeasible)
+  double margin = 0;                // N, distance of τ to the nearest limit
+};
+
+PoseEvaluation evaluate_pose(const model::Cell& cell, const compute::ParameterVector& r,
+                             const compute::Pose& pose);
+
+}  // namespace cablecell::widgets

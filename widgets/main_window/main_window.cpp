@@ -1,0 +1,528 @@
+#include "widgets/main_window/main_window.hpp"
+
+#include "cablecell/compute/bounds.hpp"
+#include "cablecell/compute/feasibility.hpp"
+#include "cablecell/model/cell_io.hpp"
+#include "cablecell/model/examples.hpp"
+#include "widgets/charts/tension_chart.hpp"
+#include "widgets/document/cell_document.hpp"
+#include "widgets/document/properties.hpp"
+#include "widgets/jobs/job_runner.hpp"
+#include "widgets/jobs/jobs_panel.hpp"
+#include "widgets/pose/pose_panel.hpp"
+#include "widgets/properties/property_editor.hpp"
+#include "widgets/tree/cell_tree.hpp"
+#include "widgets/view/cell_view.hpp"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QCryptographicHash>
+#include <QDateTime>
+#include <QDir>
+#include <QDockWidget>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QStatusBar>
+#include <QTextStream>
+#include <QTimer>
+#include <QUndoStack>
+
+#include <csignal>
+
+#include <unistd.h>
+
+namespace cablecell::widgets {
+
+namespace {
+
+constexpr int kMaxRecent = 8;
+constexpr int kAutosaveMilliseconds = 60 * 1000;
+const char* const kFileFilter = "Cablecell cells (*.json);;All files (*)";
+
+QString autosave_dir() {
+  return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/autosave");
+}
+
+QDockWidget* make_dock(QMainWindow* window, const QString& title, const QString& name, QWidget* content,
+                       Qt::DockWidgetArea area) {
+  auto* dock = new QDockWidget(title, window);
+  dock->setObjectName(name);  // saveState() needs the names
+  dock->setWidget(content);
+  dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable |
+                    QDockWidget::DockWidgetClosable);
+  window->addDockWidget(area, dock);
+  return dock;
+}
+
+}  // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent),
+      document_(new CellDocument(this)),
+      runner_(new JobRunner(this)),
+      autosave_timer_(new QTimer(this)) {
+  setObjectName(QStringLiteral("mainWindow"));
+  session_tag_ = QString("untitled-%1-%2")
+                     .arg(QCoreApplication::applicationPid())
+                     .arg(QDateTime::currentMSecsSinceEpoch());
+  view_ = new CellView(this);
+  setCentralWidget(view_);
+  runner_->setDocument(document_);
+  createDocks();
+  createActions();
+
+  view_->setDocument(document_);
+  tree_->setDocument(document_);
+  properties_->setDocument(document_);
+  pose_->setDocument(document_);
+
+  connect(tree_, &CellTree::elementSelected, this, [this](const ElementRef& ref) {
+    view_->setSelection(ref);
+    properties_->setElement(ref);
+  });
+  connect(view_, &CellView::elementPicked, this, &MainWindow::selectElement);
+  connect(view_, &CellView::evaluationChanged, chart_, &TensionChart::setEvaluation);
+  connect(properties_, &PropertyEditor::editRefused, this,
+          [this](const QString& reason, const ElementRef& ref) {
+            log(tr("Refused: %1").arg(reason), ref, true);
+          });
+  connect(document_, &CellDocument::modifiedChanged, this, &MainWindow::updateTitle);
+  connect(document_, &CellDocument::filePathChanged, this, &MainWindow::updateTitle);
+  connect(document_, &CellDocument::cellReset, this, [this] {
+    QStringList ids;
+    for (const auto& c : document_->cell().cables) ids << QString::fromStdString(c.id);
+    chart_->setCableIds(ids);
+    chart_->setEvaluation(view_->evaluation());
+  });
+
+  autosave_timer_->setInterval(kAutosaveMilliseconds);
+  connect(autosave_timer_, &QTimer::timeout, this, &MainWindow::autosaveNow);
+  autosave_timer_->start();
+
+  QSettings settings;
+  restoreGeometry(settings.value(QStringLiteral("window/geometry")).toByteArray());
+  restoreState(settings.value(QStringLiteral("window/state")).toByteArray());
+  updateRecentMenu();
+  if (!view_->hasOpenGL()) log(view_->fallbackMessage(), {}, true);
+  updateTitle();
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::createDocks() {
+  tree_ = new CellTree(this);
+  properties_ = new PropertyEditor(this);
+  pose_ = new PosePanel(this);
+  chart_ = new TensionChart(this);
+  jobs_ = new JobsPanel(this);
+  jobs_->setRunner(runner_);
+  log_ = new QListWidget(this);
+  log_->setObjectName(QStringLiteral("logList"));
+  connect(log_, &QListWidget::itemActivated, this, [this](QListWidgetItem* item) {
+    const auto ref = item->data(Qt::UserRole).value<ElementRef>();
+    if (ref.valid()) selectElement(ref);
+  });
+
+  make_dock(this, tr("Cell"), QStringLiteral("cellDock"), tree_, Qt::LeftDockWidgetArea);
+  auto* props = make_dock(this, tr("Properties"), QStringLiteral("propertiesDock"), properties_,
+                          Qt::RightDockWidgetArea);
+  auto* pose = make_dock(this, tr("Pose and r"), QStringLiteral("poseDock"), pose_, Qt::RightDockWidgetArea);
+  auto* chart =
+      make_dock(this, tr("Tensions"), QStringLiteral("tensionDock"), chart_, Qt::RightDockWidgetArea);
+  auto* jobs = make_dock(this, tr("Jobs"), QStringLiteral("jobsDock"), jobs_, Qt::BottomDockWidgetArea);
+  auto* log_dock = make_dock(this, tr("Log"), QStringLiteral("logDock"), log_, Qt::BottomDockWidgetArea);
+  tabifyDockWidget(props, pose);
+  props->raise();
+  splitDockWidget(props, chart, Qt::Vertical);
+  tabifyDockWidget(jobs, log_dock);
+  jobs->raise();
+
+  connect(runner_, &JobRunner::jobFinished, this, [this](int id) {
+    const JobInfo* info = runner_->info(id);
+    if (!info) return;
+    const bool failed = info->state == JobState::Failed;
+    log(tr("Job \"%1\" %2%3")
+            .arg(info->name, QString::fromLatin1(to_string(info->state)),
+                 failed ? ": " + info->error : QString()),
+        {}, failed);
+  });
+}
+
+void MainWindow::createActions() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&New"), QKeySequence::New, this, [this] {
+    if (!maybeSave()) return;
+    model::Cell cell;
+    cell.name = tr("New cell").toStdString();
+    removeAutosave();
+    document_->reset(cell, {});
+  });
+  file->addAction(tr("&Open..."), QKeySequence::Open, this, [this] {
+    if (!maybeSave()) return;
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open cell"), QString(), tr(kFileFilter));
+    if (!path.isEmpty()) openFile(path);
+  });
+  recent_menu_ = file->addMenu(tr("Open &Recent"));
+  QMenu* examples = file->addMenu(tr("&Examples"));
+  for (const std::string& name : model::example_names()) {
+    const QString qname = QString::fromStdString(name);
+    examples->addAction(qname, this, [this, qname] {
+      if (maybeSave()) openExample(qname);
+    });
+  }
+  file->addSeparator();
+  file->addAction(tr("&Save"), QKeySequence::Save, this, [this] {
+    if (document_->filePath().isEmpty()) {
+      const QString path = QFileDialog::getSaveFileName(this, tr("Save cell"),
+                                                        document_->displayName() + ".json", tr(kFileFilter));
+      if (!path.isEmpty()) saveTo(path);
+    } else {
+      saveTo(document_->filePath());
+    }
+  });
+  file->addAction(tr("Save &As..."), QKeySequence::SaveAs, this, [this] {
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Save cell as"), document_->filePath(), tr(kFileFilter));
+    if (!path.isEmpty()) saveTo(path);
+  });
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = document_->undoStack()->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = document_->undoStack()->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+  edit->addSeparator();
+  edit->addAction(tr("Add box obstacle"), this, &MainWindow::addBoxObstacle);
+  edit->addAction(tr("Remove selected obstacle or trajectory"), QKeySequence::Delete, this,
+                  &MainWindow::removeSelected);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  view->addAction(tr("&Top"), this, [this] { view_->setCameraView(CameraView::Top); });
+  view->addAction(tr("&Front"), this, [this] { view_->setCameraView(CameraView::Front); });
+  view->addAction(tr("&Side"), this, [this] { view_->setCameraView(CameraView::Side); });
+  view->addAction(tr("&Iso"), this, [this] { view_->setCameraView(CameraView::Iso); });
+  view->addAction(tr("Fit &all"), QKeySequence(Qt::Key_F), this, [this] { view_->fitAll(); });
+  view->addSeparator();
+  for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
+
+  QMenu* jobs = menuBar()->addMenu(tr("&Jobs"));
+  jobs->addAction(tr("Check the performance set at the current r"), this, [this] { runFeasibilityJob(); });
+  jobs->addAction(tr("Find the bounds on r"), this, [this] { runBoundsJob(); });
+  jobs->addAction(tr("Cancel all"), this, [this] { runner_->cancelAll(); });
+}
+
+void MainWindow::selectElement(const ElementRef& ref) { tree_->selectElement(ref); }
+
+void MainWindow::log(const QString& message, const ElementRef& ref, bool error) {
+  const QString time = QDateTime::currentDateTime().toString(QStringLiteral("HH:mm:ss"));
+  QString text = QString("%1  %2").arg(time, message);
+  if (ref.valid()) text += QString("  [%1]").arg(describe(ref));
+  auto* item = new QListWidgetItem(text, log_);
+  item->setData(Qt::UserRole, QVariant::fromValue(ref));
+  if (error) item->setForeground(QColor(176, 0, 32));
+  log_->scrollToBottom();
+  statusBar()->showMessage(message, 5000);
+}
+
+void MainWindow::updateTitle() {
+  setWindowTitle(QString("%1[*] — Cablecell").arg(document_->displayName()));
+  setWindowModified(document_->isModified());
+}
+
+bool MainWindow::openFile(const QString& path) {
+  QString error;
+  if (!document_->load(path, &error)) {
+    log(tr("Could not open %1").arg(error), {}, true);
+    return false;
+  }
+  removeAutosave();
+  addRecent(document_->filePath());
+  log(tr("Opened %1").arg(document_->filePath()));
+  return true;
+}
+
+void MainWindow::openExample(const QString& name) {
+  try {
+    removeAutosave();
+    document_->reset(model::example_cell(name.toStdString()), {});
+    log(tr("Example \"%1\" opened (Save As to keep your changes)").arg(name));
+  } catch (const std::exception& e) {
+    log(tr("Example \"%1\": %2").arg(name, QString::fromUtf8(e.what())), {}, true);
+  }
+}
+
+bool MainWindow::saveTo(const QString& path) {
+  QString error;
+  const QString old_autosave = autosavePath();
+  if (!document_->save(path, &error)) {
+    log(tr("Could not save %1: %2").arg(path, error), {}, true);
+    return false;
+  }
+  QFile::remove(old_autosave);
+  QFile::remove(old_autosave + QStringLiteral(".origin"));
+  addRecent(document_->filePath());
+  log(tr("Saved %1").arg(document_->filePath()));
+  return true;
+}
+
+bool MainWindow::maybeSave() {
+  if (!document_->isModified()) return true;
+  const QMessageBox::StandardButton answer =
+      askSaveChanges
+          ? askSaveChanges()
+          : QMessageBox::warning(this, tr("Cablecell"),
+                                 tr("%1 has unsaved changes. Save them?").arg(document_->displayName()),
+                                 QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  if (answer == QMessageBox::Cancel) return false;
+  if (answer == QMessageBox::Save) {
+    QString path = document_->filePath();
+    if (path.isEmpty())
+      path = QFileDialog::getSaveFileName(this, tr("Save cell"), QString(), tr(kFileFilter));
+    return !path.isEmpty() && saveTo(path);
+  }
+  return true;
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!maybeSave()) {
+    event->ignore();
+    return;
+  }
+  runner_->cancelAll();
+  removeAutosave();
+  QSettings settings;
+  settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
+  settings.setValue(QStringLiteral("window/state"), saveState());
+  event->accept();
+}
+
+void MainWindow::addRecent(const QString& path) {
+  QSettings settings;
+  QStringList recent = settings.value(QStringLiteral("recentFiles")).toStringList();
+  recent.removeAll(path);
+  recent.prepend(path);
+  while (recent.size() > kMaxRecent) recent.removeLast();
+  settings.setValue(QStringLiteral("recentFiles"), recent);
+  updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu() {
+  recent_menu_->clear();
+  const QStringList recent = QSettings().value(QStringLiteral("recentFiles")).toStringList();
+  for (const QString& path : recent) {
+    recent_menu_
+        ->addAction(QFileInfo(path).fileName(), this,
+                    [this, path] {
+                      if (maybeSave()) openFile(path);
+                    })
+        ->setToolTip(path);
+  }
+  recent_menu_->setEnabled(!recent.isEmpty());
+}
+
+QString MainWindow::autosavePath() const {
+  const QString path = document_->filePath();
+  const QString tag =
+      path.isEmpty()
+          ? session_tag_
+          : QString::fromLatin1(
+                QCryptographicHash::hash(path.toUtf8(), QCryptographicHash::Sha1).toHex().left(16));
+  return autosave_dir() + "/" + tag + QStringLiteral(".json");
+}
+
+void MainWindow::autosaveNow() {
+  if (!document_->isModified()) return;
+  QDir().mkpath(autosave_dir());
+  const QString file = autosavePath();
+  std::string error;
+  if (!model::save_cell(document_->cell(), std::filesystem::path(file.toStdString()), &error)) {
+    log(tr("Autosave failed: %1").arg(QString::fromStdString(error)), {}, true);
+    return;
+  }
+  // Beside it: the process that wrote it and the file it belongs to.
+  const std::string origin =
+      QString("%1\n%2\n").arg(QCoreApplication::applicationPid()).arg(document_->filePath()).toStdString();
+  model::write_file_atomically(std::filesystem::path((file + QStringLiteral(".origin")).toStdString()),
+                               origin);
+}
+
+void MainWindow::removeAutosave() {
+  const QString file = autosavePath();
+  QFile::remove(file);
+  QFile::remove(file + QStringLiteral(".origin"));
+}
+
+QStringList MainWindow::pendingRecoveries() {
+  QStringList out;
+  const QDir dir(autosave_dir());
+  for (const QString& name : dir.entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Time)) {
+    const QString file = dir.filePath(name);
+    QFile origin(file + QStringLiteral(".origin"));
+    qint64 pid = 0;
+    if (origin.open(QIODevice::ReadOnly)) pid = QString::fromUtf8(origin.readLine()).trimmed().toLongLong();
+    // Skip the autosaves of sessions still running (another window of the designer).
+    if (pid > 0 && pid != QCoreApplication::applicationPid() && ::kill(static_cast<pid_t>(pid), 0) == 0)
+      continue;
+    out << file;
+  }
+  return out;
+}
+
+bool MainWindow::recover(const QString& autosave_file) {
+  auto loaded = model::load_cell(std::filesystem::path(autosave_file.toStdString()));
+  if (!loaded.ok()) {
+    log(tr("Could not recover %1").arg(autosave_file), {}, true);
+    return false;
+  }
+  QString original;
+  QFile origin(autosave_file + QStringLiteral(".origin"));
+  if (origin.open(QIODevice::ReadOnly)) {
+    origin.readLine();
+    original = QString::fromUtf8(origin.readLine()).trimmed();
+    origin.close();
+  }
+  QFile::remove(autosave_file);
+  QFile::remove(autosave_file + QStringLiteral(".origin"));
+  document_->reset(std::move(*loaded.value), original, true);
+  log(tr("Recovered unsaved changes%1").arg(original.isEmpty() ? QString() : tr(" of %1").arg(original)));
+  autosaveNow();
+  return true;
+}
+
+void MainWindow::addBoxObstacle() {
+  model::Cell cell = document_->cell();
+  int n = 1;
+  auto taken = [&cell](const std::string& id) {
+    for (const auto& o : cell.building.obstacles) {
+      if (o.id == id) return true;
+    }
+    return false;
+  };
+  while (taken("obstacle-" + std::to_string(n))) ++n;
+  model::Obstacle obstacle;
+  obstacle.id = "obstacle-" + std::to_string(n);
+  obstacle.name = "Box " + std::to_string(n);
+  const model::Vec3 lo = cell.building.min_corner;
+  obstacle.shape = model::BoxShape{model::Vec3(lo.x() + 1.5, lo.y() + 1.5, lo.z() + 0.5),
+                                   model::Vec3(1, 1, 1), model::Vec3::Zero()};
+  cell.building.obstacles.push_back(obstacle);
+  QString error;
+  if (!document_->replaceCell(cell, tr("Add obstacle %1").arg(QString::fromStdString(obstacle.id)), &error)) {
+    log(tr("Refused: %1").arg(error), {}, true);
+    return;
+  }
+  selectElement({ElementKind::Obstacle, obstacle.id});
+}
+
+void MainWindow::removeSelected() {
+  const ElementRef ref = tree_->selectedElement();
+  model::Cell cell = document_->cell();
+  bool removed = false;
+  if (ref.kind == ElementKind::Obstacle) {
+    removed = std::erase_if(cell.building.obstacles, [&ref](const auto& o) { return o.id == ref.id; }) > 0;
+  } else if (ref.kind == ElementKind::Trajectory) {
+    removed = std::erase_if(cell.trajectories, [&ref](const auto& t) { return t.id == ref.id; }) > 0;
+  }
+  if (!removed) {
+    log(tr("Only obstacles and trajectories can be removed"), ref);
+    return;
+  }
+  QString error;
+  if (!document_->replaceCell(cell, tr("Remove %1").arg(describe(ref)), &error))
+    log(tr("Refused: %1").arg(error), ref, true);
+}
+
+namespace {
+
+// What a job needs from the cell, copied so that the worker never reads the document.
+struct AnalysisInput {
+  model::Cell cell;
+  std::filesystem::path base_dir;
+  compute::ParameterVector r;
+};
+
+AnalysisInput analysis_input(const CellDocument& document) {
+  AnalysisInput in{document.cell(), {}, document.parameterValues()};
+  if (!document.filePath().isEmpty()) {
+    in.base_dir = std::filesystem::path(QFileInfo(document.filePath()).absolutePath().toStdString());
+  }
+  return in;
+}
+
+}  // namespace
+
+int MainWindow::runFeasibilityJob() {
+  AnalysisInput in = analysis_input(*document_);
+  const int id = runner_->startTyped<compute::FeasibilityReport>(
+      tr("Feasibility at current r"),
+      [in](compute::ProgressSink& progress, std::stop_token stop) {
+        const compute::CellGeometry geometry(in.cell);
+        const compute::InterferenceChecker interference(in.cell, geometry, in.base_dir);
+        const compute::FeasibilityEvaluator evaluator(geometry, interference,
+                                                      compute::discretise(in.cell.performance));
+        compute::FeasibilityOptions options;
+        options.cable_model = in.cell.analysis.cable_model;
+        progress.stage("performance set");
+        compute::FeasibilityReport report = evaluator.evaluate(in.r, options, stop);
+        progress.progress(1.0);
+        return report;
+      },
+      [this](const compute::FeasibilityReport& report) {
+        log(tr("Feasibility: %1 cases, %2 tension failures, %3 interfering poses; tension margin %4 N, "
+               "clearance %5 m")
+                .arg(report.case_count)
+                .arg(report.tension_failures)
+                .arg(report.interference_failures)
+                .arg(report.tension_margin, 0, 'f', 1)
+                .arg(report.interference_margin, 0, 'f', 3),
+            {ElementKind::Performance, {}}, !report.feasible());
+      });
+  return id;
+}
+
+int MainWindow::runBoundsJob() {
+  AnalysisInput in = analysis_input(*document_);
+  return runner_->startTyped<compute::BoundsResult>(
+      QString::fromLatin1(kBoundsResultKey),
+      [in](compute::ProgressSink& progress, std::stop_token stop) {
+        const compute::CellGeometry geometry(in.cell);
+        const compute::InterferenceChecker interference(in.cell, geometry, in.base_dir);
+        const compute::FeasibilityEvaluator evaluator(geometry, interference,
+                                                      compute::discretise(in.cell.performance));
+        compute::BoundsOptions options;
+        options.cable_model = in.cell.analysis.cable_model;
+        options.step = in.cell.analysis.bound_step;
+        options.tolerance = in.cell.analysis.bound_tolerance;
+        options.certification_samples = in.cell.analysis.certification_samples;
+        return compute::find_bounds(evaluator, options, progress, stop);
+      },
+      [this](const compute::BoundsResult& result) {
+        QStringList parts;
+        const auto& cell = document_->cell();
+        for (Eigen::Index k = 0;
+             k < result.lower.size() && static_cast<std::size_t>(k) < cell.parameters.size(); ++k) {
+          parts << QString("%1 in [%2, %3]")
+                       .arg(QString::fromStdString(cell.parameters[static_cast<std::size_t>(k)].id))
+                       .arg(result.lower[k], 0, 'f', 3)
+                       .arg(result.upper[k], 0, 'f', 3);
+        }
+        log(tr("Bounds (%1, %2 evaluations, %3 s): %4")
+                .arg(QString::fromLatin1(compute::to_string(result.status)))
+                .arg(result.evaluations)
+                .arg(result.seconds_total, 0, 'f', 2)
+                .arg(parts.join("; ")),
+            {}, !result.certified());
+      });
+}
+
+}  // namespace cablecell::widgets

@@ -1,0 +1,75 @@
+// The 3D view of the document: the VTK bridge when OpenGL works, a message in its place
+// otherwise (no context, e.g. QT_QPA_PLATFORM=offscreen), with everything else unaffected.
+#pragma once
+
+#include "widgets/document/element.hpp"
+#include "widgets/document/pose_evaluation.hpp"
+#include "widgets/view/scene.hpp"
+
+#include <QImage>
+#include <QPointer>
+#include <QWidget>
+
+#include <memory>
+
+class QLabel;
+class QStackedLayout;
+
+namespace cablecell::widgets {
+
+// The document result the view draws as intervals on the bridges (a compute::BoundsResult).
+inline constexpr char kBoundsResultKey[] = "Bounds on r";
+
+class CellDocument;
+class VtkOpenGLWidget;
+
+class CellView : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit CellView(QWidget* parent = nullptr);
+  ~CellView() override;
+
+  void setDocument(CellDocument* document);
+  [[nodiscard]] bool hasOpenGL() const { return gl_ != nullptr; }
+  [[nodiscard]] QString fallbackMessage() const;
+  [[nodiscard]] CellScene& scene() { return *scene_; }
+  [[nodiscard]] VtkOpenGLWidget* glWidget() const { return gl_; }
+  // Tensions at the shown pose (recomputed on every change of cell or pose).
+  [[nodiscard]] const PoseEvaluation& evaluation() const { return evaluation_; }
+  // Milliseconds of the last tension update + scene update (not the GL draw).
+  [[nodiscard]] double lastUpdateMilliseconds() const { return last_update_ms_; }
+
+  // Renders now and returns the picture (null without OpenGL).
+  QImage grabImage();
+  // Picks at a widget position (logical pixels, origin top left).
+  ElementRef pickAt(const QPoint& widget_position);
+  // World point to widget position (logical pixels), for tests.
+  std::optional<QPointF> widgetPosition(const model::Vec3& world) const;
+
+ public slots:
+  void setSelection(const cablecell::widgets::ElementRef& ref);
+  void setCameraView(cablecell::widgets::CameraView view);
+  void fitAll();
+  void refresh();
+
+ signals:
+  void elementPicked(const cablecell::widgets::ElementRef& ref);
+  void evaluationChanged(const cablecell::widgets::PoseEvaluation& evaluation);
+
+ private:
+  void showFallback(const QString& reason);
+  void rebuild();
+  void updateConfiguration();
+  void updateBounds();
+
+  CellDocument* document_ = nullptr;  // outlives this widget (the window owns both)
+  std::unique_ptr<CellScene> scene_;
+  QStackedLayout* stack_ = nullptr;
+  VtkOpenGLWidget* gl_ = nullptr;
+  QLabel* fallback_ = nullptr;
+  PoseEvaluation evaluation_;
+  double last_update_ms_ = 0;
+};
+
+}  // namespace cablecell::widgets

@@ -1,0 +1,694 @@
+#include "widgets/view/scene.hpp"
+
+#include "cablecell/compute/rotation.hpp"
+
+#include <vtkActor.h>
+#include <vtkAlgorithmOutput.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellPicker.h>
+#include <vtkCoordinate.h>
+#include <vtkCubeSource.h>
+#include <vtkCylinderSource.h>
+#include <vtkLineSource.h>
+#include <vtkLookupTable.h>
+#include <vtkMatrix4x4.h>
+#include <vtkOBJReader.h>
+#include <vtkOutlineSource.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkProperty2D.h>
+#include <vtkRenderer.h>
+#include <vtkSTLReader.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSphereSource.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+#include <vtkTransform.h>
+#include <vtkTubeFilter.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkVertexGlyphFilter.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <numbers>
+
+namespace cablecell::widgets {
+
+namespace {
+
+using model::Vec3;
+
+constexpr double kCableRadius = 0.05;  // drawn radius (m): the real 7.5 mm would be invisible
+constexpr double kBeamRadius = 0.18;
+constexpr double kExitPointRadius = 0.09;
+constexpr double kAnchorRadius = 0.07;
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+std::optional<double> driven_value(const model::Cell& cell, model::Drive::Target target,
+                                   const std::string& id, const compute::ParameterVector& r) {
+  for (std::size_t k = 0; k < cell.parameters.size(); ++k) {
+    for (const auto& drive : cell.parameters[k].drives) {
+      if (drive.target == target && drive.id == id) {
+        const double value = static_cast<Eigen::Index>(k) < r.size() ? r[static_cast<Eigen::Index>(k)]
+                                                                     : cell.parameters[k].initial;
+        return drive.origin + drive.direction * value;
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+vtkSmartPointer<vtkActor> actor_for(vtkAlgorithmOutput* port) {
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(port);
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  return actor;
+}
+
+vtkSmartPointer<vtkActor> actor_for(vtkPolyData* data) {
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(data);
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  return actor;
+}
+
+vtkSmartPointer<vtkActor> tube(const Vec3& a, const Vec3& b, double radius, int sides) {
+  vtkNew<vtkLineSource> line;
+  line->SetPoint1(a.data());
+  line->SetPoint2(b.data());
+  vtkNew<vtkTubeFilter> filter;
+  filter->SetInputConnection(line->GetOutputPort());
+  filter->SetRadius(radius);
+  filter->SetNumberOfSides(sides);
+  filter->CappingOn();
+  return actor_for(filter->GetOutputPort());
+}
+
+vtkSmartPointer<vtkActor> sphere(const Vec3& center, double radius) {
+  vtkNew<vtkSphereSource> source;
+  source->SetCenter(center.data());
+  source->SetRadius(radius);
+  source->SetThetaResolution(16);
+  source->SetPhiResolution(12);
+  return actor_for(source->GetOutputPort());
+}
+
+vtkSmartPointer<vtkActor> box(const Vec3& size) {
+  vtkNew<vtkCubeSource> source;
+  source->SetXLength(size.x());
+  source->SetYLength(size.y());
+  source->SetZLength(size.z());
+  return actor_for(source->GetOutputPort());
+}
+
+// translate · Rz · Ry · Rx, the cell's Euler convention.
+vtkSmartPointer<vtkTransform> placement(const Vec3& translation, const Vec3& angles) {
+  auto t = vtkSmartPointer<vtkTransform>::New();
+  t->Translate(translation.data());
+  t->RotateZ(angles.z() * kDeg);
+  t->RotateY(angles.y() * kDeg);
+  t->RotateX(angles.x() * kDeg);
+  return t;
+}
+
+void set_color(vtkActor* actor, const double rgb[3], double opacity = 1.0) {
+  actor->GetProperty()->SetColor(rgb[0], rgb[1], rgb[2]);
+  actor->GetProperty()->SetOpacity(opacity);
+}
+
+void set_color(vtkActor* actor, double r, double g, double b, double opacity = 1.0) {
+  const double rgb[3] = {r, g, b};
+  set_color(actor, rgb, opacity);
+}
+
+vtkSmartPointer<vtkActor> mesh_actor(const std::filesystem::path& file) {
+  const std::string ext = [&] {
+    std::string e = file.extension().string();
+    std::transform(e.begin(), e.end(), e.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return e;
+  }();
+  if (ext == ".stl") {
+    vtkNew<vtkSTLReader> reader;
+    reader->SetFileName(file.string().c_str());
+    reader->Update();
+    return actor_for(reader->GetOutputPort());
+  }
+  if (ext == ".obj") {
+    vtkNew<vtkOBJReader> reader;
+    reader->SetFileName(file.string().c_str());
+    reader->Update();
+    return actor_for(reader->GetOutputPort());
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+double crane_rail_position(const model::Cell& cell, std::size_t crane, const compute::ParameterVector& r) {
+  const auto& c = cell.cranes[crane];
+  return driven_value(cell, model::Drive::Target::Crane, c.id, r).value_or(c.rail_position);
+}
+
+double base_bridge_position(const model::Cell& cell, std::size_t base, const compute::ParameterVector& r) {
+  const auto& b = cell.bases[base];
+  return driven_value(cell, model::Drive::Target::Base, b.id, r).value_or(b.position);
+}
+
+Vec3 bridge_start(const model::Cell& cell, std::size_t crane, const compute::ParameterVector& r) {
+  const auto& c = cell.cranes[crane];
+  return c.bridge_origin + crane_rail_position(cell, crane, r) * c.rail_direction;
+}
+
+Vec3 base_reference_point(const model::Cell& cell, std::size_t base, const compute::ParameterVector& r) {
+  const auto& b = cell.bases[base];
+  for (std::size_t k = 0; k < cell.cranes.size(); ++k) {
+    if (cell.cranes[k].id == b.crane) {
+      return bridge_start(cell, k, r) + base_bridge_position(cell, base, r) * cell.cranes[k].bridge_direction;
+    }
+  }
+  return Vec3::Zero();
+}
+
+Vec3 exit_point_world(const model::Cell& cell, std::size_t base, std::size_t exit_point,
+                      const compute::ParameterVector& r) {
+  const auto& b = cell.bases[base];
+  const model::Crane* crane = cell.find_crane(b.crane);
+  const Vec3 along = crane ? crane->bridge_direction : Vec3::UnitX();
+  const Vec3 across = crane ? crane->rail_direction : Vec3::UnitY();
+  const Vec3& offset = b.exit_points[exit_point].offset;
+  return base_reference_point(cell, base, r) + offset.x() * along + offset.y() * across +
+         offset.z() * Vec3::UnitZ();
+}
+
+Vec3 anchor_world(const model::Anchor& anchor, const compute::Pose& pose) {
+  return pose.position + compute::rotation_matrix(pose.angles) * anchor.position;
+}
+
+CellScene::CellScene()
+    : renderer_(vtkSmartPointer<vtkRenderer>::New()),
+      tension_colors_(vtkSmartPointer<vtkLookupTable>::New()),
+      color_bar_(vtkSmartPointer<vtkScalarBarActor>::New()),
+      status_text_(vtkSmartPointer<vtkTextActor>::New()) {
+  renderer_->SetBackground(0.93, 0.94, 0.96);
+  renderer_->SetBackgroundAlpha(1.0);
+  renderer_->GradientBackgroundOff();
+
+  // Blue (slack) to yellow (at the limit): red stays free for "infeasible".
+  tension_colors_->SetHueRange(0.66, 0.14);
+  tension_colors_->SetSaturationRange(0.85, 0.95);
+  tension_colors_->SetValueRange(0.85, 1.0);
+  tension_colors_->SetNumberOfTableValues(256);
+  tension_colors_->Build();
+
+  color_bar_->SetLookupTable(tension_colors_);
+  color_bar_->SetTitle("Tension (N)");
+  color_bar_->SetNumberOfLabels(5);
+  color_bar_->SetLabelFormat("%.0f");
+  color_bar_->SetMaximumWidthInPixels(90);
+  color_bar_->SetPosition(0.89, 0.1);
+  color_bar_->SetWidth(0.1);
+  color_bar_->SetHeight(0.8);
+  color_bar_->GetTitleTextProperty()->SetColor(0.1, 0.1, 0.1);
+  color_bar_->GetLabelTextProperty()->SetColor(0.1, 0.1, 0.1);
+  color_bar_->GetTitleTextProperty()->SetFontSize(12);
+  color_bar_->PickableOff();
+  renderer_->AddViewProp(color_bar_);
+
+  status_text_->GetTextProperty()->SetColor(0.1, 0.1, 0.1);
+  status_text_->GetTextProperty()->SetFontSize(14);
+  status_text_->SetDisplayPosition(10, 10);
+  status_text_->PickableOff();
+  renderer_->AddViewProp(status_text_);
+
+  highlight_source_ = vtkSmartPointer<vtkOutlineSource>::New();
+  highlight_ = actor_for(highlight_source_->GetOutputPort());
+  set_color(highlight_, 0.85, 0.1, 0.85);
+  highlight_->GetProperty()->SetLineWidth(2.5);
+  highlight_->PickableOff();
+  highlight_->VisibilityOff();
+  renderer_->AddActor(highlight_);
+}
+
+CellScene::~CellScene() = default;
+
+void CellScene::clearGroup(std::vector<vtkSmartPointer<vtkProp>>& group) {
+  for (auto& prop : group) {
+    renderer_->RemoveViewProp(prop);
+    elements_.erase(prop.Get());
+  }
+  group.clear();
+}
+
+vtkActor* CellScene::addActor(std::vector<vtkSmartPointer<vtkProp>>& group, vtkSmartPointer<vtkActor> actor,
+                              const ElementRef& ref) {
+  if (!actor) return nullptr;
+  if (ref.valid()) {
+    elements_[actor.Get()] = ref;
+  } else {
+    actor->PickableOff();
+  }
+  renderer_->AddActor(actor);
+  group.push_back(actor);
+  return actor.Get();
+}
+
+void CellScene::setCell(const model::Cell& cell, const std::filesystem::path& base_dir) {
+  cell_ = cell;
+  base_dir_ = base_dir;
+  r_ = compute::ParameterVector(static_cast<Eigen::Index>(cell.parameters.size()));
+  for (std::size_t k = 0; k < cell.parameters.size(); ++k)
+    r_[static_cast<Eigen::Index>(k)] = cell.parameters[k].initial;
+  buildStatic();
+  buildMoving();
+  if (bounds_lower_.size() != r_.size()) clearBounds();
+  buildBounds();
+  updateHighlight();
+  if (!camera_placed_) {
+    setCameraView(CameraView::Iso);
+    camera_placed_ = true;
+  }
+}
+
+void CellScene::setConfiguration(const compute::ParameterVector& r, const compute::Pose& pose,
+                                 const PoseEvaluation& eval) {
+  r_ = r;
+  pose_ = pose;
+  eval_ = eval;
+  buildMoving();
+  buildBounds();
+  updateHighlight();
+}
+
+void CellScene::buildStatic() {
+  clearGroup(static_props_);
+  const auto& building = cell_.building;
+  const Vec3 lo = building.min_corner;
+  const Vec3 hi = building.max_corner();
+
+  // Floor grid, one line per metre.
+  {
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> lines;
+    auto add_line = [&](const Vec3& a, const Vec3& b) {
+      const vtkIdType ids[2] = {points->InsertNextPoint(a.data()), points->InsertNextPoint(b.data())};
+      lines->InsertNextCell(2, ids);
+    };
+    const double z = lo.z() + 0.002;
+    for (double x = std::ceil(lo.x()); x <= hi.x() + 1e-9; x += 1.0)
+      add_line(Vec3(x, lo.y(), z), Vec3(x, hi.y(), z));
+    for (double y = std::ceil(lo.y()); y <= hi.y() + 1e-9; y += 1.0)
+      add_line(Vec3(lo.x(), y, z), Vec3(hi.x(), y, z));
+    vtkNew<vtkPolyData> grid;
+    grid->SetPoints(points);
+    grid->SetLines(lines);
+    vtkActor* actor = addActor(static_props_, actor_for(grid.Get()), {});
+    set_color(actor, 0.7, 0.72, 0.75);
+  }
+  // Floor slab and translucent walls.
+  {
+    vtkNew<vtkCubeSource> walls;
+    walls->SetBounds(lo.x(), hi.x(), lo.y(), hi.y(), lo.z(), hi.z());
+    vtkActor* actor = addActor(static_props_, actor_for(walls->GetOutputPort()), {});
+    set_color(actor, 0.6, 0.75, 0.9, 0.08);
+    actor->GetProperty()->BackfaceCullingOff();
+    vtkNew<vtkOutlineSource> edges;
+    edges->SetBounds(lo.x(), hi.x(), lo.y(), hi.y(), lo.z(), hi.z());
+    vtkActor* outline = addActor(static_props_, actor_for(edges->GetOutputPort()), {});
+    set_color(outline, 0.45, 0.5, 0.6);
+  }
+  // Obstacles.
+  for (const auto& obstacle : building.obstacles) {
+    const ElementRef ref{ElementKind::Obstacle, obstacle.id};
+    vtkSmartPointer<vtkActor> actor;
+    if (const auto* b = std::get_if<model::BoxShape>(&obstacle.shape)) {
+      actor = box(b->size);
+      actor->SetUserTransform(placement(b->center, b->rotation));
+    } else if (const auto* c = std::get_if<model::CylinderShape>(&obstacle.shape)) {
+      vtkNew<vtkCylinderSource> source;
+      source->SetRadius(c->radius);
+      source->SetHeight(c->height);
+      source->SetResolution(32);
+      actor = actor_for(source->GetOutputPort());
+      auto t = placement(c->center, c->rotation);
+      t->RotateX(90.0);  // VTK's cylinder axis is y; the model's is z
+      actor->SetUserTransform(t);
+    } else if (const auto* m = std::get_if<model::MeshShape>(&obstacle.shape)) {
+      std::filesystem::path file(m->path);
+      if (file.is_relative() && !base_dir_.empty()) file = base_dir_ / file;
+      actor = mesh_actor(file);
+      if (actor) {
+        auto t = placement(m->translation, m->rotation);
+        t->Scale(m->scale, m->scale, m->scale);
+        actor->SetUserTransform(t);
+      }
+    }
+    if (vtkActor* a = addActor(static_props_, actor, ref)) set_color(a, 0.55, 0.45, 0.4);
+  }
+  // Workspace box (positions of O_p) and its discretised positions.
+  {
+    const auto& p = cell_.performance;
+    vtkNew<vtkOutlineSource> outline;
+    outline->SetBounds(p.x.min, p.x.max, p.y.min, p.y.max, p.z.min, p.z.max);
+    vtkActor* actor = addActor(static_props_, actor_for(outline->GetOutputPort()), {});
+    set_color(actor, 0.1, 0.5, 0.2);
+    actor->GetProperty()->SetLineWidth(1.5);
+    vtkNew<vtkPoints> points;
+    const int nx = std::max(1, p.x.samples), ny = std::max(1, p.y.samples), nz = std::max(1, p.z.samples);
+    if (static_cast<long long>(nx) * ny * nz <= 20000) {
+      for (int i = 0; i < nx; ++i) {
+        for (int j = 0; j < ny; ++j) {
+          for (int k = 0; k < nz; ++k) points->InsertNextPoint(p.x.value(i), p.y.value(j), p.z.value(k));
+        }
+      }
+    }
+    vtkNew<vtkPolyData> cloud;
+    cloud->SetPoints(points);
+    vtkNew<vtkVertexGlyphFilter> glyphs;
+    glyphs->SetInputData(cloud);
+    vtkActor* dots =
+        addActor(static_props_, actor_for(glyphs->GetOutputPort()), {ElementKind::Performance, {}});
+    set_color(dots, 0.1, 0.5, 0.2);
+    dots->GetProperty()->SetPointSize(7);
+    dots->GetProperty()->RenderPointsAsSpheresOn();
+  }
+}
+
+void CellScene::buildMoving() {
+  clearGroup(moving_props_);
+  cable_ends_.clear();
+  cable_colors_.clear();
+
+  // Bridges (and rails when the crane travels).
+  for (std::size_t k = 0; k < cell_.cranes.size(); ++k) {
+    const auto& crane = cell_.cranes[k];
+    const ElementRef ref{ElementKind::Crane, crane.id};
+    const Vec3 lift(0, 0, 0.35);
+    const Vec3 start = bridge_start(cell_, k, r_) + lift;
+    const Vec3 end = start + crane.bridge_length * crane.bridge_direction;
+    vtkActor* beam = addActor(moving_props_, tube(start, end, kBeamRadius, 4), ref);
+    set_color(beam, 0.35, 0.4, 0.5);
+    if (crane.rail_max > crane.rail_min) {
+      for (const double along : {0.0, crane.bridge_length}) {
+        const Vec3 base = crane.bridge_origin + along * crane.bridge_direction + lift + Vec3(0, 0, 0.2);
+        vtkActor* rail = addActor(moving_props_,
+                                  tube(base + crane.rail_min * crane.rail_direction,
+                                       base + crane.rail_max * crane.rail_direction, 0.1, 4),
+                                  ref);
+        set_color(rail, 0.25, 0.25, 0.3);
+      }
+    }
+  }
+
+  // Bases as boxes spanning their exit points, exit points as spheres.
+  for (std::size_t b = 0; b < cell_.bases.size(); ++b) {
+    const auto& base = cell_.bases[b];
+    const model::Crane* crane = cell_.find_crane(base.crane);
+    if (!crane) continue;
+    double lo = 0.0, hi = 0.0;
+    for (const auto& e : base.exit_points) {
+      lo = std::min(lo, e.offset.x());
+      hi = std::max(hi, e.offset.x());
+    }
+    const Vec3 reference = base_reference_point(cell_, b, r_);
+    const Vec3 center = reference + 0.5 * (lo + hi) * crane->bridge_direction + Vec3(0, 0, 0.25);
+    auto body = box(Vec3(hi - lo + 0.6, 0.7, 0.4));
+    vtkNew<vtkMatrix4x4> frame;
+    const Vec3 up = crane->bridge_direction.cross(crane->rail_direction).normalized();
+    for (int row = 0; row < 3; ++row) {
+      frame->SetElement(row, 0, crane->bridge_direction[row]);
+      frame->SetElement(row, 1, crane->rail_direction[row]);
+      frame->SetElement(row, 2, up[row]);
+      frame->SetElement(row, 3, center[row]);
+    }
+    vtkNew<vtkTransform> t;
+    t->SetMatrix(frame);
+    body->SetUserTransform(t);
+    vtkActor* actor = addActor(moving_props_, body, {ElementKind::Base, base.id});
+    set_color(actor, 0.2, 0.45, 0.75);
+    for (std::size_t e = 0; e < base.exit_points.size(); ++e) {
+      vtkActor* point = addActor(moving_props_, sphere(exit_point_world(cell_, b, e, r_), kExitPointRadius),
+                                 {ElementKind::ExitPoint, base.exit_points[e].id});
+      set_color(point, 0.1, 0.1, 0.1);
+    }
+  }
+
+  // Platform: its shape, frame axes and anchors, placed at the pose.
+  {
+    const ElementRef ref{ElementKind::Platform, {}};
+    const auto t = placement(pose_.position, pose_.angles);
+    vtkSmartPointer<vtkActor> body;
+    if (const auto* b = std::get_if<model::BoxShape>(&cell_.platform.shape)) {
+      body = box(b->size);
+      auto local = vtkSmartPointer<vtkTransform>::New();
+      local->PostMultiply();
+      local->Identity();
+      local->Concatenate(placement(b->center, b->rotation));
+      local->Concatenate(t);
+      body->SetUserTransform(local);
+    } else if (const auto* m = std::get_if<model::MeshShape>(&cell_.platform.shape)) {
+      std::filesystem::path file(m->path);
+      if (file.is_relative() && !base_dir_.empty()) file = base_dir_ / file;
+      body = mesh_actor(file);
+      if (body) {
+        auto local = vtkSmartPointer<vtkTransform>::New();
+        local->PostMultiply();
+        local->Scale(m->scale, m->scale, m->scale);
+        local->Concatenate(placement(m->translation, m->rotation));
+        local->Concatenate(t);
+        body->SetUserTransform(local);
+      }
+    }
+    if (vtkActor* a = addActor(moving_props_, body, ref)) {
+      set_color(a, kPlatformColor);
+      a->GetProperty()->SetAmbient(0.35);
+    }
+    const double axis_colors[3][3] = {{0.85, 0.1, 0.1}, {0.1, 0.7, 0.1}, {0.1, 0.2, 0.9}};
+    const auto rotation = compute::rotation_matrix(pose_.angles);
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 tip = pose_.position + rotation.col(k) * 1.4;
+      vtkActor* axis = addActor(moving_props_, tube(pose_.position, tip, 0.03, 8), ref);
+      set_color(axis, axis_colors[k]);
+    }
+    for (const auto& anchor : cell_.platform.anchors) {
+      vtkActor* a = addActor(moving_props_, sphere(anchor_world(anchor, pose_), kAnchorRadius),
+                             {ElementKind::Anchor, anchor.id});
+      set_color(a, 0.15, 0.15, 0.15);
+    }
+  }
+
+  // Cables, coloured by tension.
+  double low = std::numeric_limits<double>::infinity(), high = 0.0;
+  for (std::size_t i = 0; i < eval_.tension_min.size(); ++i) {
+    low = std::min(low, eval_.tension_min[i]);
+    high = std::max(high, eval_.tension_max[i]);
+  }
+  if (!(high > low)) {
+    low = 0.0;
+    high = 1.0;
+  }
+  tension_colors_->SetTableRange(low, high);
+  color_bar_->SetVisibility(eval_.status == PoseEvaluation::Status::Feasible);
+  for (std::size_t i = 0; i < cell_.cables.size(); ++i) {
+    const auto& cable = cell_.cables[i];
+    Vec3 a = Vec3::Zero(), b = Vec3::Zero();
+    bool placed = false;
+    for (std::size_t base = 0; base < cell_.bases.size() && !placed; ++base) {
+      const auto& points = cell_.bases[base].exit_points;
+      for (std::size_t e = 0; e < points.size(); ++e) {
+        if (points[e].id == cable.exit_point) {
+          a = exit_point_world(cell_, base, e, r_);
+          placed = true;
+          break;
+        }
+      }
+    }
+    const model::Anchor* anchor = cell_.find_anchor(cable.anchor);
+    if (!placed || !anchor) {
+      cable_ends_.push_back(Vec3::Zero());
+      cable_ends_.push_back(Vec3::Zero());
+      cable_colors_.push_back({kNotComputedColor[0], kNotComputedColor[1], kNotComputedColor[2]});
+      continue;
+    }
+    b = anchor_world(*anchor, pose_);
+    cable_ends_.push_back(a);
+    cable_ends_.push_back(b);
+    std::array<double, 3> rgb{kNotComputedColor[0], kNotComputedColor[1], kNotComputedColor[2]};
+    if (eval_.status == PoseEvaluation::Status::Feasible && i < eval_.tension.size()) {
+      tension_colors_->GetColor(eval_.tension[i], rgb.data());
+    } else if (eval_.status == PoseEvaluation::Status::Infeasible) {
+      rgb = {kInfeasibleColor[0], kInfeasibleColor[1], kInfeasibleColor[2]};
+    }
+    cable_colors_.push_back(rgb);
+    vtkActor* actor = addActor(moving_props_, tube(a, b, kCableRadius, 12), {ElementKind::Cable, cable.id});
+    set_color(actor, rgb.data());
+    actor->GetProperty()->SetAmbient(0.3);
+  }
+
+  const char* status = eval_.status == PoseEvaluation::Status::Feasible     ? "Tensions: "
+                       : eval_.status == PoseEvaluation::Status::Infeasible ? "Tensions infeasible: "
+                                                                            : "Tensions not computed: ";
+  status_text_->SetInput((std::string(status) + eval_.message.toStdString()).c_str());
+}
+
+void CellScene::setBounds(const compute::ParameterVector& lower, const compute::ParameterVector& upper,
+                          bool stale) {
+  bounds_lower_ = lower;
+  bounds_upper_ = upper;
+  bounds_stale_ = stale;
+  buildBounds();
+}
+
+void CellScene::clearBounds() {
+  bounds_lower_.resize(0);
+  bounds_upper_.resize(0);
+  buildBounds();
+}
+
+void CellScene::buildBounds() {
+  clearGroup(bounds_props_);
+  if (bounds_lower_.size() == 0 || bounds_lower_.size() != bounds_upper_.size()) return;
+  for (std::size_t k = 0; k < cell_.parameters.size() && static_cast<Eigen::Index>(k) < bounds_lower_.size();
+       ++k) {
+    const auto& parameter = cell_.parameters[k];
+    const auto K = static_cast<Eigen::Index>(k);
+    const ElementRef ref{ElementKind::Parameter, parameter.id};
+    for (const auto& drive : parameter.drives) {
+      Vec3 start = Vec3::Zero(), axis = Vec3::UnitX();
+      if (drive.target == model::Drive::Target::Base) {
+        const model::MobileBase* base = cell_.find_base(drive.id);
+        if (!base) continue;
+        for (std::size_t c = 0; c < cell_.cranes.size(); ++c) {
+          if (cell_.cranes[c].id == base->crane) {
+            start = bridge_start(cell_, c, r_);
+            axis = cell_.cranes[c].bridge_direction;
+          }
+        }
+      } else {
+        const model::Crane* crane = cell_.find_crane(drive.id);
+        if (!crane) continue;
+        start = crane->bridge_origin;
+        axis = crane->rail_direction;
+      }
+      const Vec3 lift(0, 0, 0.75);
+      const Vec3 a = start + (drive.origin + drive.direction * bounds_lower_[K]) * axis + lift;
+      const Vec3 b = start + (drive.origin + drive.direction * bounds_upper_[K]) * axis + lift;
+      vtkActor* interval = addActor(bounds_props_, tube(a, b, 0.12, 12), ref);
+      if (bounds_stale_) {
+        set_color(interval, 0.6, 0.6, 0.6, 0.8);
+      } else {
+        set_color(interval, 0.1, 0.75, 0.25);
+      }
+      const double value = K < r_.size() ? r_[K] : parameter.initial;
+      const Vec3 marker = start + (drive.origin + drive.direction * value) * axis + lift;
+      vtkActor* dot = addActor(bounds_props_, sphere(marker, 0.22), ref);
+      set_color(dot, 0.95, 0.2, 0.6);
+    }
+  }
+}
+
+void CellScene::setSelection(const ElementRef& ref) {
+  selection_ = ref;
+  updateHighlight();
+}
+
+void CellScene::updateHighlight() {
+  double bounds[6] = {VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX,
+                      VTK_DOUBLE_MIN, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN};
+  bool found = false;
+  if (selection_.valid()) {
+    for (const auto& [prop, ref] : elements_) {
+      if (ref != selection_) continue;
+      auto* actor = vtkActor::SafeDownCast(prop);
+      if (!actor) continue;
+      const double* b = actor->GetBounds();
+      for (int k = 0; k < 3; ++k) {
+        bounds[2 * k] = std::min(bounds[2 * k], b[2 * k]);
+        bounds[2 * k + 1] = std::max(bounds[2 * k + 1], b[2 * k + 1]);
+      }
+      found = true;
+    }
+  }
+  if (!found) {
+    highlight_->VisibilityOff();
+    return;
+  }
+  const double pad = 0.08;
+  highlight_source_->SetBounds(bounds[0] - pad, bounds[1] + pad, bounds[2] - pad, bounds[3] + pad,
+                               bounds[4] - pad, bounds[5] + pad);
+  highlight_->VisibilityOn();
+}
+
+ElementRef CellScene::pick(int display_x, int display_y) {
+  vtkNew<vtkCellPicker> picker;
+  picker->SetTolerance(0.004);
+  if (!picker->Pick(display_x, display_y, 0.0, renderer_)) return {};
+  return elementOf(picker->GetViewProp());
+}
+
+ElementRef CellScene::elementOf(vtkProp* prop) const {
+  const auto it = elements_.find(prop);
+  return it == elements_.end() ? ElementRef{} : it->second;
+}
+
+void CellScene::setCameraView(CameraView view) {
+  vtkCamera* camera = renderer_->GetActiveCamera();
+  const Vec3 center = cell_.building.min_corner + 0.5 * cell_.building.size;
+  Vec3 direction = Vec3(1, -1.4, 0.9).normalized();
+  Vec3 up = Vec3::UnitZ();
+  switch (view) {
+    case CameraView::Top:
+      direction = Vec3::UnitZ();
+      up = Vec3::UnitY();
+      break;
+    case CameraView::Front:
+      direction = -Vec3::UnitY();
+      break;
+    case CameraView::Side:
+      direction = Vec3::UnitX();
+      break;
+    case CameraView::Iso:
+      break;
+  }
+  const double distance = std::max(1.0, cell_.building.size.norm()) * 2.0;
+  const Vec3 position = center + direction * distance;
+  camera->SetFocalPoint(center.data());
+  camera->SetPosition(position.data());
+  camera->SetViewUp(up.data());
+  fitAll();
+}
+
+void CellScene::fitAll() {
+  // Fit the building, not the colour bar or text.
+  const Vec3 lo = cell_.building.min_corner, hi = cell_.building.max_corner();
+  double bounds[6] = {lo.x(), hi.x(), lo.y(), hi.y(), lo.z(), hi.z() + 0.6};
+  renderer_->ResetCamera(bounds);
+  renderer_->GetActiveCamera()->Zoom(1.15);
+  renderer_->ResetCameraClippingRange();
+}
+
+std::optional<std::array<double, 2>> CellScene::project(const Vec3& world) const {
+  if (!renderer_->GetRenderWindow()) return std::nullopt;
+  vtkNew<vtkCoordinate> coordinate;
+  coordinate->SetCoordinateSystemToWorld();
+  coordinate->SetValue(world.x(), world.y(), world.z());
+  const double* d = coordinate->GetComputedDoubleDisplayValue(renderer_);
+  return std::array<double, 2>{d[0], d[1]};
+}
+
+Vec3 CellScene::cableMidpoint(std::size_t cable) const {
+  if (2 * cable + 1 >= cable_ends_.size()) return Vec3::Zero();
+  return 0.5 * (cable_ends_[2 * cable] + cable_ends_[2 * cable + 1]);
+}
+
+double CellScene::colorBarMin() const { return tension_colors_->GetTableRange()[0]; }
+double CellScene::colorBarMax() const { return tension_colors_->GetTableRange()[1]; }
+
+}  // namespace cablecell::widgets

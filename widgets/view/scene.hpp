@@ -1,0 +1,117 @@
+// The cell as VTK actors: floor grid, translucent walls, bridges, bases with their exit
+// points, cables coloured by tension, the platform with its frame and anchors, obstacles and
+// the workspace box with its discretised positions. GUI thread only.
+#pragma once
+
+#include "cablecell/compute/types.hpp"
+#include "cablecell/model/cell.hpp"
+#include "widgets/document/element.hpp"
+#include "widgets/document/pose_evaluation.hpp"
+
+#include <vtkActor.h>
+#include <vtkLookupTable.h>
+#include <vtkOutlineSource.h>
+#include <vtkProp.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkSmartPointer.h>
+#include <vtkTextActor.h>
+
+#include <QString>
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+namespace cablecell::widgets {
+
+// Where the moving parts are for a configuration r (the same rules as compute::CellGeometry:
+// a parameter's drive sets a base's s or a crane's p; otherwise the fixed value).
+double crane_rail_position(const model::Cell& cell, std::size_t crane, const compute::ParameterVector& r);
+double base_bridge_position(const model::Cell& cell, std::size_t base, const compute::ParameterVector& r);
+model::Vec3 bridge_start(const model::Cell& cell, std::size_t crane, const compute::ParameterVector& r);
+model::Vec3 base_reference_point(const model::Cell& cell, std::size_t base,
+                                 const compute::ParameterVector& r);
+model::Vec3 exit_point_world(const model::Cell& cell, std::size_t base, std::size_t exit_point,
+                             const compute::ParameterVector& r);
+model::Vec3 anchor_world(const model::Anchor& anchor, const compute::Pose& pose);
+
+enum class CameraView { Top, Front, Side, Iso };
+
+// Colours the user reads: grey when no tension was computed, red when infeasible.
+inline constexpr double kNotComputedColor[3] = {0.55, 0.55, 0.55};
+inline constexpr double kInfeasibleColor[3] = {0.9, 0.05, 0.05};
+inline constexpr double kPlatformColor[3] = {0.95, 0.55, 0.15};
+
+class CellScene {
+ public:
+  CellScene();
+  ~CellScene();
+  CellScene(const CellScene&) = delete;
+  CellScene& operator=(const CellScene&) = delete;
+
+  [[nodiscard]] vtkRenderer* renderer() const { return renderer_; }
+
+  // Rebuilds everything; `base_dir` resolves relative mesh paths.
+  void setCell(const model::Cell& cell, const std::filesystem::path& base_dir);
+  // Moves the bridges, bases, cables and platform; colours the cables.
+  void setConfiguration(const compute::ParameterVector& r, const compute::Pose& pose,
+                        const PoseEvaluation& eval);
+  void setSelection(const ElementRef& ref);
+  // Bounds on r drawn as intervals on the bridges (green; grey when stale) with the current r
+  // marked on each.
+  void setBounds(const compute::ParameterVector& lower, const compute::ParameterVector& upper, bool stale);
+  void clearBounds();
+  [[nodiscard]] bool hasBounds() const { return bounds_lower_.size() > 0; }
+  [[nodiscard]] const ElementRef& selection() const { return selection_; }
+
+  // The element under a display position (VTK pixels, origin bottom left); None for nothing.
+  ElementRef pick(int display_x, int display_y);
+  [[nodiscard]] ElementRef elementOf(vtkProp* prop) const;
+
+  void setCameraView(CameraView view);
+  void fitAll();
+
+  // For tests and the screenshot script.
+  [[nodiscard]] std::optional<std::array<double, 2>> project(const model::Vec3& world) const;
+  [[nodiscard]] model::Vec3 cableMidpoint(std::size_t cable) const;
+  [[nodiscard]] const std::vector<std::array<double, 3>>& cableColors() const { return cable_colors_; }
+  [[nodiscard]] double colorBarMin() const;
+  [[nodiscard]] double colorBarMax() const;
+
+ private:
+  void clearGroup(std::vector<vtkSmartPointer<vtkProp>>& group);
+  vtkActor* addActor(std::vector<vtkSmartPointer<vtkProp>>& group, vtkSmartPointer<vtkActor> actor,
+                     const ElementRef& ref);
+  void buildStatic();
+  void buildMoving();
+  void updateHighlight();
+  void buildBounds();
+
+  model::Cell cell_;
+  std::filesystem::path base_dir_;
+  compute::ParameterVector r_;
+  compute::Pose pose_;
+  PoseEvaluation eval_;
+  ElementRef selection_;
+
+  vtkSmartPointer<vtkRenderer> renderer_;
+  vtkSmartPointer<vtkLookupTable> tension_colors_;
+  vtkSmartPointer<vtkScalarBarActor> color_bar_;
+  vtkSmartPointer<vtkTextActor> status_text_;
+  vtkSmartPointer<vtkActor> highlight_;
+  vtkSmartPointer<vtkOutlineSource> highlight_source_;
+  std::vector<vtkSmartPointer<vtkProp>> static_props_;
+  std::vector<vtkSmartPointer<vtkProp>> moving_props_;
+  std::vector<vtkSmartPointer<vtkProp>> bounds_props_;
+  compute::ParameterVector bounds_lower_, bounds_upper_;
+  bool bounds_stale_ = false;
+  std::unordered_map<vtkProp*, ElementRef> elements_;
+  std::vector<model::Vec3> cable_ends_;  // exit point then anchor, per cable
+  std::vector<std::array<double, 3>> cable_colors_;
+  bool camera_placed_ = false;
+};
+
+}  // namespace cablecell::widgets
