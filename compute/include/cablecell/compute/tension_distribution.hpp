@@ -1,8 +1,10 @@
 // Tension distribution: tensions τ with W τ = f and τ_min <= τ <= τ_max.
-// For m = n + 2 cables (the paper's 8 cables, 6 DOF) the feasible set is a convex polygon in
-// the 2-D null space of W; we return its area centroid (Lamaury & Gouttefarde 2013), which moves
-// continuously with the pose. For any other m a general method finds a feasible τ when one
-// exists. Nothing here allocates on the heap.
+// All solutions of W τ = f are τ = τ_p + N λ (τ_p the minimum-norm solution, N an orthonormal
+// basis of ker W). For m = n + 2 cables (the paper's 8 cables, 6 DOF) the feasible set is a
+// convex polygon in λ; we return its area centroid (Lamaury & Gouttefarde 2013), which moves
+// continuously with the pose. For any other m we return the feasible τ nearest to the middle of
+// the limits, min ||τ - (τ_min + τ_max)/2||² (a dual active-set QP, Goldfarb & Idnani 1983),
+// which exists and is found whenever any feasible τ exists. Nothing here allocates on the heap.
 #pragma once
 
 #include "cablecell/compute/types.hpp"
@@ -20,44 +22,123 @@ enum class TensionStatus : std::uint8_t {
 
 const char* to_string(TensionStatus status);
 
+// Limits are met when every τ_i is within this many newtons of [τ_min,i, τ_max,i], relative to
+// the largest limit: 1e-9 · max |limit| (31 µN for the paper's 31 kN cables).
+inline constexpr double kTensionTolerance = 1e-9;
+
 struct TensionDistribution {
   TensionStatus status = TensionStatus::Infeasible;
-  CableVector tension;        // the chosen τ (valid when Feasible)
-  // Polygon of feasible λ in the null space (m = n + 2 only), counter-clockwise.
+  // Feasible: the chosen τ. Infeasible: the least-violating τ (it maximises the smallest
+  // distance to the limits, i.e. it misses them by `margin` at worst). RankDeficient: zeros.
+  CableVector tension;
+  // Polygon of feasible λ in the null space (m = n + 2 only), counter-clockwise. Empty when
+  // Infeasible; one or two vertices when it degenerates to a point or a segment (area 0).
   std::array<Vec2, 2 * kMaxCables> vertices{};
   int vertex_count = 0;
-  double area = 0;            // polygon area in λ-space (0 at the border of the workspace)
-  std::uint32_t binding_mask = 0;   // bit i: cable i's bound is an edge of the polygon
-  std::uint32_t conflict_mask = 0;  // when Infeasible: cables whose bounds cannot be met together
+  double area = 0;  // polygon area in λ-space, N² (0 at the border of the workspace)
+  // Feasible: bit i set when a limit of cable i is an edge of the polygon (m = n + 2) or is
+  // active at the chosen τ (other m).
+  std::uint32_t binding_mask = 0;
+  // Infeasible: bit i set when cable i's limits are violated by the least-violating τ; widening
+  // the limits of exactly these cables by |margin| makes that τ feasible.
+  std::uint32_t conflict_mask = 0;
   // Smallest distance of τ to its limits, min_i min(τ_i - τ_min,i, τ_max,i - τ_i) (N);
-  // negative when Infeasible (by how much the best τ found misses).
+  // negative when Infeasible: the best τ misses its limits by -margin at worst.
+  // -infinity when RankDeficient.
   double margin = 0;
   [[nodiscard]] bool feasible() const { return status == TensionStatus::Feasible; }
 };
 
+namespace detail {
+// One bound line of the polygon walk: normal · λ <= offset, the normal of unit length.
+struct BoundLine {
+  Vec2 normal = Vec2::Zero();
+  double scale = 0;        // 1 / |n_i|: turns a tension offset into a λ-distance
+  std::int8_t cable = -1;  // -1 for the four lines of the bounding box
+  bool upper = false;      // τ_i <= τ_max,i (else τ_i >= τ_min,i)
+};
+// The 2m bound lines of the strips lower_i <= n_i · λ <= upper_i and 4 box lines, in increasing
+// angle of their outward normals. Depends on the rows n_i of N only (the pose).
+struct BoundLines {
+  std::array<BoundLine, 2 * kMaxCables + 4> lines{};
+  int count = 0;
+  std::uint32_t constant = 0;  // cables whose row of N vanishes: τ_i = τ_p,i whatever λ
+  // The two most independent rows: their parallelogram bounds the polygon (sets the box).
+  int box_a = -1, box_b = -1;
+  double box_gain = 0;  // || [n_a; n_b]⁻¹ ||_∞
+};
+}  // namespace detail
+
 // W factored once per pose, then solved for many wrenches (the 64 acceleration cases of a pose).
 class TensionSolver {
  public:
-  // Returns false when W is rank deficient (then solve() reports RankDeficient).
+  // Returns false when W is rank deficient: fewer than 6 cables, a zero-length chord (a zero
+  // force column), non-finite entries, or rank W < 6 (then solve() reports RankDeficient).
   bool factor(const WrenchMatrix& w);
+  // std::invalid_argument when the wrench or the limits are not finite or have the wrong size.
   [[nodiscard]] TensionDistribution solve(const Vec6& wrench, const CableVector& tension_min,
                                           const CableVector& tension_max) const;
-  // Only whether a feasible τ exists (faster: no centroid).
+  // Only whether a feasible τ exists (faster: no centroid). Same answer as solve().feasible().
   [[nodiscard]] bool feasible(const Vec6& wrench, const CableVector& tension_min,
                               const CableVector& tension_max) const;
-  [[nodiscard]] int cable_count() const;
+  [[nodiscard]] int cable_count() const { return cable_count_; }
+  [[nodiscard]] bool full_rank() const { return full_rank_; }
+  // W⁺ (m x 6): τ_p = W⁺ f.
+  [[nodiscard]] const Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxCables, 6>& pseudo_inverse() const {
+    return pseudo_inverse_;
+  }
+  // Orthonormal basis of ker W (m x (m - 6)).
+  [[nodiscard]] const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCables, kMaxCables>&
+  null_basis() const {
+    return null_basis_;
+  }
 
  private:
-  WrenchMatrix w_;
   Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxCables, 6> pseudo_inverse_;  // W⁺ (m x 6)
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCables, kMaxCables> null_basis_;
+  // m = n + 2: the bound lines in angular order, fixed per pose so that each wrench costs one
+  // linear walk.
+  detail::BoundLines lines_;
+  int cable_count_ = 0;
   int null_dimension_ = 0;
   bool full_rank_ = false;
 };
 
 // One call: factor and solve.
 TensionDistribution distribute_tensions(const WrenchMatrix& w, const Vec6& wrench,
-                                        const CableVector& tension_min,
-                                        const CableVector& tension_max);
+                                        const CableVector& tension_min, const CableVector& tension_max);
 
+// Building blocks, exposed for tests and cross-checks.
+namespace detail {
+
+// A convex polygon in λ-space (counter-clockwise) with the cables whose lines are its edges.
+struct Polygon {
+  std::array<Vec2, 2 * kMaxCables + 4> vertices{};
+  int vertex_count = 0;
+  std::uint32_t binding_mask = 0;
+};
+
+// The polygon {λ : lower_i <= rows_i · λ <= upper_i, i < m} by the edge walk (rows of length
+// > 0). Returns false when it is empty.
+bool feasible_polygon(const Vec2* rows, const double* lower, const double* upper, int m, Polygon& polygon);
+// The same polygon by clipping a large square with the 2m half-planes (Sutherland-Hodgman):
+// slower, simpler, the cross-check for the edge walk.
+bool clipped_polygon(const Vec2* rows, const double* lower, const double* upper, int m, Polygon& polygon);
+// Area (shoelace, closing edge included) and area centroid of a polygon. When the area is zero
+// (a point or a segment) the centroid is the centre of the perimeter (the midpoint of a segment).
+Vec2 area_centroid(const Vec2* vertices, int count, double& area);
+
+// The m = n + 2 distribution for a given particular solution τ_p and any basis N (m x 2) of
+// ker W, orthonormal or not: the centroid (hence τ) does not depend on the basis.
+TensionDistribution polygon_distribution(
+    const CableVector& particular, const Eigen::Matrix<double, Eigen::Dynamic, 2, 0, kMaxCables, 2>& basis,
+    const CableVector& tension_min, const CableVector& tension_max);
+// The general method for any m >= 6 from τ_p and an orthonormal N (m x (m - 6)): the feasible
+// τ nearest to the middle of the limits.
+TensionDistribution nearest_distribution(
+    const CableVector& particular,
+    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCables, kMaxCables>& basis,
+    const CableVector& tension_min, const CableVector& tension_max);
+
+}  // namespace detail
 }  // namespace cablecell::compute
