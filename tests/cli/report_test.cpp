@@ -1,0 +1,151 @@
+// End-to-end test of `cablecell report` on the paper cell: exit code, JSON fields checked
+// against each other, the files written, and the paper's ordering of the three energies.
+#include "cablecell/model/examples.hpp"
+#include "run_process.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+cablecell::testing::ProcessResult cablecell_run(std::vector<std::string> args) {
+  args.insert(args.begin(), CABLECELL_BINARY);
+  return cablecell::testing::run_process(args);
+}
+
+std::string read(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class Report : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("cablecell-report-" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(Report, PaperExampleJsonFilesAndOrdering) {
+  const fs::path out = dir_ / "out";
+  const auto r = cablecell_run({"report", "--example", "paper-2014", "--json", "--out", out.string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["status"], "complete");
+  EXPECT_EQ(j["trajectory"], "paper-trajectory");
+  EXPECT_EQ(j["parameters"].size(), 4U);
+  EXPECT_GT(j["trajectory_samples"].get<int>(), 1000);
+
+  const double e_min = j["E_OffM_J"], e_opt = j["E_Offline_J"], e_on = j["E_Online_J"];
+  EXPECT_EQ(j["energy"]["r_min"]["total_J"].get<double>(), e_min);
+  EXPECT_EQ(j["energy"]["online"]["total_J"].get<double>(), e_on);
+  // The paper's energies are ~4e5 J; a reconstruction of the same cell lands in that decade.
+  EXPECT_GT(e_min, 1e5);
+  EXPECT_LT(e_min, 1e6);
+  EXPECT_NEAR(j["saving_offline"].get<double>(), (e_min - e_opt) / e_min, 1e-12);
+  EXPECT_NEAR(j["saving_online"].get<double>(), (e_opt - e_on) / e_opt, 1e-12);
+  EXPECT_EQ(j["paper"]["E_OffM_J"].get<double>(), 4.5556e5);
+  EXPECT_EQ(j["paper"]["saving_online"].get<double>(), 0.017187);
+
+  // E_OffM >= E_Offline >= E_Online always; strictly when B_r has room to move in.
+  EXPECT_GE(e_min, e_opt);
+  EXPECT_GE(e_opt, e_on);
+  const auto& lower = j["bounds"]["r_min"];
+  const auto& upper = j["bounds"]["r_max"];
+  bool box_has_interior = true;
+  for (std::size_t k = 0; k < lower.size(); ++k)
+    box_has_interior &= upper[k].get<double>() > lower[k].get<double>();
+  if (box_has_interior) {
+    EXPECT_TRUE(j["ordering_holds"].get<bool>());
+    EXPECT_GT(e_min, e_opt);
+    EXPECT_GT(e_opt, e_on);
+  }
+  EXPECT_GT(j["seconds"]["total"].get<double>(), 0.0);
+
+  // Files: report.json equals the printed report (but for the files list), the CSV has one row
+  // per sample, the plots are SVG with axes and a legend.
+  ASSERT_EQ(j["files"].size(), 6U);
+  for (const char* name :
+       {"report.json", "samples.csv", "trajectory.svg", "parameters.svg", "energy.svg", "power.svg"}) {
+    EXPECT_TRUE(fs::exists(out / name)) << name;
+  }
+  const json written = json::parse(read(out / "report.json"));
+  EXPECT_EQ(written["E_Online_J"].get<double>(), e_on);
+  std::istringstream csv(read(out / "samples.csv"));
+  std::string header, line;
+  std::getline(csv, header);
+  EXPECT_EQ(header.rfind("t_s,x_m,y_m,z_m,theta_x_deg,theta_y_deg,theta_z_deg,r_min_r1_m", 0), 0U) << header;
+  EXPECT_NE(header.find("online_E_cumulative_J"), std::string::npos);
+  int rows = 0;
+  std::string last;
+  while (std::getline(csv, line)) {
+    ++rows;
+    last = line;
+  }
+  EXPECT_EQ(rows, j["trajectory_samples"].get<int>());
+  // The last cell of the last row is the online cumulative energy.
+  EXPECT_NEAR(std::stod(last.substr(last.rfind(',') + 1)), e_on, 1e-6 * e_on);
+  const std::string svg = read(out / "energy.svg");
+  EXPECT_EQ(svg.rfind("<?xml", 0), 0U);
+  EXPECT_NE(svg.find("E_Online"), std::string::npos);
+  EXPECT_NE(svg.find("<polyline"), std::string::npos);
+  EXPECT_NE(svg.find("energy (J)"), std::string::npos);
+}
+
+TEST_F(Report, HumanTableBesideThePaper) {
+  const auto r = cablecell_run({"report", "--example", "paper-2014"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("E_ΣOffM"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("4.5556e+05 J"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("15.23 %"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1.7187 %"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("40-50 min"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("E_OffM > E_Offline > E_Online:"), std::string::npos) << r.out;
+}
+
+TEST_F(Report, BadInputExitsTwo) {
+  auto r = cablecell_run({"report", "--example", "paper-2014", "--trajectory", "nowhere"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("'nowhere'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("paper-trajectory"), std::string::npos) << r.err;
+  r = cablecell_run({"report", "--example", "paper-2014", "--mode", "sideways"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--mode: 'sideways'"), std::string::npos) << r.err;
+  r = cablecell_run({"report", "--example", "paper-2014", "--iterations", "0"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--iterations: '0'"), std::string::npos) << r.err;
+  r = cablecell_run({"report", (dir_ / "missing.json").string()});
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+// A trajectory that leaves the performance set far enough to be infeasible: exit 1, with the
+// first bad sample named.
+TEST_F(Report, InfeasibleTrajectoryExitsOne) {
+  json cell = json::parse(cablecell::model::example_json("paper-2014"));
+  auto& traj = cell["trajectories"][0];
+  // Out to x = 9 m, beyond every exit point (they sit within |x| < 7.6 m at r_min): the cables
+  // cannot pull the platform that far sideways.
+  traj["via_points"][1] = json::array({9.0, -6.0, 3.5, 0, 0, 0});
+  const fs::path file = dir_ / "far.json";
+  std::ofstream(file) << cell.dump(2);
+  const auto r = cablecell_run({"report", file.string(), "--json"});
+  EXPECT_EQ(r.exit_code, 1) << r.err << r.out;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["status"], "infeasible");
+  EXPECT_NE(j["message"].get<std::string>().find("sample"), std::string::npos) << j["message"];
+  EXPECT_FALSE(j["energy"]["r_min"]["feasible"].get<bool>());
+  EXPECT_GT(j["energy"]["r_min"]["first_infeasible"].get<int>(), 0);
+}
+
+}  // namespace
