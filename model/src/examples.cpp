@@ -2,6 +2,7 @@
 
 #include "cablecell/model/cell_io.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
@@ -17,6 +18,8 @@ std::vector<std::string> example_names() {
   for (int i = 0; i < detail::kEmbeddedExampleCount; ++i) {
     names.emplace_back(detail::kEmbeddedExamples[i].first);
   }
+  // Alphabetical, so the plain paper cell comes before its variants.
+  std::sort(names.begin(), names.end());
   return names;
 }
 

@@ -648,7 +648,7 @@ std::optional<std::string> mesh_problem(const std::string& path, const std::file
   std::string why;
   for (const auto& p : mesh.problems) {
     if (!why.empty()) why += "; ";
-    why += p.value.empty() ? p.message : p.value + ": " + p.message;
+    why += p.message;  // names the file (and line) already
   }
   return why;
 #else

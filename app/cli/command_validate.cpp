@@ -1,0 +1,64 @@
+// `cablecell validate CELL.json [--json]`: every problem of a cell file, one a line.
+#include "cablecell/model/cell_io.hpp"
+#include "cli/commands.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <ostream>
+
+namespace cablecell::cli {
+namespace {
+
+int run_validate(const Arguments& args, Context& ctx) {
+  const std::string& path = args.positional.front();
+  const auto loaded = model::load_cell(path);
+  if (args.has("--json")) {
+    nlohmann::json j;
+    j["file"] = path;
+    j["valid"] = loaded.ok();
+    auto problems = nlohmann::json::array();
+    for (const auto& p : loaded.problems) {
+      problems.push_back({{"pointer", p.pointer}, {"value", p.value}, {"message", p.message}});
+    }
+    j["problems"] = problems;
+    if (loaded.ok()) {
+      const auto& c = *loaded.value;
+      j["summary"] = {{"cranes", c.cranes.size()},
+                      {"bases", c.bases.size()},
+                      {"parameters", c.parameters.size()},
+                      {"cables", c.cables.size()},
+                      {"performance_cases", c.performance_case_count()}};
+    }
+    ctx.out << j.dump(2) << '\n';
+    return loaded.ok() ? kOk : kBadInput;
+  }
+  if (loaded.ok()) {
+    const auto& c = *loaded.value;
+    ctx.out << path << ": valid (" << c.cranes.size() << " cranes, " << c.bases.size() << " bases, "
+            << c.parameters.size() << " parameters, " << c.cables.size() << " cables, "
+            << c.performance_case_count() << " performance cases)\n";
+    return kOk;
+  }
+  ctx.out << path << ": " << loaded.problems.size()
+          << (loaded.problems.size() == 1 ? " problem" : " problems") << '\n';
+  for (const auto& p : loaded.problems) ctx.out << p.to_string() << '\n';
+  return kBadInput;
+}
+
+}  // namespace
+
+Command make_validate_command() {
+  Command c;
+  c.name = "validate";
+  c.synopsis = "CELL.json [--json]";
+  c.description =
+      "Checks a cell file and lists every problem, one a line, each with the JSON pointer of the field, "
+      "the value found and what was expected. Exit status 0 when the cell is valid, 2 when it is not.";
+  c.options = {{"--json", "", "print {file, valid, problems: [{pointer, value, message}]} as JSON"}};
+  c.positional_min = 1;
+  c.positional_max = 1;
+  c.run = run_validate;
+  return c;
+}
+
+}  // namespace cablecell::cli
