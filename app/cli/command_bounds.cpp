@@ -1,8 +1,8 @@
 // `cablecell bounds` and `cablecell offline`: the box B_r and the offline optimum in it.
+#include "cablecell/compute/offline.hpp"
 #include "cli/analysis_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/terminal_progress.hpp"
-#include "cablecell/compute/offline.hpp"
 
 #include <iomanip>
 #include <ostream>
@@ -10,7 +10,8 @@
 namespace cablecell::cli {
 namespace {
 
-compute::BoundsOptions bounds_options(const model::Cell& cell, model::CableModel cable_model, const Arguments& args) {
+compute::BoundsOptions bounds_options(const model::Cell& cell, model::CableModel cable_model,
+                                      const Arguments& args) {
   compute::BoundsOptions o;
   o.cable_model = cable_model;
   o.step = cell.analysis.bound_step;
@@ -29,6 +30,8 @@ nlohmann::json bounds_json(const model::Cell& cell, const compute::BoundsResult&
     j["r_min"] = parameters_to_json(cell, b.lower);
     j["r_max"] = parameters_to_json(cell, b.upper);
     j["start"] = parameters_to_json(cell, b.start);
+    j["search_r_min"] = parameters_to_json(cell, b.search_lower);
+    j["search_r_max"] = parameters_to_json(cell, b.search_upper);
   }
   j["evaluations"] = b.evaluations;
   j["certification_points"] = b.certification_points;
@@ -39,16 +42,23 @@ nlohmann::json bounds_json(const model::Cell& cell, const compute::BoundsResult&
 }
 
 void print_bounds(std::ostream& o, const model::Cell& cell, const compute::BoundsResult& b) {
-  o << "bounds: " << compute::to_string(b.status) << (b.shrunk ? " (box shrunk during certification)" : "") << '\n';
+  o << "bounds: " << compute::to_string(b.status) << (b.shrunk ? " (box shrunk during certification)" : "")
+    << '\n';
   if (b.status == compute::BoundsStatus::NoFeasiblePoint) return;
   o << "  parameter      r_min      r_max     limits\n" << std::fixed;
   for (Eigen::Index k = 0; k < b.lower.size(); ++k) {
     const auto& p = cell.parameters[static_cast<std::size_t>(k)];
-    o << "  " << std::left << std::setw(10) << p.id << std::right << std::setprecision(4) << std::setw(10) << b.lower[k]
-      << std::setw(11) << b.upper[k] << "     [" << std::setprecision(2) << p.lower << ", " << p.upper << "] m\n";
+    o << "  " << std::left << std::setw(10) << p.id << std::right << std::setprecision(4) << std::setw(10)
+      << b.lower[k] << std::setw(11) << b.upper[k] << "     [" << std::setprecision(2) << p.lower << ", "
+      << p.upper << "] m\n";
   }
-  o << "  " << b.evaluations << " feasibility checks (" << b.certification_points << " for certification); r_max in "
-    << std::setprecision(3) << b.seconds_upper << " s, all in " << b.seconds_total << " s\n";
+  if (b.shrunk) {
+    o << "  the search reached r_min " << format_vector(b.search_lower, 4) << " and r_max "
+      << format_vector(b.search_upper, 4) << "; not every configuration between them is feasible\n";
+  }
+  o << "  " << b.evaluations << " feasibility checks (" << b.certification_points
+    << " for certification); r_max in " << std::setprecision(3) << b.seconds_upper << " s, all in "
+    << b.seconds_total << " s\n";
 }
 
 struct Run {
@@ -74,7 +84,8 @@ int run_bounds(const Arguments& args, Context& ctx) {
   if (!run) return kBadInput;
   const auto& cell = run->loaded->cell;
   TerminalProgress progress(ctx.err, args.has("--progress") || (ctx.terminal && !args.has("--json")));
-  const auto result = compute::find_bounds(run->analysis->evaluator, bounds_options(cell, run->cable_model, args), progress);
+  const auto result =
+      compute::find_bounds(run->analysis->evaluator, bounds_options(cell, run->cable_model, args), progress);
   progress.finish();
   if (args.has("--json")) {
     nlohmann::json j = bounds_json(cell, result);
@@ -93,14 +104,16 @@ int run_offline(const Arguments& args, Context& ctx) {
   if (!run) return kBadInput;
   const auto& cell = run->loaded->cell;
   TerminalProgress progress(ctx.err, args.has("--progress") || (ctx.terminal && !args.has("--json")));
-  const auto bounds = compute::find_bounds(run->analysis->evaluator, bounds_options(cell, run->cable_model, args), progress);
+  const auto bounds =
+      compute::find_bounds(run->analysis->evaluator, bounds_options(cell, run->cable_model, args), progress);
   compute::OfflineResult offline;
   if (bounds.certified()) {
     compute::OfflineOptions options;
     options.cable_model = run->cable_model;
     options.max_evaluations = cell.analysis.offline_max_evaluations;
-    offline = compute::optimise_offline(run->analysis->geometry, compute::boundary_poses(cell.performance), bounds.lower,
-                                        bounds.upper, options, progress, {}, cell.analysis.bound_tolerance);
+    offline = compute::optimise_offline(run->analysis->geometry, compute::boundary_poses(cell.performance),
+                                        bounds.lower, bounds.upper, options, progress, {},
+                                        cell.analysis.bound_tolerance);
   } else {
     offline.message = "no certified bounds: " + std::string(compute::to_string(bounds.status));
   }
@@ -144,15 +157,18 @@ int run_offline(const Arguments& args, Context& ctx) {
     o << "offline: " << offline.message << '\n';
     return kInfeasible;
   }
-  o << std::fixed << "offline optimum (global criterion over " << offline.poses.size() << " boundary poses):\n";
-  o << "  r_opt = " << format_vector(offline.r_opt, 4) << "  F(r_opt) = " << std::scientific << std::setprecision(4)
-    << offline.criterion << std::fixed << "  (" << offline.optimiser_status << ")\n";
+  o << std::fixed << "offline optimum (global criterion over " << offline.poses.size()
+    << " boundary poses):\n";
+  o << "  r_opt = " << format_vector(offline.r_opt, 4) << "  F(r_opt) = " << std::scientific
+    << std::setprecision(4) << offline.criterion << std::fixed << "  (" << offline.optimiser_status << ")\n";
   o << "  BOBYQA cross-check: r = " << format_vector(offline.cross_check_r, 4) << "  F = " << std::scientific
     << offline.cross_check_criterion << std::fixed << '\n';
-  o << "  r_opt " << (offline.on_upper_bounds ? "lies on" : "does not lie on") << " the upper bounds (max distance "
-    << std::setprecision(4) << offline.distance_to_upper << " m; the paper: r_opt = r_max)\n";
+  o << "  r_opt " << (offline.on_upper_bounds ? "lies on" : "does not lie on")
+    << " the upper bounds (max distance " << std::setprecision(4) << offline.distance_to_upper
+    << " m; the paper: r_opt = r_max)\n";
   o << "  sum of tensions over the poses at r_opt: " << std::setprecision(0) << offline.f_sum_opt << " N; "
-    << offline.evaluations << " tension distributions in " << std::setprecision(3) << offline.seconds << " s\n";
+    << offline.evaluations << " tension distributions in " << std::setprecision(3) << offline.seconds
+    << " s\n";
   return kOk;
 }
 
@@ -167,17 +183,27 @@ std::vector<OptionSpec> common_options() {
 }  // namespace
 
 Command make_bounds_command() {
-  return Command{"bounds", "CELL.json [options]",
-                 "Finds the bounds r_min, r_max on the reconfiguration parameters (paper eq. 8, section VI) and "
-                 "certifies the box: every corner and a seeded sample of interior points are feasible.",
-                 common_options(), 0, 1, run_bounds};
+  return Command{
+      "bounds",
+      "CELL.json [options]",
+      "Finds the bounds r_min, r_max on the reconfiguration parameters (paper eq. 8, section VI) and "
+      "certifies the box: every corner and a seeded sample of interior points are feasible.",
+      common_options(),
+      0,
+      1,
+      run_bounds};
 }
 
 Command make_offline_command() {
-  return Command{"offline", "CELL.json [options]",
-                 "Finds the bounds, then the offline optimum r_opt that minimises the sum of cable tensions over the "
-                 "boundary poses by the global criterion (paper eq. 11-12).",
-                 common_options(), 0, 1, run_offline};
+  return Command{
+      "offline",
+      "CELL.json [options]",
+      "Finds the bounds, then the offline optimum r_opt that minimises the sum of cable tensions over the "
+      "boundary poses by the global criterion (paper eq. 11-12).",
+      common_options(),
+      0,
+      1,
+      run_offline};
 }
 
 }  // namespace cablecell::cli

@@ -67,6 +67,8 @@ class BoundSearch {
     progress_.stage("lower bounds");
     result.lower = push(*start, -1.0);
     if (cancelled()) return finish(result, BoundsStatus::Cancelled, t0);
+    result.search_lower = result.lower;
+    result.search_upper = result.upper;
     result.notes.push_back("r_max " + format(result.upper) + ", r_min " + format(result.lower) +
                            " before certification");
 
@@ -171,58 +173,81 @@ class BoundSearch {
     return r;
   }
 
-  std::vector<ParameterVector> certification_points(const BoundsResult& result) const {
-    std::vector<ParameterVector> points;
-    const auto p = static_cast<unsigned>(result.lower.size());
+  // Every corner, then a seeded sample of interior points (the same unit-cube fractions for
+  // every box, so shrinking compares like with like). Stops at the first failure.
+  bool box_is_feasible(const ParameterVector& lower, const ParameterVector& upper, BoundsResult& result,
+                       std::string* failing) {
+    const auto p = static_cast<unsigned>(lower.size());
+    auto check = [&](const ParameterVector& q) {
+      ++result.certification_points;
+      if (feasible(q)) return true;
+      if (failing != nullptr) *failing = format(q);
+      return false;
+    };
     for (unsigned corner = 0; corner < (1U << p); ++corner) {
-      ParameterVector r = result.lower;
+      ParameterVector q = lower;
       for (unsigned k = 0; k < p; ++k) {
-        if ((corner >> k) & 1U) r[k] = result.upper[k];
+        if ((corner >> k) & 1U) q[k] = upper[k];
       }
-      points.push_back(r);
+      if (!check(q) || cancelled()) return false;
     }
-    std::mt19937_64 rng(options_.seed + 1);
-    std::uniform_real_distribution<double> unit(0.0, 1.0);
-    for (int s = 0; s < options_.certification_samples; ++s) {
-      ParameterVector r = result.lower;
-      for (unsigned k = 0; k < p; ++k) r[k] += unit(rng) * (result.upper[k] - result.lower[k]);
-      points.push_back(r);
+    for (const auto& unit : samples_) {
+      const ParameterVector q = lower + unit.cwiseProduct(upper - lower);
+      if (!check(q) || cancelled()) return false;
     }
-    return points;
+    return true;
   }
 
-  // Every corner and a seeded sample of interior points must be feasible. r_max is feasible by
-  // construction (and is where the offline optimum lies for suspended cells), so a failing box
-  // shrinks its lower side towards r_max until every point passes.
+  // The feasible set need not contain the box [r_min, r_max]: coupled parameters may tolerate
+  // moving together but not apart, and one group's limit may depend on the others. When a
+  // point fails, the box is scaled by γ about a feasible point p just below r_max, with γ the
+  // largest value bisection finds for which every corner and sample pass. γ -> 0 leaves the
+  // single feasible point p, so a certified box always exists once r_max does.
   void certify(BoundsResult& result) {
-    for (int attempt = 0; attempt < 12; ++attempt) {
-      const auto points = certification_points(result);
-      bool all = true;
-      std::size_t checked = 0;
-      for (const auto& q : points) {
-        ++checked;
-        ++result.certification_points;
-        if (!feasible(q)) {
-          all = false;
-          result.notes.push_back("certification: " + format(q) + " is infeasible; lower bounds move towards r_max");
-          break;
-        }
-        if (cancelled()) return;
-        progress_.progress(static_cast<double>(checked) / static_cast<double>(points.size()));
-      }
-      if (all) return;
-      result.shrunk = true;
-      result.lower = result.upper - 0.75 * (result.upper - result.lower);
-      if ((result.upper - result.lower).maxCoeff() <= options_.tolerance) {
-        result.lower = result.upper;
+    std::mt19937_64 rng(options_.seed + 1);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    samples_.clear();
+    for (int s = 0; s < options_.certification_samples; ++s) {
+      ParameterVector q(result.lower.size());
+      for (Eigen::Index k = 0; k < q.size(); ++k) q[k] = unit(rng);
+      samples_.push_back(q);
+    }
+    std::string failing;
+    if (box_is_feasible(result.lower, result.upper, result, &failing)) return;
+    if (cancelled()) return;
+    result.shrunk = true;
+    result.notes.push_back("certification: " + failing + " is infeasible; the box shrinks");
+
+    const ParameterVector full_lower = result.lower, full_upper = result.upper;
+    ParameterVector core = full_upper;
+    for (const double eta : {0.02, 0.05, 0.1, 0.2, 0.4}) {
+      const ParameterVector candidate = full_upper - eta * (full_upper - full_lower);
+      if (feasible(candidate)) {
+        core = candidate;
         break;
       }
     }
-    if ((result.upper - result.lower).maxCoeff() > options_.tolerance) {
-      // Twelve shrinks leave 3 % of the box; beyond that the box is the single point r_max.
-      result.lower = result.upper;
+    auto scaled = [&](double gamma, ParameterVector& lower, ParameterVector& upper) {
+      lower = core + gamma * (full_lower - core);
+      upper = core + gamma * (full_upper - core);
+    };
+    double good = 0.0, bad = 1.0;
+    constexpr int kBisections = 8;
+    for (int i = 0; i < kBisections && !cancelled(); ++i) {
+      const double gamma = 0.5 * (good + bad);
+      ParameterVector lower, upper;
+      scaled(gamma, lower, upper);
+      if (box_is_feasible(lower, upper, result, nullptr)) {
+        good = gamma;
+      } else {
+        bad = gamma;
+      }
+      progress_.progress(static_cast<double>(i + 1) / kBisections);
     }
-    result.notes.push_back("certified box reduced to the point r_max");
+    scaled(good, result.lower, result.upper);
+    std::ostringstream note;
+    note << "certified box: the full box scaled by " << good << " about " << format(core);
+    result.notes.push_back(note.str());
   }
 
   const FeasibilityEvaluator& evaluator_;
@@ -231,6 +256,7 @@ class BoundSearch {
   std::stop_token stop_;
   ParameterVector lower_, upper_;
   std::vector<std::vector<int>> groups_;
+  std::vector<ParameterVector> samples_;
   int evaluations_ = 0;
 };
 

@@ -3,6 +3,7 @@
 #include "cablecell/compute/bounds.hpp"
 #include "cablecell/compute/offline.hpp"
 
+#include "../support/cell_analysis.hpp"
 #include "../support/paper_cell.hpp"
 
 #include <benchmark/benchmark.h>
@@ -13,18 +14,8 @@ namespace {
 using namespace cablecell;
 using namespace cablecell::compute;
 
-struct PaperSetup {
-  PaperSetup()
-      : cell(testing::paper_cell()), geometry(cell), interference(cell, geometry),
-        evaluator(geometry, interference, discretise(cell.performance)) {}
-  model::Cell cell;
-  CellGeometry geometry;
-  InterferenceChecker interference;
-  FeasibilityEvaluator evaluator;
-};
-
-PaperSetup& setup() {
-  static PaperSetup s;
+testing::CellAnalysis& setup() {
+  static testing::CellAnalysis s(testing::paper_cell());
   return s;
 }
 

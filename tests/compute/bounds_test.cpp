@@ -1,6 +1,7 @@
 #include "cablecell/compute/bounds.hpp"
 #include "cablecell/compute/offline.hpp"
 
+#include "cell_analysis.hpp"
 #include "paper_cell.hpp"
 #include "ring_cell.hpp"
 
@@ -10,15 +11,6 @@
 
 namespace cablecell::compute {
 namespace {
-
-struct Setup {
-  explicit Setup(const model::Cell& c)
-      : cell(c), geometry(cell), interference(cell, geometry), evaluator(geometry, interference, discretise(cell.performance)) {}
-  model::Cell cell;
-  CellGeometry geometry;
-  InterferenceChecker interference;
-  FeasibilityEvaluator evaluator;
-};
 
 BoundsOptions straight_options() {
   BoundsOptions o;
@@ -30,7 +22,7 @@ BoundsOptions straight_options() {
 
 TEST(Bounds, RingCellUpperBoundFollowsTheTensionLimit) {
   const testing::RingCellSpec spec;
-  Setup s(testing::ring_cell(spec));
+  testing::CellAnalysis s(testing::ring_cell(spec));
   const double limit = testing::ring_cell_radius_limit(spec);
   ASSERT_GT(limit, spec.radius_min + 1.0);
   ASSERT_LT(limit, spec.radius_max - 1.0);
@@ -55,7 +47,7 @@ TEST(Bounds, RingCellUpperBoundFollowsTheTensionLimit) {
 TEST(Bounds, RingCellWithoutAnyFeasiblePointSaysSo) {
   testing::RingCellSpec spec;
   spec.tension_max = 1000.0;  // 8 τ_max < m g: the load cannot be held at any radius
-  Setup s(testing::ring_cell(spec));
+  testing::CellAnalysis s(testing::ring_cell(spec));
   NullProgress progress;
   const BoundsResult b = find_bounds(s.evaluator, straight_options(), progress);
   EXPECT_EQ(b.status, BoundsStatus::NoFeasiblePoint);
@@ -64,7 +56,7 @@ TEST(Bounds, RingCellWithoutAnyFeasiblePointSaysSo) {
 }
 
 TEST(Bounds, CancellationReturnsPromptly) {
-  Setup s(testing::paper_cell());
+  testing::CellAnalysis s(testing::paper_cell());
   std::stop_source source;
   source.request_stop();
   NullProgress progress;
@@ -87,7 +79,7 @@ class CountingProgress final : public ProgressSink {
 };
 
 TEST(Bounds, PaperCellBoxIsCertifiedAndTheOfflineOptimumLiesOnItsUpperBounds) {
-  Setup s(testing::paper_cell());
+  testing::CellAnalysis s(testing::paper_cell());
   CountingProgress progress;
   BoundsOptions options;  // hefty cables, dr = 0.1 m as in the paper
   const BoundsResult b = find_bounds(s.evaluator, options, progress);

@@ -1,5 +1,6 @@
 #include "cablecell/compute/feasibility.hpp"
 
+#include "cell_analysis.hpp"
 #include "paper_cell.hpp"
 #include "ring_cell.hpp"
 
@@ -8,22 +9,6 @@
 
 namespace cablecell::compute {
 namespace {
-
-struct Setup {
-  explicit Setup(const model::Cell& c)
-      : cell(c), geometry(cell), interference(cell, geometry), evaluator(geometry, interference, discretise(cell.performance)) {}
-  model::Cell cell;
-  CellGeometry geometry;
-  InterferenceChecker interference;
-  FeasibilityEvaluator evaluator;
-};
-
-ParameterVector params(std::initializer_list<double> v) {
-  ParameterVector r(static_cast<Eigen::Index>(v.size()));
-  Eigen::Index k = 0;
-  for (const double x : v) r[k++] = x;
-  return r;
-}
 
 TEST(PerformanceSet, PaperCellHas9216CasesAnd144BoundaryPoses) {
   const auto cell = testing::paper_cell();
@@ -52,17 +37,17 @@ TEST(PerformanceSet, BoundaryPosesSkipInteriorPositions) {
 
 TEST(Feasibility, RingCellTensionFailureNamesTheCasesAndMargins) {
   const testing::RingCellSpec spec;
-  Setup s(testing::ring_cell(spec));
+  testing::CellAnalysis s(testing::ring_cell(spec));
   const double limit = testing::ring_cell_radius_limit(spec);
   FeasibilityOptions options;
   options.cable_model = model::CableModel::Straight;
-  const FeasibilityReport ok = s.evaluator.evaluate(params({limit - 0.5}), options);
+  const FeasibilityReport ok = s.evaluator.evaluate(testing::parameters({limit - 0.5}), options);
   EXPECT_TRUE(ok.feasible());
   EXPECT_EQ(ok.case_count, 1u);
   EXPECT_GT(ok.tension_margin, 0.0);
   EXPECT_GT(ok.interference_margin, 0.0);
 
-  const FeasibilityReport bad = s.evaluator.evaluate(params({limit + 0.5}), options);
+  const FeasibilityReport bad = s.evaluator.evaluate(testing::parameters({limit + 0.5}), options);
   EXPECT_FALSE(bad.feasible());
   EXPECT_EQ(bad.tension_failures, 1u);
   ASSERT_EQ(bad.failures.size(), 1u);
@@ -71,20 +56,20 @@ TEST(Feasibility, RingCellTensionFailureNamesTheCasesAndMargins) {
   EXPECT_LT(bad.tension_margin, 0.0);
 }
 
-TEST(Feasibility, PaperCellAtTheCentreOfTheTravelIsFeasibleOnAll9216Cases) {
-  Setup s(testing::paper_cell());
-  const FeasibilityReport report = s.evaluator.evaluate(params({4, 4, 4, 4}), FeasibilityOptions{});
+TEST(Feasibility, PaperCellWithBasesThreeMetresInIsFeasibleOnAll9216Cases) {
+  testing::CellAnalysis s(testing::paper_cell());
+  const FeasibilityReport report = s.evaluator.evaluate(testing::parameters({3, 3, 3, 3}), FeasibilityOptions{});
   EXPECT_EQ(report.case_count, 9216u);
   EXPECT_TRUE(report.feasible()) << report.tension_failures << " tension failures, " << report.interference_failures
                                  << " interfering poses";
   EXPECT_GT(report.tension_margin, 0.0);
-  EXPECT_TRUE(s.evaluator.feasible(params({4, 4, 4, 4}), model::CableModel::Hefty));
+  EXPECT_TRUE(s.evaluator.feasible(testing::parameters({3, 3, 3, 3}), model::CableModel::Hefty));
 }
 
 TEST(Feasibility, PaperCellWithBasesPushedTogetherFailsAndTheReportIsThreadCountIndependent) {
-  Setup s(testing::paper_cell());
+  testing::CellAnalysis s(testing::paper_cell());
   // All bases 7.5 m inwards: the exit-point span no longer covers the workspace.
-  const ParameterVector r = params({7.5, 7.5, 7.5, 7.5});
+  const ParameterVector r = testing::parameters({7.5, 7.5, 7.5, 7.5});
   FeasibilityReport one, two;
   {
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
@@ -120,7 +105,7 @@ TEST(Feasibility, SolvePoseBalancesTheRequiredWrench) {
   const Pose pose{Vec3(1, -1, 1), Vec3(0, -0.05, 0.4)};
   Motion motion;
   motion.acceleration = Vec3(0.3, -0.2, 0.5);
-  const PoseTensions t = solve_pose(geometry, params({5, 5, 5, 5}), pose, motion, model::CableModel::Straight);
+  const PoseTensions t = solve_pose(geometry, testing::parameters({5, 5, 5, 5}), pose, motion, model::CableModel::Straight);
   ASSERT_TRUE(t.distribution.feasible());
   for (int i = 0; i < 8; ++i) {
     EXPECT_GE(t.distribution.tension[i], 100.0 - 1e-6);

@@ -61,7 +61,7 @@ inline model::Cell paper_cell(bool movable_cranes = false) {
     p.name = "Inward travel of " + target;
     p.lower = 0;
     p.upper = 8;
-    p.initial = 4;
+    p.initial = 3;  // a feasible configuration: the designer opens on it
     p.coupling_group = std::move(group);
     p.drives = {Drive{Drive::Target::Base, std::move(target), at_minus_x ? 0.0 : 22.0, at_minus_x ? 1.0 : -1.0}};
     return p;

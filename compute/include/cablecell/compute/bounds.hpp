@@ -33,6 +33,9 @@ struct BoundsResult {
   ParameterVector lower;  // r_min
   ParameterVector upper;  // r_max
   ParameterVector start;  // the feasible configuration the search grew from
+  // The extreme feasible configurations the search reached (paper eq. 8) before certification;
+  // the certified box [lower, upper] lies between them.
+  ParameterVector search_lower, search_upper;
   bool shrunk = false;    // certification found failing points and shrank the box
   int evaluations = 0;    // full feasibility checks
   int certification_points = 0;

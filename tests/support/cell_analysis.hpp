@@ -1,0 +1,28 @@
+// The compute objects a reconfiguration analysis needs, built from one cell (tests, benchmarks).
+#pragma once
+
+#include "cablecell/compute/feasibility.hpp"
+#include "cablecell/model/cell.hpp"
+
+namespace cablecell::testing {
+
+struct CellAnalysis {
+  explicit CellAnalysis(const model::Cell& c)
+      : cell(c), geometry(cell), interference(cell, geometry),
+        evaluator(geometry, interference, compute::discretise(cell.performance)) {}
+  CellAnalysis(const CellAnalysis&) = delete;
+  CellAnalysis& operator=(const CellAnalysis&) = delete;
+  model::Cell cell;
+  compute::CellGeometry geometry;
+  compute::InterferenceChecker interference;
+  compute::FeasibilityEvaluator evaluator;
+};
+
+inline compute::ParameterVector parameters(std::initializer_list<double> values) {
+  compute::ParameterVector r(static_cast<Eigen::Index>(values.size()));
+  Eigen::Index k = 0;
+  for (const double v : values) r[k++] = v;
+  return r;
+}
+
+}  // namespace cablecell::testing
