@@ -1099,9 +1099,15 @@ bool save_cell(const Cell& cell, const std::filesystem::path& file, std::string*
   return write_file_atomically(file, cell_to_json_text(cell), error);
 }
 
-bool write_file_atomically(const std::filesystem::path& file, std::string_view contents, std::string* error) {
-  if (file.empty()) return fail(error, "no file name given");
+bool write_file_atomically(const std::filesystem::path& requested, std::string_view contents,
+                           std::string* error) {
+  if (requested.empty()) return fail(error, "no file name given");
   std::error_code ec;
+  // Replace what a symbolic link points to, not the link itself.
+  std::filesystem::path file = requested;
+  if (std::filesystem::is_symlink(requested, ec)) {
+    if (auto resolved = std::filesystem::weakly_canonical(requested, ec); !ec) file = std::move(resolved);
+  }
   if (std::filesystem::is_directory(file, ec))
     return fail(error, "cannot write '" + file.string() + "': it is a directory");
   const std::filesystem::path folder =

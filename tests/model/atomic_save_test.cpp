@@ -117,6 +117,17 @@ TEST_F(AtomicSave, ReadOnlyDirectoryLeavesTheOldFileIntact) {
   EXPECT_EQ(read(file), "old");
 }
 
+TEST_F(AtomicSave, SymbolicLinkKeepsPointingAtTheNewContents) {
+  const auto real = dir_ / "real.json";
+  const auto link = dir_ / "link.json";
+  std::ofstream(real) << "old";
+  fs::create_symlink(real.filename(), link);
+  std::string error;
+  ASSERT_TRUE(write_file_atomically(link, "new", &error)) << error;
+  EXPECT_TRUE(fs::is_symlink(link));
+  EXPECT_EQ(read(real), "new");
+}
+
 TEST_F(AtomicSave, EmptyFileNameIsRefused) {
   std::string error;
   EXPECT_FALSE(write_file_atomically("", "x", &error));
