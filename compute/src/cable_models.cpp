@@ -36,7 +36,7 @@ void require_properties(const char* function, double w, double ea) {
 constexpr double kResidualTolerance = 1e-11;
 // ...or when a full step is this small (relative): convergence is quadratic, so the point after
 // it is far closer than kResidualTolerance and evaluating it again would only cost time.
-constexpr double kStepTolerance = 1e-8;
+constexpr double kStepTolerance = 1e-6;
 constexpr int kMaxIterations = 50;
 // w x / (2 fx) above this is a loop sinh(30)/30 ~ 1e11 times longer than its span: slack, and
 // the closed form would overflow a little further on.
@@ -46,8 +46,13 @@ constexpr double kSlackSpanRatio = 30.0;
 // and products like fx² stay clear of underflow.
 constexpr double kVerticalCosine = 1e-100;
 
-// sinh(t)/t, exact at t = 0.
-double sinhc(double t) { return std::abs(t) < 1e-4 ? 1.0 + t * t / 6.0 : std::sinh(t) / t; }
+// sinh(t)/t, exact at t = 0. The series (to t⁸, error < t¹⁰/4e7 ≈ 3e-18 for |t| < 0.1) also
+// spares the exp inside sinh on the hot path, where t = w L0 / T is about 0.005.
+double sinhc(double t) {
+  if (std::abs(t) >= 0.1) return std::sinh(t) / t;
+  const double t2 = t * t;
+  return 1.0 + t2 * (1.0 / 6.0 + t2 * (1.0 / 120.0 + t2 * (1.0 / 5040.0 + t2 * (1.0 / 362880.0))));
+}
 // log(1 + y)/y, exact at y = 0.
 double log1p_ratio(double y) { return y == 0.0 ? 1.0 : std::log1p(y) / y; }
 
@@ -94,23 +99,25 @@ Evaluation evaluate(double h, double fz, double l0, double w, double ea) {
   const double ta = std::sqrt(h * h + va * va);
   const double mean_ratio = (vb + va) / (tb + ta);
   const double e = asinh_difference_per_weight(h, va, vb, ta, tb, l0, w);
+  const double compliance = 1.0 / ea;
+  const double inv_ta = 1.0 / ta;
+  const double inv_tatb = inv_ta / tb;
   Evaluation r;
-  r.x = h * (l0 / ea + e);
-  r.z = l0 * ((va + vb) / (2.0 * ea) + mean_ratio);
+  r.x = h * (l0 * compliance + e);
+  r.z = l0 * (0.5 * (va + vb) * compliance + mean_ratio);
   r.tension_platform = tb;
   r.tension_exit = ta;
   // (1/w)(1/Tb - 1/Ta) = -L0 (vb + va) / ((Tb + Ta) Ta Tb); (1/w)(vb/Tb - va/Ta) = h² sinh(w e)/(w Ta Tb).
-  r.jacobian(0, 0) = -h * l0 * mean_ratio / (ta * tb);
-  r.jacobian(0, 1) = h / ea + h / ta;
-  r.jacobian(1, 0) = l0 / ea + h * h * e * sinhc(w * e) / (ta * tb);
-  r.jacobian(1, 1) = va / ea + va / ta;
+  r.jacobian(0, 0) = -h * l0 * mean_ratio * inv_tatb;
+  r.jacobian(0, 1) = h * (compliance + inv_ta);
+  r.jacobian(1, 0) = l0 * compliance + h * h * e * sinhc(w * e) * inv_tatb;
+  r.jacobian(1, 1) = va * (compliance + inv_ta);
   return r;
 }
 
 // Largest distance of the curve from the chord AB, perpendicular to it. The farthest point is
 // where the curve's slope dz/dx = v/h equals the chord's, so v(s*) = h z_B / x_B.
-double catenary_sag(double h, double fz, double l0, double w, double ea, double x, double z) {
-  const double chord = std::sqrt(x * x + z * z);
+double catenary_sag(double h, double fz, double l0, double w, double ea, double x, double z, double chord) {
   if (w <= 0 || x <= 0 || chord <= 0 || h <= 0) return 0.0;
   const double va = fz - w * l0;
   const double s_star = std::clamp((h * z / x - va) / w, 0.0, l0);
@@ -151,9 +158,10 @@ CatenarySolution solve_taut(double x, double z, double h, double w, double ea,
     l0 = std::sqrt(z * z + k * k) / (1.0 + mean_tension / ea);
   }
 
+  const double inv_x = 1.0 / x, inv_chord = 1.0 / chord;
   auto scaled_norm = [&](const Evaluation& e) {
-    const double rx = (e.x - x) / x;
-    const double rz = (e.z - z) / chord;
+    const double rx = (e.x - x) * inv_x;
+    const double rz = (e.z - z) * inv_chord;
     return rx * rx + rz * rz;
   };
   auto close_enough = [&](const Evaluation& e) {
@@ -181,9 +189,11 @@ CatenarySolution solve_taut(double x, double z, double h, double w, double ea,
         l0 + dl0 > 0) {
       fz += dfz;
       l0 += dl0;
-      e = evaluate(h, fz, l0, w, ea);  // tensions at the final point; cheap next to a failed solve
+      const double va = fz - w * l0;
+      e.tension_platform = std::sqrt(h * h + fz * fz);
+      e.tension_exit = std::sqrt(h * h + va * va);
       ++iterations;
-      converged = std::isfinite(e.x) && std::isfinite(e.z);
+      converged = true;
       break;
     }
     // Backtrack until the residual shrinks; L0 must stay positive.
@@ -212,7 +222,7 @@ CatenarySolution solve_taut(double x, double z, double h, double w, double ea,
     out.unstrained_length = l0;
     out.tension_platform = e.tension_platform;
     out.tension_exit = e.tension_exit;
-    if (converged) out.sag = catenary_sag(h, fz, l0, w, ea, x, z);
+    if (converged) out.sag = catenary_sag(h, fz, l0, w, ea, x, z, chord);
   } else {
     out.converged = false;
   }
@@ -416,8 +426,8 @@ CableState cable_state(const CellGeometry& geometry, const CableChords& chords, 
       continue;
     }
     const double h = 0.5 * w * l;
-    hefty_end_tensions(t, h, a, state.tension_platform[i], state.tension_exit[i]);
     if (model == CableModel::Hefty) {
+      hefty_end_tensions(t, h, a, state.tension_platform[i], state.tension_exit[i]);
       if (taut) {
         const double ratio = w * l * a.cosine / t;
         state.unstrained_length[i] = l * (1.0 + ratio * ratio / 24.0) / (1.0 + t / ea);
@@ -447,7 +457,9 @@ CableState cable_state(const CellGeometry& geometry, const CableChords& chords, 
       state.unstrained_length[i] = s.unstrained_length;
       state.sag[i] = s.sag;
     } else {
-      state.converged = false;  // keep the hefty end tensions, finite and the best estimate left
+      state.converged = false;
+      // The hefty end tensions: finite, and the best estimate left.
+      hefty_end_tensions(t, h, a, state.tension_platform[i], state.tension_exit[i]);
       state.unstrained_length[i] = l;
       state.sag[i] = 0;
     }

@@ -254,7 +254,7 @@ TEST(CableState, CatenaryAgreesWithHeftyWithinATenthOfAPercentOnThePaperCell) {
   // The catenary's weight is w L0 (not w l) and its distribution along the curve is not half
   // and half, so the two differ, but by far less than the tolerance.
   EXPECT_GT(worst_force, 1e-7);
-  EXPECT_LT(worst_length, 2e-6);  // L0 = S / (1 + τ/EA) for hefty; S - τ l/EA would be ~30 µm off
+  EXPECT_LT(worst_length, 2e-6);  // L0 = S / (1 + τ/EA) for hefty; S - τ l/EA would be tens of µm off
   std::cout << "catenary vs hefty over " << compared << " poses: end forces within " << worst_force
             << " relative, unstrained lengths within " << worst_length * 1e6 << " µm\n";
 }
