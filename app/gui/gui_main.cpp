@@ -1,0 +1,81 @@
+#include "gui/gui_main.hpp"
+
+#include "widgets/jobs/job_runner.hpp"
+#include "widgets/main_window/main_window.hpp"
+#include "widgets/view/vtk_opengl_widget.hpp"
+
+#include <QApplication>
+#include <QFile>
+#include <QMessageBox>
+#include <QSurfaceFormat>
+#include <QTimer>
+
+#include <exception>
+#include <iostream>
+
+namespace cablecell::gui {
+
+int run(int argc, char** argv) {
+  // VTK 9.1 initialises GL through GLEW on GLX: a native Wayland context fails, so prefer xcb
+  // (XWayland) unless the user chose a platform.
+  if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM") && !qEnvironmentVariableIsEmpty("DISPLAY")) {
+    qputenv("QT_QPA_PLATFORM", "xcb");
+  }
+  QSurfaceFormat::setDefaultFormat(widgets::VtkOpenGLWidget::defaultFormat());
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName(QStringLiteral("Cablecell"));
+  QApplication::setApplicationName(QStringLiteral("cablecell"));
+  QApplication::setApplicationDisplayName(QStringLiteral("Cablecell"));
+  try {
+    widgets::MainWindow window;
+    const QStringList args = QApplication::arguments();
+    bool opened = false;
+    const QStringList recoveries = widgets::MainWindow::pendingRecoveries();
+    if (!recoveries.isEmpty()) {
+      const auto answer = QMessageBox::question(
+          nullptr, QStringLiteral("Cablecell"),
+          QStringLiteral("Cablecell did not close cleanly last time. Recover the unsaved cell?"),
+          QMessageBox::Yes | QMessageBox::Discard, QMessageBox::Yes);
+      if (answer == QMessageBox::Yes) {
+        opened = window.recover(recoveries.front());
+      } else {
+        for (const QString& file : recoveries) {
+          QFile::remove(file);
+          QFile::remove(file + QStringLiteral(".origin"));
+        }
+      }
+    }
+    if (!opened && args.size() >= 3 && args.at(1) == QLatin1String("open"))
+      opened = window.openFile(args.at(2));
+    if (!opened) window.openExample(QStringLiteral("paper-2014"));
+    window.show();
+    // For scripts/screenshot.sh: run a job (the bounds by default), then save a picture of the
+    // window and quit.
+    const QString screenshot = qEnvironmentVariable("CABLECELL_SCREENSHOT");
+    if (!screenshot.isEmpty()) {
+      window.askSaveChanges = [] { return QMessageBox::Discard; };
+      window.resize(1600, 1000);
+      QTimer::singleShot(500, &window, [&window, screenshot] {
+        // CABLECELL_SCREENSHOT_JOB=feasibility checks the performance set instead of the bounds.
+        const bool bounds = qEnvironmentVariable("CABLECELL_SCREENSHOT_JOB") != QLatin1String("feasibility");
+        const int job = bounds ? window.runBoundsJob() : window.runFeasibilityJob();
+        QObject::connect(window.jobRunner(), &widgets::JobRunner::jobFinished, &window,
+                         [&window, screenshot, job](int id) {
+                           if (id != job) return;
+                           QTimer::singleShot(800, &window, [&window, screenshot] {
+                             const bool saved = window.grab().save(screenshot);
+                             std::cerr << (saved ? "saved " : "could not save ") << screenshot.toStdString()
+                                       << '\n';
+                             QApplication::exit(saved ? 0 : 1);
+                           });
+                         });
+      });
+    }
+    return QApplication::exec();
+  } catch (const std::exception& e) {
+    std::cerr << "cablecell: " << e.what() << '\n';
+    return 3;
+  }
+}
+
+}  // namespace cablecell::gui
