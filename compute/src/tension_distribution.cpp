@@ -662,58 +662,81 @@ bool TensionSolver::factor(const WrenchMatrix& w) {
   }
   // Gauss-Jordan with complete pivoting: E W P = [I C], so W1⁻¹ = E for the 6 pivot columns
   // and the null space is P [-C; I]. Closed form on a 6 x m block, no heap.
-  Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxCables> a = w;
-  Mat6 e = Mat6::Identity();
+  // Plain arrays and loops: Eigen's dynamic-size blocks cost more than the arithmetic here.
+  double a[6][kMaxCables];
+  double e[6][6] = {};
+  double largest = 0;
+  for (int r = 0; r < 6; ++r) {
+    e[r][r] = 1;
+    for (int c = 0; c < m; ++c) {
+      a[r][c] = w(r, c);
+      largest = std::max(largest, std::abs(a[r][c]));
+    }
+  }
   std::array<int, kMaxCables> perm{};
   for (int i = 0; i < m; ++i) perm[static_cast<std::size_t>(i)] = i;
-  const double largest = a.cwiseAbs().maxCoeff();
   for (int k = 0; k < 6; ++k) {
-    Eigen::Index row = 0, col = 0;
-    const double pivot = a.bottomRightCorner(6 - k, m - k).cwiseAbs().maxCoeff(&row, &col);
+    int row = k, col = k;
+    double pivot = -1;
+    for (int r = k; r < 6; ++r) {
+      for (int c = k; c < m; ++c) {
+        if (std::abs(a[r][c]) > pivot) pivot = std::abs(a[r][c]), row = r, col = c;
+      }
+    }
     if (!(pivot > kRankThreshold * largest)) return false;
-    row += k;
-    col += k;
     if (row != k) {
-      a.row(k).swap(a.row(row));
-      e.row(k).swap(e.row(row));
+      for (int c = 0; c < m; ++c) std::swap(a[k][c], a[row][c]);
+      for (int c = 0; c < 6; ++c) std::swap(e[k][c], e[row][c]);
     }
     if (col != k) {
-      a.col(k).swap(a.col(col));
+      for (int r = 0; r < 6; ++r) std::swap(a[r][k], a[r][col]);
       std::swap(perm[static_cast<std::size_t>(k)], perm[static_cast<std::size_t>(col)]);
     }
-    const double inv = 1.0 / a(k, k);
-    a.row(k) *= inv;
-    e.row(k) *= inv;
+    const double inv = 1.0 / a[k][k];
+    for (int c = k; c < m; ++c) a[k][c] *= inv;
+    for (int c = 0; c < 6; ++c) e[k][c] *= inv;
     for (int i = 0; i < 6; ++i) {
       if (i == k) continue;
-      const double factor = a(i, k);
+      const double factor = a[i][k];
       if (factor == 0) continue;
-      a.row(i) -= factor * a.row(k);
-      e.row(i) -= factor * e.row(k);
+      for (int c = k; c < m; ++c) a[i][c] -= factor * a[k][c];
+      for (int c = 0; c < 6; ++c) e[i][c] -= factor * e[k][c];
     }
   }
   const int nk = null_dimension_;
   pseudo_inverse_.setZero(m, 6);
   null_basis_.setZero(m, nk);
-  for (int j = 0; j < 6; ++j) pseudo_inverse_.row(perm[static_cast<std::size_t>(j)]) = e.row(j);
+  for (int j = 0; j < 6; ++j) {
+    for (int c = 0; c < 6; ++c) pseudo_inverse_(perm[static_cast<std::size_t>(j)], c) = e[j][c];
+  }
   for (int c = 0; c < nk; ++c) {
-    for (int j = 0; j < 6; ++j) null_basis_(perm[static_cast<std::size_t>(j)], c) = -a(j, 6 + c);
+    for (int j = 0; j < 6; ++j) null_basis_(perm[static_cast<std::size_t>(j)], c) = -a[j][6 + c];
     null_basis_(perm[static_cast<std::size_t>(6 + c)], c) = 1.0;
   }
   // Orthonormalise (Gram-Schmidt, twice is enough): the centroid does not depend on the basis,
   // but the walk's conditioning and the QP's identity Hessian do.
   for (int c = 0; c < nk; ++c) {
     for (int pass = 0; pass < 2; ++pass) {
-      for (int j = 0; j < c; ++j)
-        null_basis_.col(c) -= null_basis_.col(j).dot(null_basis_.col(c)) * null_basis_.col(j);
+      for (int j = 0; j < c; ++j) {
+        double dot = 0;
+        for (int i = 0; i < m; ++i) dot += null_basis_(i, j) * null_basis_(i, c);
+        for (int i = 0; i < m; ++i) null_basis_(i, c) -= dot * null_basis_(i, j);
+      }
     }
-    null_basis_.col(c).normalize();
+    double norm2 = 0;
+    for (int i = 0; i < m; ++i) norm2 += null_basis_(i, c) * null_basis_(i, c);
+    const double scale = 1.0 / std::sqrt(norm2);
+    for (int i = 0; i < m; ++i) null_basis_(i, c) *= scale;
   }
   // W⁺ = (I - N Nᵀ) G for any right inverse G: the minimum-norm solution.
-  if (nk > 0) {
-    const Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxCables, 6> projection =
-        null_basis_.transpose() * pseudo_inverse_;
-    pseudo_inverse_.noalias() -= null_basis_ * projection;
+  for (int c = 0; c < nk; ++c) {
+    double projection[6] = {};
+    for (int i = 0; i < m; ++i) {
+      for (int j = 0; j < 6; ++j) projection[j] += null_basis_(i, c) * pseudo_inverse_(i, j);
+    }
+    for (int i = 0; i < m; ++i) {
+      for (int j = 0; j < 6; ++j) pseudo_inverse_(i, j) -= null_basis_(i, c) * projection[j];
+    }
   }
   if (nk == 2) {
     std::array<Vec2, kMaxCables> rows;
