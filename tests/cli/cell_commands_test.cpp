@@ -177,7 +177,7 @@ TEST_F(CellCommands, InfoSummarisesThePaperCell) {
   EXPECT_NE(r.out.find("Performance set: 9216 cases"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("Cranes (2):"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("Cables (8):"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("r1 in [0, 8] m, initial 4, group minus-x: moves base base-1 (s = 0 + r)"),
+  EXPECT_NE(r.out.find("r1 in [0, 8] m, initial 3, group minus-x: moves base base-1 (s = 0 + r)"),
             std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("theta_z [0, 70] deg, 4 samples"), std::string::npos) << r.out;
