@@ -7,7 +7,7 @@ function(cablecell_warnings target)
     if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
       # GCC 12 false positives on Eigen's fixed-capacity (max-size) matrices: it cannot see that
       # the run-time size is bounded by the capacity (GCC bugs 106199, 107986).
-      target_compile_options(${target} PRIVATE -Wno-stringop-overflow -Wno-array-bounds)
+      target_compile_options(${target} PRIVATE -Wno-stringop-overflow -Wno-array-bounds -Wno-restrict)
     endif()
     if(CABLECELL_WERROR)
       target_compile_options(${target} PRIVATE -Werror)

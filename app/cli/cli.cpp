@@ -64,8 +64,23 @@ std::string program_help() {
   for (const auto& c : commands()) {
     std::string name = "  " + c.name;
     if (name.size() < 16) name.resize(16, ' ');
-    const auto first_sentence = c.description.substr(0, c.description.find(". ") + 1);
-    s << name << first_sentence << '\n';
+    // The first sentence, wrapped to fit a terminal.
+    const auto end = c.description.find(". ");
+    const std::string sentence = end == std::string::npos ? c.description : c.description.substr(0, end + 1);
+    std::string line = name;
+    std::size_t start = 0;
+    while (start < sentence.size()) {
+      auto space = sentence.find(' ', start);
+      if (space == std::string::npos) space = sentence.size();
+      const std::string word = sentence.substr(start, space - start);
+      if (line.size() + word.size() + 1 > 96 && line.size() > 16) {
+        s << line << '\n';
+        line = std::string(16, ' ');
+      }
+      line += (line.size() > 16 && line.back() != ' ' ? " " : "") + word;
+      start = space + 1;
+    }
+    s << line << '\n';
   }
   s << "\nGeneral options:\n  --help       this text; `cablecell COMMAND --help` for one command\n"
        "  --version    the program version\n\n"

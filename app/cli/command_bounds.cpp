@@ -186,8 +186,8 @@ Command make_bounds_command() {
   return Command{
       "bounds",
       "CELL.json [options]",
-      "Finds the bounds r_min, r_max on the reconfiguration parameters (paper eq. 8, section VI) and "
-      "certifies the box: every corner and a seeded sample of interior points are feasible.",
+      "Finds the bounds r_min, r_max on the reconfiguration parameters and certifies the box B_r: every "
+      "corner and a seeded sample of interior points are feasible (paper, equation 8 and section VI).",
       common_options(),
       0,
       1,
@@ -199,7 +199,7 @@ Command make_offline_command() {
       "offline",
       "CELL.json [options]",
       "Finds the bounds, then the offline optimum r_opt that minimises the sum of cable tensions over the "
-      "boundary poses by the global criterion (paper eq. 11-12).",
+      "boundary poses by the global criterion (paper, equations 11 and 12).",
       common_options(),
       0,
       1,
