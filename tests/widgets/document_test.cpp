@@ -18,6 +18,7 @@ namespace {
 
 const ElementRef kPlatform{ElementKind::Platform, {}};
 const ElementRef kR1{ElementKind::Parameter, "r1"};
+const double kR1Initial = testing::paper_cell().parameters[0].initial;
 
 TEST(CellDocument, ExampleIsThePaperCell) {
   EXPECT_EQ(model::example_cell("paper-2014"), testing::paper_cell());
@@ -87,7 +88,7 @@ TEST(CellDocument, RefusedValueIsNotApplied) {
   error.clear();
   EXPECT_FALSE(doc.setProperty(kR1, "initial", 9.0, &error));
   EXPECT_TRUE(error.contains("/parameters/0/initial")) << error.toStdString();
-  EXPECT_DOUBLE_EQ(doc.cell().parameters[0].initial, 4.0);
+  EXPECT_DOUBLE_EQ(doc.cell().parameters[0].initial, kR1Initial);
   EXPECT_FALSE(doc.setProperty(kPlatform, "mass", QString("heavy"), &error));
   EXPECT_TRUE(error.contains("not a number"));
   EXPECT_EQ(doc.undoStack()->count(), 0);
@@ -110,7 +111,7 @@ TEST(CellDocument, DragIsOneUndoStep) {
   EXPECT_EQ(doc.undoStack()->count(), 1);
   EXPECT_DOUBLE_EQ(doc.cell().parameters[0].initial, 5.0);
   doc.undoStack()->undo();
-  EXPECT_DOUBLE_EQ(doc.cell().parameters[0].initial, 4.0);
+  EXPECT_DOUBLE_EQ(doc.cell().parameters[0].initial, kR1Initial);
   doc.undoStack()->redo();
   EXPECT_DOUBLE_EQ(doc.cell().parameters[0].initial, 5.0);
 

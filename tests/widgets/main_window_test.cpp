@@ -21,6 +21,7 @@
 #include <QSlider>
 #include <QTemporaryDir>
 #include <QTest>
+#include <cmath>
 
 namespace cablecell::widgets {
 namespace {
@@ -108,8 +109,9 @@ TEST_F(MainWindowTest, ParameterSliderDragIsOneUndoStep) {
   EXPECT_EQ(window_->document()->undoStack()->count(), 1);
   EXPECT_NEAR(window_->document()->cell().parameters[0].initial, 8.0 * 700 / 1000, 1e-9);
   window_->document()->undoStack()->undo();
-  EXPECT_DOUBLE_EQ(window_->document()->cell().parameters[0].initial, 4.0);
-  EXPECT_EQ(r1->value(), 500);  // the slider follows the undo
+  const double initial = testing::paper_cell().parameters[0].initial;
+  EXPECT_DOUBLE_EQ(window_->document()->cell().parameters[0].initial, initial);
+  EXPECT_EQ(r1->value(), static_cast<int>(std::lround(initial / 8.0 * 1000)));  // the slider follows the undo
 }
 
 TEST_F(MainWindowTest, TitleShowsFileAndModifiedMark) {

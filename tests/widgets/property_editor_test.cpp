@@ -82,7 +82,7 @@ TEST(PropertyEditor, RefusedValueIsNotAppliedAndSaysWhy) {
   QLineEdit* r = line_edit(editor, "initial");
   ASSERT_NE(r, nullptr);
   type_into(r, "12");
-  EXPECT_DOUBLE_EQ(doc.cell().parameters[0].initial, 4.0);
+  EXPECT_DOUBLE_EQ(doc.cell().parameters[0].initial, testing::paper_cell().parameters[0].initial);
   EXPECT_TRUE(editor.lastError().contains("/parameters/0/initial")) << editor.lastError().toStdString();
   type_into(r, "not a number");
   EXPECT_TRUE(editor.lastError().contains("is not a number"));
