@@ -104,7 +104,7 @@ struct CatenarySolution {
   double tension_exit = 0;       // at A: sqrt(fx² + (fz - w L0)²)
   double sag = 0;                // largest distance from the chord, perpendicular to it
   int iterations = 0;            // Newton iterations used
-  bool converged = false;        // the curve ends at B within 1e-11 relative
+  bool converged = false;        // the curve ends at B (to ~1e-11 relative, docs/method.md)
   bool slack = false;            // no taut cable: fx <= 0, or w x/(2 fx) > 30 (a loop
                                  // thousands of times longer than its span)
 };
