@@ -20,7 +20,7 @@ escape() { sed -e 's/\\/\\e/g' -e 's/^\./\\\&./' -e "s/^'/\\\\\&'/"; }
   "$bin" --help | escape
   echo ".fi"
   echo ".SH COMMANDS"
-  for command in $("$bin" --help | awk '/^Commands:/{f=1; next} /^$/{f=0} f {print $1}'); do
+  for command in $("$bin" --help | awk '/^Commands:/{f=1; next} /^$/{f=0} f && /^  [a-z]/ {print $1}'); do
     echo ".SS $command"
     echo ".nf"
     "$bin" "$command" --help | escape
