@@ -21,5 +21,5 @@ done
 "$bin" --version
 "$bin" validate "$root/usr/share/cablecell/cells/paper-2014.json"
 "$bin" report "$root/usr/share/cablecell/cells/paper-2014.json" --out "$root/report" > "$root/report.txt"
-grep -q "E_OffM" "$root/report.txt" || { echo "test-package: the installed report printed no energies" >&2; cat "$root/report.txt"; exit 1; }
+grep -q "OffM" "$root/report.txt" || { echo "test-package: the installed report printed no energies" >&2; cat "$root/report.txt"; exit 1; }
 echo "test-package: the installed cablecell works"

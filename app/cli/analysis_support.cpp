@@ -75,15 +75,6 @@ std::optional<compute::ParameterVector> configuration_from_arguments(const Argum
   return r;
 }
 
-const char* to_string(model::CableModel model) {
-  switch (model) {
-    case model::CableModel::Straight: return "straight";
-    case model::CableModel::Hefty: return "hefty";
-    case model::CableModel::Catenary: return "catenary";
-  }
-  return "?";
-}
-
 std::optional<model::CableModel> cable_model_from_arguments(const Arguments& args, const model::Cell& cell,
                                                             Context& ctx) {
   const auto text = args.value("--model");

@@ -7,6 +7,7 @@
 #include "cablecell/compute/cell_geometry.hpp"
 #include "cablecell/compute/feasibility.hpp"
 #include "cablecell/model/cell.hpp"
+#include "cablecell/model/names.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -46,7 +47,7 @@ std::optional<compute::ParameterVector> configuration_from_arguments(const Argum
 // --model straight|hefty|catenary; without it the cell's analysis setting.
 std::optional<model::CableModel> cable_model_from_arguments(const Arguments& args, const model::Cell& cell,
                                                             Context& ctx);
-const char* to_string(model::CableModel model);
+using model::to_string;  // cable model and energy mode names, as in the file format
 
 nlohmann::json vector_json(const Eigen::Ref<const Eigen::VectorXd>& v);
 nlohmann::json matrix_json(const Eigen::Ref<const Eigen::MatrixXd>& m);  // rows of columns

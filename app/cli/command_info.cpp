@@ -2,6 +2,7 @@
 #include "cablecell/model/units.hpp"
 #include "cli/analysis_support.hpp"
 #include "cli/commands.hpp"
+#include "cablecell/model/cell_io.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -109,41 +110,11 @@ nlohmann::json info_json(const Cell& c, const std::string& source) {
                      {"driven_by", driver.empty() ? nlohmann::json(nullptr) : nlohmann::json(driver)}});
   }
   j["bases"] = bases;
-  auto parameters = nlohmann::json::array();
-  for (const auto& p : c.parameters) {
-    auto drives = nlohmann::json::array();
-    for (const auto& d : p.drives) {
-      drives.push_back({{"target", d.target == model::Drive::Target::Base ? "base" : "crane"},
-                        {"target_id", d.id},
-                        {"origin", d.origin},
-                        {"direction", d.direction}});
-    }
-    parameters.push_back({{"id", p.id},
-                          {"name", p.name},
-                          {"lower", p.lower},
-                          {"upper", p.upper},
-                          {"initial", p.initial},
-                          {"coupling_group", p.coupling_group},
-                          {"drives", drives}});
-  }
-  j["parameters"] = parameters;
-  auto types = nlohmann::json::array();
-  for (const auto& t : c.cable_types) {
-    types.push_back({{"id", t.id},
-                     {"name", t.name},
-                     {"young_modulus", t.young_modulus},
-                     {"area", t.area},
-                     {"weight_per_length", t.weight_per_length},
-                     {"diameter", t.diameter},
-                     {"tension_min", t.tension_min},
-                     {"tension_max", t.tension_max}});
-  }
-  j["cable_types"] = types;
-  auto cables = nlohmann::json::array();
-  for (const auto& k : c.cables) {
-    cables.push_back({{"id", k.id}, {"exit_point", k.exit_point}, {"anchor", k.anchor}, {"type", k.type}});
-  }
-  j["cables"] = cables;
+  // Parameters, cable types and cables read exactly as in the cell file.
+  const nlohmann::json file = model::cell_to_json(c);
+  j["parameters"] = file["parameters"];
+  j["cable_types"] = file["cable_types"];
+  j["cables"] = file["cables"];
   const auto& pl = c.platform;
   j["platform"] = {{"id", pl.id},
                    {"name", pl.name},

@@ -7,18 +7,6 @@
 
 namespace cablecell::compute {
 
-const char* to_string(EnergyMode mode) {
-  switch (mode) {
-    case EnergyMode::Absolute:
-      return "absolute";
-    case EnergyMode::Motoring:
-      return "motoring";
-    case EnergyMode::Regenerative:
-      return "regenerative";
-  }
-  return "unknown";
-}
-
 double sample_energy(const CableVector& tension, const CableVector& length_change, EnergyMode mode) {
   double e = 0;
   const Eigen::Index m = std::min(tension.size(), length_change.size());

@@ -1,4 +1,5 @@
 #include "cablecell/model/cell.hpp"
+#include "cablecell/model/names.hpp"
 
 #include <algorithm>
 
@@ -24,6 +25,24 @@ std::pair<const MobileBase*, const ExitPoint*> Cell::find_exit_point(std::string
     if (const auto* exit = find_by_id(base.exit_points, key)) return {&base, exit};
   }
   return {nullptr, nullptr};
+}
+
+const char* to_string(CableModel model) {
+  switch (model) {
+    case CableModel::Straight: return "straight";
+    case CableModel::Hefty: return "hefty";
+    case CableModel::Catenary: return "catenary";
+  }
+  return "hefty";
+}
+
+const char* to_string(EnergyMode mode) {
+  switch (mode) {
+    case EnergyMode::Absolute: return "absolute";
+    case EnergyMode::Motoring: return "motoring";
+    case EnergyMode::Regenerative: return "regenerative";
+  }
+  return "absolute";
 }
 
 std::size_t Cell::performance_case_count() const {

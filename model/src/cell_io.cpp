@@ -1,3 +1,4 @@
+#include "cablecell/model/names.hpp"
 #include "cablecell/model/cell_io.hpp"
 
 #include "cablecell/model/units.hpp"
@@ -743,29 +744,6 @@ ordered_json shape_json(const Shape& s) {
                       {"rotation", degrees(c.rotation)}};
 }
 
-const char* cable_model_name(CableModel m) {
-  switch (m) {
-    case CableModel::Straight:
-      return "straight";
-    case CableModel::Hefty:
-      return "hefty";
-    case CableModel::Catenary:
-      return "catenary";
-  }
-  return "hefty";
-}
-const char* energy_mode_name(EnergyMode m) {
-  switch (m) {
-    case EnergyMode::Absolute:
-      return "absolute";
-    case EnergyMode::Motoring:
-      return "motoring";
-    case EnergyMode::Regenerative:
-      return "regenerative";
-  }
-  return "absolute";
-}
-
 ordered_json to_ordered_json(const Cell& c) {
   ordered_json j;
   j["format"] = "cablecell";
@@ -901,7 +879,7 @@ ordered_json to_ordered_json(const Cell& c) {
   j["trajectories"] = trajectories;
 
   const auto& a = c.analysis;
-  j["analysis"] = ordered_json{{"cable_model", cable_model_name(a.cable_model)},
+  j["analysis"] = ordered_json{{"cable_model", to_string(a.cable_model)},
                                {"bound_step", a.bound_step},
                                {"bound_tolerance", a.bound_tolerance},
                                {"online_step", a.online_step},
@@ -910,7 +888,7 @@ ordered_json to_ordered_json(const Cell& c) {
                                {"cable_clearance", a.cable_clearance},
                                {"obstacle_clearance", a.obstacle_clearance},
                                {"certification_samples", a.certification_samples},
-                               {"energy_mode", energy_mode_name(a.energy_mode)}};
+                               {"energy_mode", to_string(a.energy_mode)}};
   return j;
 }
 

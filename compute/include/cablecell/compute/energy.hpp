@@ -6,6 +6,7 @@
 #include "cablecell/compute/tension_distribution.hpp"
 #include "cablecell/compute/trajectory.hpp"
 #include "cablecell/model/cell.hpp"
+#include "cablecell/model/names.hpp"
 
 #include <string>
 #include <vector>
@@ -13,7 +14,7 @@
 namespace cablecell::compute {
 
 using model::EnergyMode;
-const char* to_string(EnergyMode mode);
+using model::to_string;  // the mode's name, shared with the file format
 
 // Energy of one sample period for tensions τ and length changes Δl (m):
 // Absolute Σ τ|Δl| (reeling in and paying out both cost), Motoring Σ τ·max(0, -Δl) (only
