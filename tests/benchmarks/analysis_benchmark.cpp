@@ -29,7 +29,7 @@ ParameterVector paper_r(double v) {
 void BM_FeasibilityFullReportOneCore(benchmark::State& state) {
   tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
   auto& s = setup();
-  const auto r = paper_r(6.0);
+  const auto r = paper_r(3.0);  // feasible: every case is visited
   for (auto _ : state) benchmark::DoNotOptimize(s.evaluator.evaluate(r, FeasibilityOptions{}));
   state.counters["cases"] = 9216;
 }
@@ -39,7 +39,7 @@ BENCHMARK(BM_FeasibilityFullReportOneCore)->Unit(benchmark::kMillisecond);
 void BM_FeasibilityYesNoOneCore(benchmark::State& state) {
   tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
   auto& s = setup();
-  const auto r = paper_r(6.0);
+  const auto r = paper_r(3.0);  // feasible: every case is visited
   for (auto _ : state) benchmark::DoNotOptimize(s.evaluator.feasible(r, model::CableModel::Hefty));
 }
 BENCHMARK(BM_FeasibilityYesNoOneCore)->Unit(benchmark::kMillisecond);
