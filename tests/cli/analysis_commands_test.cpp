@@ -1,0 +1,114 @@
+// The analysis subcommands end to end: tensions, feasibility, bounds, offline (exit codes, JSON).
+#include "run_process.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace {
+
+cablecell::testing::ProcessResult cablecell_run(const std::vector<std::string>& args) {
+  std::vector<std::string> command{CABLECELL_BINARY};
+  command.insert(command.end(), args.begin(), args.end());
+  return cablecell::testing::run_process(command);
+}
+
+nlohmann::json parsed(const cablecell::testing::ProcessResult& r) {
+  auto j = nlohmann::json::parse(r.out, nullptr, false);
+  EXPECT_FALSE(j.is_discarded()) << "not JSON: " << r.out;
+  return j;
+}
+
+TEST(TensionsCommand, FeasiblePoseGivesEveryCableAndTheWrenchMatrix) {
+  const auto r = cablecell_run({"tensions", "--example", "paper-2014", "--r", "3,3,3,3", "--pose", "0,-1,1,0,0,30",
+                                "--acc", "0,0,0.5", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = parsed(r);
+  EXPECT_TRUE(j["feasible"].get<bool>());
+  EXPECT_EQ(j["status"], "feasible");
+  EXPECT_EQ(j["model"], "hefty");
+  ASSERT_EQ(j["cables"].size(), 8u);
+  ASSERT_EQ(j["wrench_matrix"].size(), 6u);
+  EXPECT_EQ(j["wrench_matrix"][0].size(), 8u);
+  // Vertical balance: F_z = m (g + a_z) = 2000 (9.81 + 0.5).
+  EXPECT_NEAR(j["required_wrench"][2].get<double>(), 2000.0 * 10.31, 1e-6);
+  double tension_sum = 0;
+  for (const auto& c : j["cables"]) {
+    const double t = c["tension"].get<double>();
+    EXPECT_GE(t, 100.0);
+    EXPECT_LE(t, 31000.0);
+    // The winch end carries the cable's weight too: more tension there than at the platform.
+    EXPECT_GT(c["tension_exit"].get<double>(), c["tension_platform"].get<double>());
+    EXPECT_GT(c["chord_length"].get<double>(), 3.0);
+    tension_sum += t;
+  }
+  EXPECT_GT(tension_sum, 2000.0 * 9.81);  // cables are not vertical: more than the weight in total
+  EXPECT_NEAR(j["pose"]["angles_deg"][2].get<double>(), 30.0, 1e-12);
+}
+
+TEST(TensionsCommand, UnreachableLoadIsInfeasibleWithExitOne) {
+  // 20 m/s² upwards needs more than eight cables at 31 kN can give in this layout.
+  const auto r = cablecell_run({"tensions", "--example", "paper-2014", "--pose", "0,-1,1,0,0,0", "--acc", "0,0,200",
+                                "--json"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_FALSE(parsed(r)["feasible"].get<bool>());
+}
+
+TEST(TensionsCommand, BadArgumentsNameTheOptionAndExitTwo) {
+  auto r = cablecell_run({"tensions", "--example", "paper-2014", "--pose", "0,0,1"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--pose"), std::string::npos) << r.err;
+  r = cablecell_run({"tensions", "--example", "paper-2014", "--pose", "0,-1,1,0,0,0", "--r", "3,3,3,9"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("r4"), std::string::npos) << r.err;
+  r = cablecell_run({"tensions", "--example", "paper-2014", "--pose", "0,-1,1,0,0,0", "--model", "rubber"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("rubber"), std::string::npos) << r.err;
+  r = cablecell_run({"tensions", "--example", "nope", "--pose", "0,-1,1,0,0,0"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("paper-2014"), std::string::npos) << r.err;  // lists the known examples
+}
+
+TEST(FeasibilityCommand, CountsCasesAndFailures) {
+  auto r = cablecell_run({"feasibility", "--example", "paper-2014", "--r", "3,3,3,3", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = parsed(r);
+  EXPECT_TRUE(j["feasible"].get<bool>());
+  EXPECT_EQ(j["cases"], 9216);
+  EXPECT_EQ(j["poses"], 144);
+  EXPECT_GT(j["tension_margin"].get<double>(), 0.0);
+
+  r = cablecell_run({"feasibility", "--example", "paper-2014", "--r", "7.5,7.5,7.5,7.5", "--json"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  j = parsed(r);
+  EXPECT_FALSE(j["feasible"].get<bool>());
+  EXPECT_GT(j["tension_failures"].get<int>() + j["interference_failures"].get<int>(), 0);
+  ASSERT_FALSE(j["failures"].empty());
+  EXPECT_LT(j["failures"][0]["margin"].get<double>(), 0.0);
+}
+
+TEST(BoundsAndOfflineCommands, PaperCellBoxIsCertifiedAndROptIsRMax) {
+  const auto r = cablecell_run({"offline", "--example", "paper-2014", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = parsed(r);
+  EXPECT_TRUE(j["bounds"]["certified"].get<bool>());
+  EXPECT_TRUE(j["ok"].get<bool>());
+  EXPECT_TRUE(j["on_upper_bounds"].get<bool>());
+  for (const char* id : {"r1", "r2", "r3", "r4"}) {
+    const double lo = j["bounds"]["r_min"][id].get<double>();
+    const double hi = j["bounds"]["r_max"][id].get<double>();
+    EXPECT_LT(lo, hi) << id;
+    EXPECT_NEAR(j["r_opt"][id].get<double>(), hi, 1e-3) << id;
+  }
+  EXPECT_EQ(j["poses"].size(), 144u);
+  EXPECT_EQ(j["cross_check"]["method"], "LN_BOBYQA");
+
+  const auto text = cablecell_run({"bounds", "--example", "paper-2014"});
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("certified"), std::string::npos);
+  EXPECT_NE(text.out.find("r4"), std::string::npos);
+}
+
+}  // namespace
