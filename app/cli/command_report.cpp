@@ -98,6 +98,14 @@ void print_report(std::ostream& o, const compute::PaperReport& r, const std::str
   o << row("E_ΣOnline  (online from r_opt)", scientific(r.online.energy.total) + " J",
            scientific(PaperNumbers::energy_online) + " J");
   o << row("saving r_min -> r_opt", percent(r.saving_offline), percent(PaperNumbers::saving_offline));
+  if (!r.at_search_r_min.samples.empty()) {
+    const double e = r.at_search_r_min.total;
+    o << row("E_Σ at the search's r_min (not in B_r)",
+             r.at_search_r_min.feasible ? scientific(e) + " J" : std::string("infeasible"), "");
+    if (r.at_search_r_min.feasible && e > 0) {
+      o << row("saving search r_min -> r_opt", percent((e - r.at_r_opt.total) / e), "");
+    }
+  }
   o << row("saving offline -> online", percent(r.saving_online, 4), percent(PaperNumbers::saving_online, 4));
   o << "  E_OffM > E_Offline > E_Online: " << (r.ordering_holds ? "holds" : "DOES NOT HOLD") << "\n\n";
 

@@ -172,6 +172,11 @@ PaperReport run_report(const model::Cell& cell, const std::filesystem::path& bas
   progress.progress(0.5);
   report.at_r_opt = energy_at_fixed_configuration(geometry, report.trajectory, report.offline.r_opt,
                                                   options.cable_model, options.mode, "r_opt");
+  if (report.bounds.search_lower.size() == report.bounds.lower.size() &&
+      (report.bounds.search_lower - report.bounds.lower).cwiseAbs().maxCoeff() > 0) {
+    report.at_search_r_min = energy_at_fixed_configuration(geometry, report.trajectory, report.bounds.search_lower,
+                                                           options.cable_model, options.mode, "search r_min");
+  }
   progress.progress(1.0);
   report.seconds.fixed_energies = since(start);
 
@@ -240,6 +245,7 @@ nlohmann::json report_json(const PaperReport& r) {
   energies["r_min"] = energy_json(r.at_r_min);
   energies["r_opt"] = energy_json(r.at_r_opt);
   energies["online"] = energy_json(r.online.energy);
+  if (!r.at_search_r_min.samples.empty()) energies["search_r_min"] = energy_json(r.at_search_r_min);
   j["energy"] = energies;
   j["E_OffM_J"] = r.at_r_min.total;
   j["E_Offline_J"] = r.at_r_opt.total;

@@ -82,6 +82,9 @@ struct PaperReport {
   SampledTrajectory trajectory;
   TrajectoryEnergy at_r_min;    // E_OffM
   TrajectoryEnergy at_r_opt;    // E_Offline
+  // At the search's extreme lower configuration (paper eq. 8's r_min, before certification),
+  // which the paper's E_OffM may mean when its box is not certified; empty when not computed.
+  TrajectoryEnergy at_search_r_min;
   OnlineResult online;          // E_Online
   double saving_offline = 0;    // (E_OffM - E_Offline) / E_OffM
   double saving_online = 0;     // (E_Offline - E_Online) / E_Offline
