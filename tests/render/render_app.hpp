@@ -2,11 +2,10 @@
 // the application exists), on xcb under Xvfb.
 #pragma once
 
+#include "qt_application.hpp"
 #include "widgets/view/vtk_opengl_widget.hpp"
 
-#include <QApplication>
 #include <QImage>
-#include <QStandardPaths>
 #include <QSurfaceFormat>
 
 #include <vtkOpenGLRenderWindow.h>
@@ -15,27 +14,16 @@
 
 namespace cablecell::testing {
 
-class RenderApplicationEnvironment : public ::testing::Environment {
+class RenderApplicationEnvironment : public QtApplicationEnvironment {
  public:
-  void SetUp() override {
-    QStandardPaths::setTestModeEnabled(true);
-    QApplication::setOrganizationName(QStringLiteral("CablecellTests"));
-    QApplication::setApplicationName(QStringLiteral("cablecell-render-tests"));
+  RenderApplicationEnvironment() : QtApplicationEnvironment(QStringLiteral("cablecell-render-tests")) {}
+
+ protected:
+  void before_application() override {
     // Deterministic pictures: no multisampling anywhere.
     vtkOpenGLRenderWindow::SetGlobalMaximumNumberOfMultiSamples(0);
     QSurfaceFormat::setDefaultFormat(widgets::VtkOpenGLWidget::defaultFormat());
-    app_ = new QApplication(argc_, argv_);
   }
-  void TearDown() override {
-    delete app_;
-    app_ = nullptr;
-  }
-
- private:
-  int argc_ = 1;
-  char name_[16] = "render_test";
-  char* argv_[2] = {name_, nullptr};
-  QApplication* app_ = nullptr;
 };
 
 inline ::testing::Environment* const render_environment =
