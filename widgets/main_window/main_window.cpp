@@ -4,7 +4,12 @@
 #include "cablecell/compute/feasibility.hpp"
 #include "cablecell/model/cell_io.hpp"
 #include "cablecell/model/examples.hpp"
+#include "widgets/analysis/playback.hpp"
+#include "widgets/analysis/results_panel.hpp"
+#include "widgets/analysis/timeline_panel.hpp"
+#include "widgets/analysis/trajectory_analysis.hpp"
 #include "widgets/charts/tension_chart.hpp"
+#include "widgets/charts/trajectory_plots.hpp"
 #include "widgets/document/cell_document.hpp"
 #include "widgets/document/properties.hpp"
 #include "widgets/jobs/job_runner.hpp"
@@ -26,6 +31,7 @@
 #include <QFileInfo>
 #include <QListWidget>
 #include <QMenuBar>
+#include <QSaveFile>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -66,6 +72,7 @@ MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       document_(new CellDocument(this)),
       runner_(new JobRunner(this)),
+      playback_(new Playback(this)),
       autosave_timer_(new QTimer(this)) {
   setObjectName(QStringLiteral("mainWindow"));
   session_tag_ = QString("untitled-%1-%2")
@@ -81,6 +88,9 @@ MainWindow::MainWindow(QWidget* parent)
   tree_->setDocument(document_);
   properties_->setDocument(document_);
   pose_->setDocument(document_);
+  results_->setDocument(document_);
+  timeline_->setPlayback(playback_);
+  timeline_->setDocument(document_);
 
   connect(tree_, &CellTree::elementSelected, this, [this](const ElementRef& ref) {
     view_->setSelection(ref);
@@ -101,6 +111,27 @@ MainWindow::MainWindow(QWidget* parent)
     chart_->setEvaluation(view_->evaluation());
   });
 
+  // Playback drives the view's display override, never the document: r(t) is view state.
+  connect(playback_, &Playback::frameChanged, this, [this](const PlaybackFrame& frame) {
+    const TrajectoryAnalysis* analysis = playback_->analysis();
+    if (!analysis) return;
+    view_->setDisplayOverride({frame.r, frame.pose, evaluation_of(*analysis, playback_->mode(), frame)});
+    plots_->setCursorTime(frame.time);
+  });
+  connect(playback_, &Playback::released, view_, &CellView::clearDisplayOverride);
+  connect(playback_, &Playback::modeChanged, plots_, &TrajectoryPlots::setMode);
+  connect(plots_, &TrajectoryPlots::seekRequested, playback_, &Playback::seek);
+  connect(plots_, &TrajectoryPlots::exported, this,
+          [this](const QString& path) { log(tr("Plot saved to %1").arg(path)); });
+  connect(plots_, &TrajectoryPlots::exportFailed, this,
+          [this](const QString& reason) { log(tr("Could not export the plot: %1").arg(reason), {}, true); });
+  // Touching the pose or the cell hands the view back to what is being edited.
+  connect(document_, &CellDocument::poseChanged, playback_, &Playback::release);
+  connect(document_, &CellDocument::cellChanged, playback_, &Playback::release);
+  connect(document_, &CellDocument::resultsChanged, this, &MainWindow::syncAnalysis);
+  connect(results_, &ResultsPanel::analyseRequested, this,
+          [this](const QString& id) { runTrajectoryJob(id); });
+
   autosave_timer_->setInterval(kAutosaveMilliseconds);
   connect(autosave_timer_, &QTimer::timeout, this, &MainWindow::autosaveNow);
   autosave_timer_->start();
@@ -120,6 +151,9 @@ void MainWindow::createDocks() {
   properties_ = new PropertyEditor(this);
   pose_ = new PosePanel(this);
   chart_ = new TensionChart(this);
+  results_ = new ResultsPanel(this);
+  timeline_ = new TimelinePanel(this);
+  plots_ = new TrajectoryPlots(this);
   jobs_ = new JobsPanel(this);
   jobs_->setRunner(runner_);
   log_ = new QListWidget(this);
@@ -137,10 +171,20 @@ void MainWindow::createDocks() {
       make_dock(this, tr("Tensions"), QStringLiteral("tensionDock"), chart_, Qt::RightDockWidgetArea);
   auto* jobs = make_dock(this, tr("Jobs"), QStringLiteral("jobsDock"), jobs_, Qt::BottomDockWidgetArea);
   auto* log_dock = make_dock(this, tr("Log"), QStringLiteral("logDock"), log_, Qt::BottomDockWidgetArea);
+  auto* results =
+      make_dock(this, tr("Results"), QStringLiteral("resultsDock"), results_, Qt::BottomDockWidgetArea);
+  auto* timeline =
+      make_dock(this, tr("Timeline"), QStringLiteral("timelineDock"), timeline_, Qt::BottomDockWidgetArea);
+  auto* plots =
+      make_dock(this, tr("Trajectory plots"), QStringLiteral("plotsDock"), plots_, Qt::BottomDockWidgetArea);
   tabifyDockWidget(props, pose);
   props->raise();
   splitDockWidget(props, chart, Qt::Vertical);
+  // Timeline right under the view, then jobs/log/results beside the plots.
+  splitDockWidget(timeline, jobs, Qt::Vertical);
   tabifyDockWidget(jobs, log_dock);
+  tabifyDockWidget(jobs, results);
+  splitDockWidget(jobs, plots, Qt::Horizontal);
   jobs->raise();
 
   connect(runner_, &JobRunner::jobFinished, this, [this](int id) {
@@ -191,6 +235,8 @@ void MainWindow::createActions() {
         QFileDialog::getSaveFileName(this, tr("Save cell as"), document_->filePath(), tr(kFileFilter));
     if (!path.isEmpty()) saveTo(path);
   });
+  // File → Export (the controller package of the trajectory analysis) belongs here, beside
+  // the save actions; it reads trajectoryAnalysis() and refuses a stale one.
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -212,12 +258,34 @@ void MainWindow::createActions() {
   view->addAction(tr("&Side"), this, [this] { view_->setCameraView(CameraView::Side); });
   view->addAction(tr("&Iso"), this, [this] { view_->setCameraView(CameraView::Iso); });
   view->addAction(tr("Fit &all"), QKeySequence(Qt::Key_F), this, [this] { view_->fitAll(); });
+  view->addAction(tr("Save 3D view as PNG..."), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save 3D view"), QStringLiteral("view.png"),
+                                                      tr("PNG pictures (*.png)"));
+    if (path.isEmpty()) return;
+    QString error;
+    if (saveViewScreenshot(path, &error)) {
+      log(tr("3D view saved to %1").arg(path));
+    } else {
+      log(tr("Could not save the 3D view: %1").arg(error), {}, true);
+    }
+  });
   view->addSeparator();
   for (QDockWidget* dock : findChildren<QDockWidget*>()) view->addAction(dock->toggleViewAction());
+
+  QMenu* animation = menuBar()->addMenu(tr("&Animation"));
+  animation->addAction(tr("Play / pause"), QKeySequence(Qt::CTRL | Qt::Key_Space), playback_,
+                       &Playback::togglePlaying);
+  animation->addAction(tr("Previous sample"), QKeySequence(Qt::CTRL | Qt::Key_Left), playback_,
+                       [this] { playback_->step(-1); });
+  animation->addAction(tr("Next sample"), QKeySequence(Qt::CTRL | Qt::Key_Right), playback_,
+                       [this] { playback_->step(1); });
+  animation->addAction(tr("Back to the edited pose and r"), playback_, &Playback::release);
 
   QMenu* jobs = menuBar()->addMenu(tr("&Jobs"));
   jobs->addAction(tr("Check the performance set at the current r"), this, [this] { runFeasibilityJob(); });
   jobs->addAction(tr("Find the bounds on r"), this, [this] { runBoundsJob(); });
+  jobs->addAction(tr("Analyse the trajectory (bounds, r_opt, energies, online)"), this,
+                  [this] { runTrajectoryJob(results_->selectedTrajectory()); });
   jobs->addAction(tr("Cancel all"), this, [this] { runner_->cancelAll(); });
 }
 
@@ -523,6 +591,68 @@ int MainWindow::runBoundsJob() {
                 .arg(parts.join("; ")),
             {}, !result.certified());
       });
+}
+
+std::shared_ptr<const TrajectoryAnalysis> MainWindow::trajectoryAnalysis() const {
+  const std::any* stored = document_->result(QString::fromLatin1(kTrajectoryAnalysisKey));
+  const auto* held = stored ? std::any_cast<std::shared_ptr<const TrajectoryAnalysis>>(stored) : nullptr;
+  return held ? *held : nullptr;
+}
+
+void MainWindow::syncAnalysis() {
+  std::shared_ptr<const TrajectoryAnalysis> analysis = trajectoryAnalysis();
+  if (analysis == playback_->sharedAnalysis()) return;
+  playback_->setAnalysis(analysis);
+  plots_->setAnalysis(analysis);
+}
+
+int MainWindow::runTrajectoryJob(const QString& trajectory_id) {
+  AnalysisInput in = analysis_input(*document_);
+  const std::string id = trajectory_id.toStdString();
+  const quint64 revision = document_->revision();
+  return runner_->startTyped<std::shared_ptr<const TrajectoryAnalysis>>(
+      QString::fromLatin1(kTrajectoryAnalysisKey),
+      [in, id](compute::ProgressSink& progress, std::stop_token stop) {
+        return analyse_trajectory(in.cell, in.base_dir, id, progress, stop);
+      },
+      [this, revision, id](const std::shared_ptr<const TrajectoryAnalysis>& analysis) {
+        const compute::PaperReport& report = analysis->report;
+        // The analysis found certified bounds on the way: the view draws them like the bounds job's.
+        if (report.bounds.certified())
+          document_->setResult(QString::fromLatin1(kBoundsResultKey), std::any(report.bounds), revision);
+        if (report.complete()) {
+          log(tr("Trajectory \"%1\": E at r_min %2 kJ, at r_opt %3 kJ, online %4 kJ (savings %5 %, %6 %), %7 "
+                 "s")
+                  .arg(QString::fromStdString(report.trajectory_id))
+                  .arg(report.at_r_min.total / 1e3, 0, 'f', 1)
+                  .arg(report.at_r_opt.total / 1e3, 0, 'f', 1)
+                  .arg(report.online.energy.total / 1e3, 0, 'f', 1)
+                  .arg(report.saving_offline * 100, 0, 'f', 2)
+                  .arg(report.saving_online * 100, 0, 'f', 2)
+                  .arg(report.seconds.total, 0, 'f', 2),
+              {ElementKind::Trajectory, report.trajectory_id});
+        } else {
+          log(tr("Trajectory \"%1\" %2: %3")
+                  .arg(QString::fromStdString(report.trajectory_id.empty() ? id : report.trajectory_id),
+                       QString::fromLatin1(compute::to_string(report.status)),
+                       QString::fromStdString(report.message)),
+              {ElementKind::Trajectory, report.trajectory_id.empty() ? id : report.trajectory_id}, true);
+        }
+      });
+}
+
+bool MainWindow::saveViewScreenshot(const QString& path, QString* error) {
+  const QImage picture = view_->grabImage();
+  if (picture.isNull()) {
+    if (error) *error = tr("the 3D view is not available (no OpenGL)");
+    return false;
+  }
+  QSaveFile file(path);
+  if (!file.open(QIODevice::WriteOnly) || !picture.save(&file, "PNG") || !file.commit()) {
+    if (error) *error = tr("%1: %2").arg(path, file.errorString());
+    return false;
+  }
+  return true;
 }
 
 }  // namespace cablecell::widgets

@@ -9,6 +9,7 @@
 #include <QMessageBox>
 
 #include <functional>
+#include <memory>
 
 class QListWidget;
 class QMenu;
@@ -21,9 +22,14 @@ class CellTree;
 class CellView;
 class JobRunner;
 class JobsPanel;
+class Playback;
 class PosePanel;
 class PropertyEditor;
+class ResultsPanel;
 class TensionChart;
+class TimelinePanel;
+class TrajectoryPlots;
+struct TrajectoryAnalysis;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -41,6 +47,13 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] JobRunner* jobRunner() const { return runner_; }
   [[nodiscard]] JobsPanel* jobsPanel() const { return jobs_; }
   [[nodiscard]] QListWidget* logList() const { return log_; }
+  [[nodiscard]] Playback* playback() const { return playback_; }
+  [[nodiscard]] TimelinePanel* timeline() const { return timeline_; }
+  [[nodiscard]] ResultsPanel* resultsPanel() const { return results_; }
+  [[nodiscard]] TrajectoryPlots* trajectoryPlots() const { return plots_; }
+  // The last trajectory analysis of this cell (null before one finished); stale when
+  // document()->resultIsStale(kTrajectoryAnalysisKey).
+  [[nodiscard]] std::shared_ptr<const TrajectoryAnalysis> trajectoryAnalysis() const;
 
   bool openFile(const QString& path);
   void openExample(const QString& name);
@@ -62,6 +75,11 @@ class MainWindow : public QMainWindow {
   // Runs the bounds search on the current cell as a job; returns the job id.
   int runBoundsJob();
   int runFeasibilityJob();
+  // Runs compute::run_report for the trajectory (empty: the cell's first) as a job; its result
+  // feeds the results panel, the timeline and the plots, and its bounds the view.
+  int runTrajectoryJob(const QString& trajectory_id = {});
+  // The 3D view as drawn now, written atomically; false without OpenGL or when the write fails.
+  bool saveViewScreenshot(const QString& path, QString* error = nullptr);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -76,6 +94,7 @@ class MainWindow : public QMainWindow {
   void removeAutosave();
   void addBoxObstacle();
   void removeSelected();
+  void syncAnalysis();
 
   CellDocument* document_ = nullptr;
   JobRunner* runner_ = nullptr;
@@ -86,6 +105,10 @@ class MainWindow : public QMainWindow {
   TensionChart* chart_ = nullptr;
   JobsPanel* jobs_ = nullptr;
   QListWidget* log_ = nullptr;
+  Playback* playback_ = nullptr;
+  TimelinePanel* timeline_ = nullptr;
+  ResultsPanel* results_ = nullptr;
+  TrajectoryPlots* plots_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QTimer* autosave_timer_ = nullptr;
   QString session_tag_;

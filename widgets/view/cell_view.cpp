@@ -96,12 +96,31 @@ void CellView::updateConfiguration() {
   if (!document_) return;
   QElapsedTimer timer;
   timer.start();
-  const auto r = document_->parameterValues();
-  evaluation_ = evaluate_pose(document_->cell(), r, document_->pose());
-  scene_->setConfiguration(r, document_->pose(), evaluation_);
+  if (override_active_) {
+    shown_r_ = override_.r;
+    shown_pose_ = override_.pose;
+    evaluation_ = override_.evaluation;
+  } else {
+    shown_r_ = document_->parameterValues();
+    shown_pose_ = document_->pose();
+    evaluation_ = evaluate_pose(document_->cell(), shown_r_, shown_pose_);
+  }
+  scene_->setConfiguration(shown_r_, shown_pose_, evaluation_);
   last_update_ms_ = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
   emit evaluationChanged(evaluation_);
   refresh();
+}
+
+void CellView::setDisplayOverride(const DisplayOverride& state) {
+  override_ = state;
+  override_active_ = true;
+  updateConfiguration();
+}
+
+void CellView::clearDisplayOverride() {
+  if (!override_active_) return;
+  override_active_ = false;
+  updateConfiguration();
 }
 
 void CellView::refresh() {

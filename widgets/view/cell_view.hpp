@@ -23,6 +23,14 @@ inline constexpr char kBoundsResultKey[] = "Bounds on r";
 class CellDocument;
 class VtkOpenGLWidget;
 
+// A configuration the view shows in place of the document's r, pose and tensions (trajectory
+// playback). View state only: the cell and its undo history are untouched.
+struct DisplayOverride {
+  compute::ParameterVector r;
+  compute::Pose pose;
+  PoseEvaluation evaluation;
+};
+
 class CellView : public QWidget {
   Q_OBJECT
 
@@ -47,6 +55,14 @@ class CellView : public QWidget {
   // World point to widget position (logical pixels), for tests.
   std::optional<QPointF> widgetPosition(const model::Vec3& world) const;
 
+  // Shows `state` until clearDisplayOverride(); edits of the cell keep it until then.
+  void setDisplayOverride(const DisplayOverride& state);
+  void clearDisplayOverride();
+  [[nodiscard]] bool hasDisplayOverride() const { return override_active_; }
+  // The r and pose drawn now: the override's while one is set, else the document's.
+  [[nodiscard]] const compute::ParameterVector& shownParameters() const { return shown_r_; }
+  [[nodiscard]] const compute::Pose& shownPose() const { return shown_pose_; }
+
  public slots:
   void setSelection(const cablecell::widgets::ElementRef& ref);
   void setCameraView(cablecell::widgets::CameraView view);
@@ -70,6 +86,10 @@ class CellView : public QWidget {
   QLabel* fallback_ = nullptr;
   PoseEvaluation evaluation_;
   double last_update_ms_ = 0;
+  bool override_active_ = false;
+  DisplayOverride override_;
+  compute::ParameterVector shown_r_;
+  compute::Pose shown_pose_;
 };
 
 }  // namespace cablecell::widgets
