@@ -447,7 +447,8 @@ struct InterferenceChecker::Impl {
 
   bool check_cable_cable(const CableChords& c, Tally& tally) const;
   bool check_cable_platform(const CableChords& c, const Mat3& rot, const Vec3& position, Tally& tally) const;
-  bool check_obstacles(const CableChords& c, const Mat3& rot, const Vec3& position, Tally& tally) const;
+  bool check_cable_obstacles(const CableChords& c, Tally& tally) const;
+  bool check_platform_obstacles(const Mat3& rot, const Vec3& position, Tally& tally) const;
   bool check_building(const Mat3& rot, const Vec3& position, Tally& tally) const;
 };
 
@@ -595,9 +596,7 @@ bool InterferenceChecker::Impl::check_cable_platform(const CableChords& c, const
   return false;
 }
 
-bool InterferenceChecker::Impl::check_obstacles(const CableChords& c, const Mat3& rot, const Vec3& position,
-                                                Tally& tally) const {
-  if (obstacles.empty()) return false;
+bool InterferenceChecker::Impl::check_cable_obstacles(const CableChords& c, Tally& tally) const {
   for (int i = 0; i < cables; ++i) {
     const Vec3 start = c.anchors.col(i);
     const Vec3 end = c.exit_points.col(i);
@@ -621,7 +620,11 @@ bool InterferenceChecker::Impl::check_obstacles(const CableChords& c, const Mat3
       if (tally.add(ContactKind::CableObstacle, i, static_cast<int>(k), d - required, point)) return true;
     }
   }
+  return false;
+}
 
+bool InterferenceChecker::Impl::check_platform_obstacles(const Mat3& rot, const Vec3& position,
+                                                         Tally& tally) const {
   const Vec3 sphere = position + rot * platform_sphere_center;
   Aabb platform_bounds;
   platform_bounds.add(sphere - Vec3::Constant(platform_sphere_radius));
@@ -701,7 +704,19 @@ InterferenceResult InterferenceChecker::check(const CableChords& chords, const P
   if (s.check_building(rot, pose.position, tally)) return std::move(tally.result);
   if (s.check_cable_cable(chords, tally)) return std::move(tally.result);
   if (s.check_cable_platform(chords, rot, pose.position, tally)) return std::move(tally.result);
-  s.check_obstacles(chords, rot, pose.position, tally);
+  if (s.check_cable_obstacles(chords, tally)) return std::move(tally.result);
+  s.check_platform_obstacles(rot, pose.position, tally);
+  return std::move(tally.result);
+}
+
+InterferenceResult InterferenceChecker::check_platform(const Pose& pose, bool first_only) const {
+  const Impl& s = *impl_;
+  Impl::Tally tally;
+  tally.first_only = first_only;
+  tally.result.margin = kInfinity;
+  const Mat3 rot = rotation_matrix(pose.angles);
+  if (s.check_building(rot, pose.position, tally)) return std::move(tally.result);
+  s.check_platform_obstacles(rot, pose.position, tally);
   return std::move(tally.result);
 }
 

@@ -4,6 +4,7 @@
 #include "cablecell/compute/interference.hpp"
 #include "cablecell/compute/performance_set.hpp"
 #include "cablecell/compute/svg_plot.hpp"
+#include "cablecell/compute/trajectory_check.hpp"
 #include "cablecell/model/cell_io.hpp"
 
 #include <array>
@@ -139,6 +140,12 @@ PaperReport run_report(const model::Cell& cell, const std::filesystem::path& bas
   } catch (const std::runtime_error& e) {
     return finish(ReportStatus::BadInput, e.what());
   }
+  // A trajectory outside the performance set would run where the bounds promise nothing.
+  const TrajectoryCheck check = check_trajectory(cell, report.trajectory, &*interference);
+  if (!check.ok()) {
+    return finish(ReportStatus::BadInput,
+                  "trajectory '" + trajectory->id + "' " + to_string(check.fault) + ": " + check.message);
+  }
   const FeasibilityEvaluator evaluator(geometry, *interference, discretise(cell.performance));
 
   // Bounds B_r (paper eq. 8).
@@ -174,8 +181,9 @@ PaperReport run_report(const model::Cell& cell, const std::filesystem::path& bas
                                                   options.cable_model, options.mode, "r_opt");
   if (report.bounds.search_lower.size() == report.bounds.lower.size() &&
       (report.bounds.search_lower - report.bounds.lower).cwiseAbs().maxCoeff() > 0) {
-    report.at_search_r_min = energy_at_fixed_configuration(geometry, report.trajectory, report.bounds.search_lower,
-                                                           options.cable_model, options.mode, "search r_min");
+    report.at_search_r_min =
+        energy_at_fixed_configuration(geometry, report.trajectory, report.bounds.search_lower,
+                                      options.cable_model, options.mode, "search r_min");
   }
   progress.progress(1.0);
   report.seconds.fixed_energies = since(start);

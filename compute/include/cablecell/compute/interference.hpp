@@ -55,6 +55,10 @@ class InterferenceChecker {
   [[nodiscard]] InterferenceResult check(const CableChords& chords, const Pose& pose,
                                          bool first_only = false) const;
 
+  // The platform alone: inside the building and clear of the obstacles, whatever the cables do
+  // (a trajectory's poses are checked this way before any configuration is chosen).
+  [[nodiscard]] InterferenceResult check_platform(const Pose& pose, bool first_only = false) const;
+
   // Length of cable i's chord, measured from its anchor, that the cable-platform test leaves
   // out: 0 when the anchor lies farther than radius + obstacle_clearance from the platform's
   // shape (brackets), otherwise (required - signed distance) / sin 5°, so that a cable leaving an
