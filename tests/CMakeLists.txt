@@ -15,7 +15,8 @@ function(cablecell_add_tests folder)
     target_compile_definitions(${target} PRIVATE
       CABLECELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       CABLECELL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-      CABLECELL_BINARY="$<$<TARGET_EXISTS:cablecell>:$<TARGET_FILE:cablecell>>")
+      CABLECELL_BINARY="$<$<TARGET_EXISTS:cablecell>:$<TARGET_FILE:cablecell>>"
+      CABLECELL_BINARY_HAS_GUI=$<BOOL:${CABLECELL_GUI}>)
     cablecell_warnings(${target})
     gtest_discover_tests(${target} DISCOVERY_MODE PRE_TEST TEST_PREFIX "${folder}." PROPERTIES LABELS ${ARG_LABEL}
       ENVIRONMENT "${ARG_ENVIRONMENT}" DISCOVERY_TIMEOUT 60)

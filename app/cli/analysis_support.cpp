@@ -1,16 +1,19 @@
 #include "cli/analysis_support.hpp"
 
-#include "cli/commands.hpp"
 #include "cablecell/model/cell_io.hpp"
 #include "cablecell/model/examples.hpp"
+#include "cli/commands.hpp"
 
+#include <charconv>
 #include <numbers>
 #include <ostream>
 #include <sstream>
 
 namespace cablecell::cli {
 
-OptionSpec example_option() { return {"--example", "NAME", "use a bundled example cell instead of CELL.json"}; }
+OptionSpec example_option() {
+  return {"--example", "NAME", "use a bundled example cell instead of CELL.json"};
+}
 
 std::optional<LoadedCell> cell_from_arguments(const Arguments& args, Context& ctx) {
   if (const auto name = args.value("--example")) {
@@ -52,8 +55,8 @@ std::unique_ptr<Analysis> make_analysis(const LoadedCell& loaded, Context& ctx) 
   }
 }
 
-std::optional<compute::ParameterVector> configuration_from_arguments(const Arguments& args, const model::Cell& cell,
-                                                                     Context& ctx) {
+std::optional<compute::ParameterVector> configuration_from_arguments(const Arguments& args,
+                                                                     const model::Cell& cell, Context& ctx) {
   const auto p = static_cast<int>(cell.parameters.size());
   compute::ParameterVector r(p);
   if (const auto text = args.value("--r")) {
@@ -63,8 +66,8 @@ std::optional<compute::ParameterVector> configuration_from_arguments(const Argum
       const auto& param = cell.parameters[static_cast<std::size_t>(k)];
       const double v = (*values)[static_cast<std::size_t>(k)];
       if (v < param.lower || v > param.upper) {
-        ctx.err << "cablecell: --r: " << param.id << " = " << v << " is outside its limits [" << param.lower << ", "
-                << param.upper << "] m\n";
+        ctx.err << "cablecell: --r: " << param.id << " = " << v << " is outside its limits [" << param.lower
+                << ", " << param.upper << "] m\n";
         return std::nullopt;
       }
       r[k] = v;
@@ -73,6 +76,72 @@ std::optional<compute::ParameterVector> configuration_from_arguments(const Argum
   }
   for (int k = 0; k < p; ++k) r[k] = cell.parameters[static_cast<std::size_t>(k)].initial;
   return r;
+}
+
+std::optional<compute::ReportOptions> report_options_from_arguments(const Arguments& args,
+                                                                    const model::Cell& cell, Context& ctx,
+                                                                    const char* command,
+                                                                    const char* energy_option) {
+  const auto cable_model = cable_model_from_arguments(args, cell, ctx);
+  if (!cable_model) return std::nullopt;
+  compute::ReportOptions options = compute::report_options(cell);
+  options.cable_model = *cable_model;
+  options.bounds.cable_model = *cable_model;
+  options.offline.cable_model = *cable_model;
+  if (const auto text = args.value(energy_option)) {
+    if (*text == "absolute") {
+      options.mode = compute::EnergyMode::Absolute;
+    } else if (*text == "motoring") {
+      options.mode = compute::EnergyMode::Motoring;
+    } else if (*text == "regenerative") {
+      options.mode = compute::EnergyMode::Regenerative;
+    } else {
+      ctx.err << "cablecell " << command << ": " << energy_option << ": '" << *text
+              << "' is not absolute, motoring or regenerative\n";
+      return std::nullopt;
+    }
+  }
+  if (const auto text = args.value("--iterations")) {
+    int n = 0;
+    const auto [ptr, ec] = std::from_chars(text->data(), text->data() + text->size(), n);
+    if (ec != std::errc() || ptr != text->data() + text->size() || n < 1 || n > 1000) {
+      ctx.err << "cablecell " << command << ": --iterations: '" << *text
+              << "' is not a whole number in 1..1000\n";
+      return std::nullopt;
+    }
+    options.online_iterations = n;
+  }
+  if (const auto text = args.value("--step")) {
+    const auto v = parse_numbers("--step", *text, 1, ctx);
+    if (!v) return std::nullopt;
+    if (!((*v)[0] > 0)) {
+      ctx.err << "cablecell " << command << ": --step: '" << *text << "' must be > 0 (m)\n";
+      return std::nullopt;
+    }
+    options.online_step = (*v)[0];
+  }
+  return options;
+}
+
+std::optional<std::string> trajectory_from_arguments(const Arguments& args, const model::Cell& cell,
+                                                     Context& ctx, const char* command) {
+  std::string id = args.value("--trajectory").value_or("");
+  if (!id.empty() && cell.find_trajectory(id) == nullptr) {
+    ctx.err << "cablecell " << command << ": --trajectory: no trajectory '" << id << "' in the cell; it has:";
+    for (const auto& t : cell.trajectories) ctx.err << ' ' << t.id;
+    if (cell.trajectories.empty()) ctx.err << " none";
+    ctx.err << '\n';
+    return std::nullopt;
+  }
+  return id;
+}
+
+std::vector<OptionSpec> report_option_specs(const char* energy_option) {
+  return {{"--trajectory", "ID", "the trajectory to follow; default: the cell's first"},
+          {"--model", "straight|hefty|catenary", "cable model; default: the cell's"},
+          {energy_option, "absolute|motoring|regenerative", "how energy is counted; default: the cell's"},
+          {"--iterations", "N", "LBFGS iterations per online sample; default: the cell's"},
+          {"--step", "DR", "online step Δr per sample (m); default: the cell's"}};
 }
 
 std::optional<model::CableModel> cable_model_from_arguments(const Arguments& args, const model::Cell& cell,

@@ -2,12 +2,13 @@
 // poses and cable models from options, and JSON forms of compute results.
 #pragma once
 
-#include "cli/cli.hpp"
 #include "cablecell/compute/bounds.hpp"
 #include "cablecell/compute/cell_geometry.hpp"
 #include "cablecell/compute/feasibility.hpp"
+#include "cablecell/compute/report.hpp"
 #include "cablecell/model/cell.hpp"
 #include "cablecell/model/names.hpp"
+#include "cli/cli.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -42,16 +43,29 @@ struct Analysis {
 std::unique_ptr<Analysis> make_analysis(const LoadedCell& loaded, Context& ctx);
 
 // --r r1,...,rp (p = the cell's parameter count); without --r, the cell's initial values.
-std::optional<compute::ParameterVector> configuration_from_arguments(const Arguments& args, const model::Cell& cell,
-                                                                     Context& ctx);
+std::optional<compute::ParameterVector> configuration_from_arguments(const Arguments& args,
+                                                                     const model::Cell& cell, Context& ctx);
 // --model straight|hefty|catenary; without it the cell's analysis setting.
 std::optional<model::CableModel> cable_model_from_arguments(const Arguments& args, const model::Cell& cell,
                                                             Context& ctx);
 using model::to_string;  // cable model and energy mode names, as in the file format
 
+// The options of the whole analysis (report, export): the cell's settings, overridden by
+// --model, `energy_option` (absolute|motoring|regenerative), --iterations and --step.
+// `command` names the subcommand in messages.
+std::optional<compute::ReportOptions> report_options_from_arguments(const Arguments& args,
+                                                                    const model::Cell& cell, Context& ctx,
+                                                                    const char* command,
+                                                                    const char* energy_option);
+// --trajectory ID, checked against the cell; "" (the cell's first) without it.
+std::optional<std::string> trajectory_from_arguments(const Arguments& args, const model::Cell& cell,
+                                                     Context& ctx, const char* command);
+// The option specs those two read, for a command's help.
+std::vector<OptionSpec> report_option_specs(const char* energy_option);
+
 nlohmann::json vector_json(const Eigen::Ref<const Eigen::VectorXd>& v);
 nlohmann::json matrix_json(const Eigen::Ref<const Eigen::MatrixXd>& m);  // rows of columns
-nlohmann::json pose_to_json(const compute::Pose& pose);            // angles in degrees
+nlohmann::json pose_to_json(const compute::Pose& pose);                  // angles in degrees
 nlohmann::json parameters_to_json(const model::Cell& cell, const compute::ParameterVector& r);
 std::string format_vector(const compute::ParameterVector& r, int precision = 4);
 

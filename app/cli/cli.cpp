@@ -1,7 +1,7 @@
 #include "cli/cli.hpp"
 
-#include "cli/commands.hpp"
 #include "cablecell/model/cell_io.hpp"
+#include "cli/commands.hpp"
 
 #include <cctype>
 #include <charconv>
@@ -25,14 +25,9 @@ std::string_view version() { return CABLECELL_VERSION; }
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
-      make_validate_command(),
-      make_example_command(),
-      make_info_command(),
-      make_tensions_command(),
-      make_feasibility_command(),
-      make_bounds_command(),
-      make_offline_command(),
-      make_report_command(),
+      make_validate_command(), make_example_command(),     make_info_command(),
+      make_tensions_command(), make_feasibility_command(), make_bounds_command(),
+      make_offline_command(),  make_report_command(),      make_export_command(),
   };
   return all;
 }
@@ -113,7 +108,8 @@ std::optional<std::vector<double>> parse_numbers(std::string_view option, std::s
   return values;
 }
 
-std::optional<model::Cell> load_cell_argument(const std::string& path, Context& ctx, std::filesystem::path* base_dir) {
+std::optional<model::Cell> load_cell_argument(const std::string& path, Context& ctx,
+                                              std::filesystem::path* base_dir) {
   auto loaded = model::load_cell(path);
   if (!loaded.ok()) {
     ctx.err << "cablecell: " << path << ": " << loaded.problems.size() << " problem"
@@ -153,7 +149,8 @@ ParseOutcome parse_arguments(const Command& command, const std::vector<std::stri
       return outcome;
     }
     // "-4.5" is a number (a negative coordinate), not an option.
-    const bool looks_numeric = a.size() > 1 && (std::isdigit(static_cast<unsigned char>(a[1])) != 0 || a[1] == '.');
+    const bool looks_numeric =
+        a.size() > 1 && (std::isdigit(static_cast<unsigned char>(a[1])) != 0 || a[1] == '.');
     if (a.size() > 1 && a[0] == '-' && !looks_numeric) {
       std::string option = a;
       std::optional<std::string> inline_value;

@@ -3,9 +3,9 @@
 #include "cablecell/compute/report.hpp"
 #include "cli/analysis_support.hpp"
 #include "cli/commands.hpp"
+#include "cli/plot_images.hpp"
 #include "cli/terminal_progress.hpp"
 
-#include <charconv>
 #include <cstdio>
 #include <iomanip>
 #include <ostream>
@@ -15,17 +15,6 @@ namespace cablecell::cli {
 namespace {
 
 using compute::PaperNumbers;
-
-std::optional<compute::EnergyMode> energy_mode_from_arguments(const Arguments& args, const model::Cell& cell,
-                                                              Context& ctx) {
-  const auto text = args.value("--mode");
-  if (!text) return cell.analysis.energy_mode;
-  if (*text == "absolute") return compute::EnergyMode::Absolute;
-  if (*text == "motoring") return compute::EnergyMode::Motoring;
-  if (*text == "regenerative") return compute::EnergyMode::Regenerative;
-  ctx.err << "cablecell report: --mode: '" << *text << "' is not absolute, motoring or regenerative\n";
-  return std::nullopt;
-}
 
 std::string scientific(double v, int precision = 4) {
   std::ostringstream s;
@@ -132,45 +121,14 @@ int run_report(const Arguments& args, Context& ctx) {
   const auto loaded = cell_from_arguments(args, ctx);
   if (!loaded) return kBadInput;
   const auto& cell = loaded->cell;
-  const auto cable_model = cable_model_from_arguments(args, cell, ctx);
-  if (!cable_model) return kBadInput;
-  const auto mode = energy_mode_from_arguments(args, cell, ctx);
-  if (!mode) return kBadInput;
-
-  compute::ReportOptions options = compute::report_options(cell);
-  options.cable_model = *cable_model;
-  options.bounds.cable_model = *cable_model;
-  options.offline.cable_model = *cable_model;
-  options.mode = *mode;
-  if (const auto text = args.value("--iterations")) {
-    int n = 0;
-    const auto [ptr, ec] = std::from_chars(text->data(), text->data() + text->size(), n);
-    if (ec != std::errc() || ptr != text->data() + text->size() || n < 1 || n > 1000) {
-      ctx.err << "cablecell report: --iterations: '" << *text << "' is not a whole number in 1..1000\n";
-      return kBadInput;
-    }
-    options.online_iterations = n;
-  }
-  if (const auto text = args.value("--step")) {
-    const auto v = parse_numbers("--step", *text, 1, ctx);
-    if (!v) return kBadInput;
-    if (!((*v)[0] > 0)) {
-      ctx.err << "cablecell report: --step: '" << *text << "' must be > 0 (m)\n";
-      return kBadInput;
-    }
-    options.online_step = (*v)[0];
-  }
-  const std::string trajectory = args.value("--trajectory").value_or("");
-  if (!trajectory.empty() && cell.find_trajectory(trajectory) == nullptr) {
-    ctx.err << "cablecell report: --trajectory: no trajectory '" << trajectory << "' in the cell; it has:";
-    for (const auto& t : cell.trajectories) ctx.err << ' ' << t.id;
-    ctx.err << '\n';
-    return kBadInput;
-  }
+  const auto options = report_options_from_arguments(args, cell, ctx, "report", "--mode");
+  if (!options) return kBadInput;
+  const auto trajectory = trajectory_from_arguments(args, cell, ctx, "report");
+  if (!trajectory) return kBadInput;
 
   TerminalProgress progress(ctx.err, args.has("--progress") || (ctx.terminal && !args.has("--json")));
   const compute::PaperReport report =
-      compute::run_report(cell, loaded->base_dir, trajectory, options, progress);
+      compute::run_report(cell, loaded->base_dir, *trajectory, *options, progress);
   progress.finish();
 
   std::vector<std::filesystem::path> files;
@@ -181,8 +139,22 @@ int run_report(const Arguments& args, Context& ctx) {
       ctx.err << "cablecell report: --out: " << error << '\n';
       return kBadInput;
     }
+    if (const SvgToPng& to_png = svg_to_png()) {
+      for (const auto& [name, svg] : compute::report_plots(report)) {
+        const auto png = std::filesystem::path(*out) / std::filesystem::path(name).replace_extension(".png");
+        if (!to_png(svg, png, &error)) {
+          ctx.err << "cablecell report: --out: " << error << '\n';
+          return kBadInput;
+        }
+        files.push_back(png);
+      }
+    }
   }
 
+  if (report.status == compute::ReportStatus::BadInput && !args.has("--json")) {
+    ctx.err << "cablecell report: " << report.message << '\n';
+    return kBadInput;
+  }
   if (args.has("--json")) {
     nlohmann::json j = compute::report_json(report);
     j["source"] = loaded->source;
@@ -217,16 +189,18 @@ Command make_report_command() {
       "with the configuration fixed at r_min and at r_opt and with online reconfiguration from r_opt, the "
       "two "
       "saving rates and the time of each step, beside the paper's numbers. With --out it writes report.json, "
-      "samples.csv (one row per sample) and SVG plots (trajectory, r(t), cumulative energy, power).",
-      {example_option(),
-       {"--trajectory", "ID", "the trajectory to follow; default: the cell's first"},
-       {"--model", "straight|hefty|catenary", "cable model; default: the cell's"},
-       {"--mode", "absolute|motoring|regenerative", "how energy is counted; default: the cell's"},
-       {"--iterations", "N", "LBFGS iterations per online sample; default: the cell's"},
-       {"--step", "DR", "online step Δr per sample (m); default: the cell's"},
-       {"--out", "DIR", "write report.json, samples.csv and the SVG plots into DIR"},
-       {"--progress", "", "draw a progress bar on stderr"},
-       {"--json", "", "print JSON (fields in docs/cli.md)"}},
+      "samples.csv (one row per sample) and the plots (trajectory, r(t), cumulative energy, power) as SVG, "
+      "and as PNG in builds with the designer.",
+      [] {
+        std::vector<OptionSpec> options{example_option()};
+        for (auto& o : report_option_specs("--mode")) options.push_back(std::move(o));
+        options.push_back(
+            {"--out", "DIR",
+             "write report.json, samples.csv and the plots (SVG; PNG too with the designer) into DIR"});
+        options.push_back({"--progress", "", "draw a progress bar on stderr"});
+        options.push_back({"--json", "", "print JSON (fields in docs/cli.md)"});
+        return options;
+      }(),
       0,
       1,
       run_report};

@@ -1,8 +1,8 @@
 // One factory per subcommand; each lives in command_<name>.cpp.
 #pragma once
 
-#include "cli/cli.hpp"
 #include "cablecell/model/cell.hpp"
+#include "cli/cli.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -17,6 +17,7 @@ Command make_feasibility_command();
 Command make_bounds_command();
 Command make_offline_command();
 Command make_report_command();
+Command make_export_command();
 
 // Loads and validates a cell file; on problems prints each (one a line) to ctx.err and
 // returns nullopt. `base_dir` receives the file's folder (for relative mesh paths).

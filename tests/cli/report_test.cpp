@@ -75,10 +75,35 @@ TEST_F(Report, PaperExampleJsonFilesAndOrdering) {
 
   // Files: report.json equals the printed report (but for the files list), the CSV has one row
   // per sample, the plots are SVG with axes and a legend.
-  ASSERT_EQ(j["files"].size(), 6U);
+  // A build with the designer also rasterises every plot (Qt's SVG renderer) at twice its size.
+  const std::size_t plot_copies = CABLECELL_BINARY_HAS_GUI ? 2 : 1;
+  ASSERT_EQ(j["files"].size(), 2 + 4 * plot_copies);
   for (const char* name :
        {"report.json", "samples.csv", "trajectory.svg", "parameters.svg", "energy.svg", "power.svg"}) {
     EXPECT_TRUE(fs::exists(out / name)) << name;
+  }
+  for (const char* plot : {"trajectory", "parameters", "energy", "power"}) {
+    const fs::path png = out / (std::string(plot) + ".png");
+    if (!CABLECELL_BINARY_HAS_GUI) {
+      EXPECT_FALSE(fs::exists(png)) << png;
+      continue;
+    }
+    const std::string bytes = read(png);
+    ASSERT_GT(bytes.size(), 24U) << png;
+    EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << png;
+    auto big_endian = [&](std::size_t at) {
+      return (static_cast<unsigned>(static_cast<unsigned char>(bytes[at])) << 24U) |
+             (static_cast<unsigned>(static_cast<unsigned char>(bytes[at + 1])) << 16U) |
+             (static_cast<unsigned>(static_cast<unsigned char>(bytes[at + 2])) << 8U) |
+             static_cast<unsigned>(static_cast<unsigned char>(bytes[at + 3]));
+    };
+    const std::string svg_text = read(out / (std::string(plot) + ".svg"));
+    const auto width_at = svg_text.find("width=\"") + 7;
+    const unsigned svg_width = static_cast<unsigned>(std::stoul(svg_text.substr(width_at)));
+    EXPECT_EQ(big_endian(16), 2 * svg_width) << png;  // IHDR width
+    EXPECT_GT(big_endian(20), 200U) << png;           // IHDR height
+    // Curves, axes and text compress far worse than a blank page (~10 kB at this size).
+    EXPECT_GT(bytes.size(), 30'000U) << png;
   }
   const json written = json::parse(read(out / "report.json"));
   EXPECT_EQ(written["E_Online_J"].get<double>(), e_on);
@@ -129,15 +154,15 @@ TEST_F(Report, BadInputExitsTwo) {
   EXPECT_EQ(r.exit_code, 2);
 }
 
-// A trajectory that leaves the performance set far enough to be infeasible: exit 1, with the
-// first bad sample named.
+// A trajectory inside the performance set that the cables cannot follow: exit 1, with the first
+// bad sample named.
 TEST_F(Report, InfeasibleTrajectoryExitsOne) {
   json cell = json::parse(cablecell::model::example_json("paper-2014"));
   auto& traj = cell["trajectories"][0];
-  // Out to x = 9 m, beyond every exit point (they sit within |x| < 7.6 m at r_min): the cables
-  // cannot pull the platform that far sideways.
-  traj["via_points"][1] = json::array({9.0, -6.0, 3.5, 0, 0, 0});
-  const fs::path file = dir_ / "far.json";
+  // Inside the performance set, but accelerating at 10 m/s² (the set asks for 0.7): the cables
+  // cannot push a 2-tonne platform sideways that hard, so the first fast sample is infeasible.
+  traj["max_acceleration"] = json::array({10.0, 10.0, 10.0, 40.0, 40.0, 40.0});
+  const fs::path file = dir_ / "fast.json";
   std::ofstream(file) << cell.dump(2);
   const auto r = cablecell_run({"report", file.string(), "--json"});
   EXPECT_EQ(r.exit_code, 1) << r.err << r.out;
@@ -146,6 +171,41 @@ TEST_F(Report, InfeasibleTrajectoryExitsOne) {
   EXPECT_NE(j["message"].get<std::string>().find("sample"), std::string::npos) << j["message"];
   EXPECT_FALSE(j["energy"]["r_min"]["feasible"].get<bool>());
   EXPECT_GT(j["energy"]["r_min"]["first_infeasible"].get<int>(), 0);
+}
+
+TEST_F(Report, TrajectoryOutsideThePerformanceSetIsRefusedWithItsFirstSample) {
+  json cell = json::parse(cablecell::model::example_json("paper-2014"));
+  // Out to x = 9 m: the bounds say nothing there (the set ends at x = 4 m).
+  cell["trajectories"][0]["via_points"][1] = json::array({9.0, -5.0, 2.0, 0, 0, 0});
+  const fs::path file = dir_ / "far.json";
+  std::ofstream(file) << cell.dump(2);
+  const auto r = cablecell_run({"report", file.string(), "--json"});
+  EXPECT_EQ(r.exit_code, 2) << r.err << r.out;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["status"], "bad input");
+  const std::string message = j["message"];
+  EXPECT_NE(message.find("outside the performance set"), std::string::npos) << message;
+  EXPECT_NE(message.find("sample "), std::string::npos) << message;
+  EXPECT_NE(message.find("/performance/x"), std::string::npos) << message;
+}
+
+TEST_F(Report, TrajectoryThroughAnObstacleIsRefusedWithItsFirstSample) {
+  json cell = json::parse(cablecell::model::example_json("paper-2014"));
+  // A crate on the way from X1 to X2, at the height of the platform's middle.
+  cell["building"]["obstacles"] = json::array({{{"id", "crate"},
+                                                {"name", "crate"},
+                                                {"shape",
+                                                 {{"type", "box"},
+                                                  {"center", {-1.5, -2.0, 2.0}},
+                                                  {"size", {0.3, 0.3, 0.3}},
+                                                  {"rotation", {0, 0, 0}}}}}});
+  const fs::path file = dir_ / "crate.json";
+  std::ofstream(file) << cell.dump(2);
+  const auto r = cablecell_run({"report", file.string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err << r.out;
+  EXPECT_NE(r.err.find("obstacle 'crate'"), std::string::npos) << r.err << r.out;
+  EXPECT_NE(r.err.find("sample "), std::string::npos) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;  // no table of zeros for a report that never ran
 }
 
 }  // namespace

@@ -1,0 +1,102 @@
+// `cablecell export`: runs the analysis (bounds, r_opt, the trajectory's three cases) and writes
+// the controller package of one case (docs/export-format.md).
+#include "cablecell/compute/controller_export.hpp"
+#include "cli/analysis_support.hpp"
+#include "cli/commands.hpp"
+#include "cli/terminal_progress.hpp"
+
+#include <ostream>
+
+namespace cablecell::cli {
+namespace {
+
+int run_export(const Arguments& args, Context& ctx) {
+  const auto loaded = cell_from_arguments(args, ctx);
+  if (!loaded) return kBadInput;
+  const auto& cell = loaded->cell;
+  const auto out = args.value("--out");
+  if (!out || out->empty()) {
+    ctx.err << "cablecell export: --out DIR is required (the folder to write the package into)\n";
+    return kBadInput;
+  }
+  const std::string mode_text = args.value("--mode").value_or("online");
+  const auto mode = compute::export_case_from_string(mode_text);
+  if (!mode) {
+    ctx.err << "cablecell export: --mode: '" << mode_text << "' is not online, offline or rmin\n";
+    return kBadInput;
+  }
+  const auto options = report_options_from_arguments(args, cell, ctx, "export", "--energy");
+  if (!options) return kBadInput;
+  const auto trajectory = trajectory_from_arguments(args, cell, ctx, "export");
+  if (!trajectory) return kBadInput;
+
+  TerminalProgress progress(ctx.err, args.has("--progress") || (ctx.terminal && !args.has("--json")));
+  const compute::PaperReport report =
+      compute::run_report(cell, loaded->base_dir, *trajectory, *options, progress);
+  progress.finish();
+
+  compute::ControllerPackageOptions package_options;
+  package_options.mode = *mode;
+  package_options.ros2 = args.has("--ros2");
+  package_options.source = loaded->source;
+  package_options.generator = "cablecell " + std::string(version());
+  const compute::PackageResult made = compute::make_controller_package(cell, report, package_options);
+  if (!made.ok()) {
+    ctx.err << "cablecell export: refused: " << made.refusal << '\n';
+    return report.status == compute::ReportStatus::BadInput ? kBadInput : kInfeasible;
+  }
+  std::string error;
+  if (!compute::write_controller_package(*made.package, *out, &error)) {
+    ctx.err << "cablecell export: --out: " << error << '\n';
+    return kBadInput;
+  }
+  std::vector<std::string> files{"config.json", "setpoints.csv"};
+  if (package_options.ros2) files.emplace_back("trajectory.yaml");
+  if (args.has("--json")) {
+    nlohmann::json j;
+    j["status"] = "exported";
+    j["directory"] = *out;
+    j["files"] = files;
+    j["mode"] = compute::to_string(*mode);
+    j["trajectory"] = report.trajectory_id;
+    j["rows"] = made.package->rows;
+    j["energy_J"] = made.package->config["energy"]["total"];
+    ctx.out << j.dump(2) << '\n';
+  } else {
+    ctx.out << "exported " << made.package->rows << " setpoints of trajectory " << report.trajectory_id
+            << " (" << compute::to_string(*mode) << ") to " << *out << ":";
+    for (const auto& f : files) ctx.out << ' ' << f;
+    ctx.out << '\n';
+  }
+  return kOk;
+}
+
+}  // namespace
+
+Command make_export_command() {
+  return Command{
+      "export",
+      "CELL.json --out DIR [--mode online|offline|rmin] [--trajectory ID] [--ros2]",
+      "Writes a controller package for one trajectory: config.json (exit points, anchors, cable "
+      "limits, bounds and r_opt), setpoints.csv (one row per sample: pose, r, exit points, chord and "
+      "unstrained lengths with sag and stretch, end tensions) and, with --ros2, a ROS 2 "
+      "JointTrajectory YAML. It runs the whole analysis first and refuses an infeasible case. The "
+      "folder is replaced as a whole, never left half written (docs/export-format.md).",
+      [] {
+        std::vector<OptionSpec> options{example_option()};
+        options.push_back({"--out", "DIR", "the package folder (new, empty, or a previous package)"});
+        options.push_back({"--mode", "online|offline|rmin",
+                           "the case to play: online reconfiguration (default), fixed at r_opt, or "
+                           "fixed at r_min"});
+        for (auto& o : report_option_specs("--energy")) options.push_back(std::move(o));
+        options.push_back({"--ros2", "", "also write trajectory.yaml (trajectory_msgs/JointTrajectory)"});
+        options.push_back({"--progress", "", "draw a progress bar on stderr"});
+        options.push_back({"--json", "", "print JSON (fields in docs/cli.md)"});
+        return options;
+      }(),
+      0,
+      1,
+      run_export};
+}
+
+}  // namespace cablecell::cli
