@@ -43,10 +43,13 @@ inline std::uint32_t bit(int i) { return std::uint32_t{1} << static_cast<unsigne
 inline bool upper_half(const Vec2& v) { return v.y() > 0 || (v.y() == 0 && v.x() > 0); }
 
 double limit_scale(const CableVector& tmin, const CableVector& tmax) {
-  return std::max({1.0, tmin.cwiseAbs().maxCoeff(), tmax.cwiseAbs().maxCoeff()});
+  double scale = 1.0;
+  for (Eigen::Index i = 0; i < tmin.size(); ++i)
+    scale = std::max({scale, std::abs(tmin[i]), std::abs(tmax[i])});
+  return scale;
 }
 
-void check_inputs(int m, const Vec6& wrench, const CableVector& tmin, const CableVector& tmax) {
+[[noreturn]] void reject_inputs(int m, const Vec6& wrench, const CableVector& tmin, const CableVector& tmax) {
   auto fail = [](const std::string& what) { throw std::invalid_argument("tension distribution: " + what); };
   if (tmin.size() != m || tmax.size() != m) {
     fail("the limits have " + std::to_string(tmin.size()) + " and " + std::to_string(tmax.size()) +
@@ -59,14 +62,34 @@ void check_inputs(int m, const Vec6& wrench, const CableVector& tmin, const Cabl
     if (!std::isfinite(tmin[i])) fail("tension_min[" + std::to_string(i) + "] = " + std::to_string(tmin[i]));
     if (!std::isfinite(tmax[i])) fail("tension_max[" + std::to_string(i) + "] = " + std::to_string(tmax[i]));
   }
+  throw std::invalid_argument("tension distribution: inputs rejected");  // not reached
+}
+
+void check_inputs(int m, const Vec6& wrench, const CableVector& tmin, const CableVector& tmax) {
+  if (tmin.size() == m && tmax.size() == m) {
+    // x * 0 is 0 for every finite x and NaN for ±inf and NaN: one branch for all the entries.
+    double probe = 0;
+    for (int i = 0; i < 6; ++i) probe += wrench[i] * 0.0;
+    for (int i = 0; i < m; ++i) probe += tmin[i] * 0.0 + tmax[i] * 0.0;
+    if (probe == 0) return;
+  }
+  reject_inputs(m, wrench, tmin, tmax);
 }
 
 // ------------------------------------------------------------------------------ polygon walk
+
+// Monotone in the angle of a direction in the upper half-plane ([0, π) -> [0, 2)) without
+// atan2: the "diamond angle", a total order that keeps parallel lines adjacent.
+inline double angle_key(const Vec2& u) {
+  const double p = u.y() / (std::abs(u.x()) + u.y());
+  return u.x() >= 0 ? p : 2.0 - p;
+}
 
 void build_lines(const Vec2* rows, int m, LineSet& set) {
   struct Item {
     Vec2 direction;
     double scale;
+    double key;
     int cable;
     bool upper;  // the line with outward normal `direction` bounds τ_i from above
   };
@@ -81,9 +104,11 @@ void build_lines(const Vec2* rows, int m, LineSet& set) {
       set.constant |= bit(i);
       continue;
     }
-    const Vec2 unit = rows[i] / length;
-    items[static_cast<std::size_t>(n++)] =
-        upper_half(unit) ? Item{unit, 1.0 / length, i, true} : Item{-unit, 1.0 / length, i, false};
+    const double inverse = 1.0 / length;
+    const Vec2 unit = rows[i] * inverse;
+    const bool upper = upper_half(unit);
+    const Vec2 direction = upper ? unit : Vec2(-unit);
+    items[static_cast<std::size_t>(n++)] = Item{direction, inverse, angle_key(direction), i, upper};
   }
   for (int i = 0; i < m; ++i) {
     if (set.constant & bit(i)) continue;
@@ -100,56 +125,88 @@ void build_lines(const Vec2* rows, int m, LineSet& set) {
     // Inverse of [a; b] is [b.y -a.y; -b.x a.x] / det.
     set.box_gain =
         std::max(std::abs(b.y()) + std::abs(a.y()), std::abs(b.x()) + std::abs(a.x())) / std::abs(det);
+    set.box_inverse = {b.y() / det, -a.y() / det, -b.x() / det, a.x() / det};
   }
-  items[static_cast<std::size_t>(n++)] = Item{Vec2(1, 0), 1.0, -1, true};
-  items[static_cast<std::size_t>(n++)] = Item{Vec2(0, 1), 1.0, -1, true};
-  // Insertion sort: at most 18 items, and it keeps parallel lines adjacent.
-  for (int i = 1; i < n; ++i) {
-    const Item key = items[static_cast<std::size_t>(i)];
-    int j = i - 1;
-    while (j >= 0 && cross2(key.direction, items[static_cast<std::size_t>(j)].direction) > 0) {
-      items[static_cast<std::size_t>(j + 1)] = items[static_cast<std::size_t>(j)];
-      --j;
+  items[static_cast<std::size_t>(n++)] = Item{Vec2(1, 0), 1.0, 0.0, -1, true};
+  items[static_cast<std::size_t>(n++)] = Item{Vec2(0, 1), 1.0, 1.0, -1, true};
+  // Stable sort by rank (ties in input order): no data-dependent branches, at most 18 items.
+  std::array<int, kMaxCables + 2> order;
+  for (int i = 0; i < n; ++i) {
+    const double key = items[static_cast<std::size_t>(i)].key;
+    int rank = 0;
+    for (int j = 0; j < n; ++j) {
+      const double other = items[static_cast<std::size_t>(j)].key;
+      rank += static_cast<int>((other < key) | ((other == key) & (j < i)));
     }
-    items[static_cast<std::size_t>(j + 1)] = key;
+    order[static_cast<std::size_t>(rank)] = i;
   }
   set.count = 2 * n;
+  const auto box_slot = static_cast<std::int8_t>(2 * m);
   for (int k = 0; k < n; ++k) {
-    const Item& it = items[static_cast<std::size_t>(k)];
+    const Item& it = items[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])];
     const auto cable = static_cast<std::int8_t>(it.cable);
-    set.lines[static_cast<std::size_t>(k)] = BoundLine{it.direction, it.scale, cable, it.upper};
-    set.lines[static_cast<std::size_t>(k + n)] = BoundLine{-it.direction, it.scale, cable, !it.upper};
+    const auto above = static_cast<std::int8_t>(it.cable);      // slot of upper_i + δ
+    const auto below = static_cast<std::int8_t>(it.cable + m);  // slot of δ - lower_i
+    const std::int8_t first = it.cable < 0 ? box_slot : (it.upper ? above : below);
+    const std::int8_t second = it.cable < 0 ? box_slot : (it.upper ? below : above);
+    set.lines[static_cast<std::size_t>(k)] = BoundLine{it.direction, it.scale, cable, first, it.upper};
+    set.lines[static_cast<std::size_t>(k + n)] = BoundLine{-it.direction, it.scale, cable, second, !it.upper};
   }
 }
 
 // Offsets of the lines (normal · λ <= offset) for strip bounds widened by `relax` newtons.
 // Returns false when a constant cable misses its limits by more than `relax`.
+// The size of the problem in λ: `box`, the half-width of the square the walk starts from (it
+// sets the walk's tolerance), and `radius`, the largest |λ| in the parallelogram of the two most
+// independent strips. The polygon lies inside that parallelogram, so a line farther than
+// `radius` from λ = 0 cannot cut it.
+struct Extent {
+  double box = 0;
+  double radius = std::numeric_limits<double>::infinity();
+};
+
+// Offsets of the lines (normal · λ <= offset) for strip bounds widened by `relax` newtons.
+// Returns false when a constant cable misses its limits by more than `relax`.
 bool line_offsets(const LineSet& set, const double* lower, const double* upper, int m, double relax,
-                  double* offset, double& box) {
-  for (int i = 0; i < m; ++i) {
-    if ((set.constant & bit(i)) && (lower[i] > relax || upper[i] < -relax)) return false;
+                  double* offset, Extent& extent) {
+  if (set.constant != 0) {
+    for (int i = 0; i < m; ++i) {
+      if ((set.constant & bit(i)) && (lower[i] > relax || upper[i] < -relax)) return false;
+    }
   }
   double reach = 0;
+  extent.radius = std::numeric_limits<double>::infinity();
   if (set.box_a >= 0) {
     for (const int i : {set.box_a, set.box_b}) {
       reach = std::max({reach, std::abs(lower[i] - relax), std::abs(upper[i] + relax)});
     }
+    const auto& inv = set.box_inverse;
+    double r2 = 0;
+    for (const double oa : {lower[set.box_a] - relax, upper[set.box_a] + relax}) {
+      for (const double ob : {lower[set.box_b] - relax, upper[set.box_b] + relax}) {
+        const double x = inv[0] * oa + inv[1] * ob, y = inv[2] * oa + inv[3] * ob;
+        r2 = std::max(r2, x * x + y * y);
+      }
+    }
+    extent.radius = std::sqrt(r2);
   }
-  box = 2.0 * set.box_gain * reach + 1.0;
+  extent.box = 2.0 * set.box_gain * reach + 1.0;
+  std::array<double, 2 * kMaxCables + 1> slot;
+  for (int i = 0; i < m; ++i) {
+    slot[static_cast<std::size_t>(i)] = upper[i] + relax;
+    slot[static_cast<std::size_t>(i + m)] = relax - lower[i];
+  }
+  slot[static_cast<std::size_t>(2 * m)] = extent.box;
   for (int k = 0; k < set.count; ++k) {
     const BoundLine& line = set.lines[static_cast<std::size_t>(k)];
-    if (line.cable < 0) {
-      offset[k] = box;
-    } else {
-      const auto i = static_cast<std::size_t>(line.cable);
-      offset[k] = (line.upper ? upper[i] + relax : relax - lower[i]) * line.scale;
-    }
+    offset[k] = slot[static_cast<std::size_t>(line.source)] * line.scale;
   }
   return true;
 }
 
 struct WalkResult {
-  std::array<int, kMaxLines> edge{};  // line index of each edge, counter-clockwise
+  std::array<int, kMaxLines> edge;     // line index of each edge, counter-clockwise
+  std::array<Vec2, kMaxLines> vertex;  // vertex k: where edge k meets edge k + 1
   int count = 0;
 };
 
@@ -160,28 +217,33 @@ inline Vec2 meet(const BoundLine& a, double ca, const BoundLine& b, double cb) {
 
 // The edge walk: lines in angular order, each new line trims the chain of edges from both ends
 // (half-plane intersection with presorted normals). O(number of lines) per wrench.
-bool walk(const LineSet& set, const double* offset, double box, WalkResult& out) {
-  const double eps = 1e-12 * box;
-  std::array<int, kMaxLines> dq;
-  int head = 0, tail = 0;
-  auto outside = [&](int line, const Vec2& p) {
-    return set.lines[static_cast<std::size_t>(line)].normal.dot(p) > offset[line] + eps;
-  };
-  auto corner = [&](int a, int b) {
-    return meet(set.lines[static_cast<std::size_t>(a)], offset[a], set.lines[static_cast<std::size_t>(b)],
-                offset[b]);
-  };
+bool walk(const LineSet& set, const double* offset, const Extent& extent, WalkResult& out) {
+  const double eps = 1e-12 * extent.box;
+  // Only the lines that can cut the polygon (they keep their angular order); the two strips of
+  // the parallelogram always stay, so what is left is still bounded.
+  const double reach = extent.radius * (1 + 1e-9) + eps;
+  std::array<int, kMaxLines> near;
+  int near_count = 0;
   for (int k = 0; k < set.count; ++k) {
-    while (tail - head > 1 &&
-           outside(k, corner(dq[static_cast<std::size_t>(tail - 2)], dq[static_cast<std::size_t>(tail - 1)])))
-      --tail;
-    while (tail - head > 1 &&
-           outside(k, corner(dq[static_cast<std::size_t>(head)], dq[static_cast<std::size_t>(head + 1)])))
-      ++head;
+    near[static_cast<std::size_t>(near_count)] = k;
+    near_count += static_cast<int>(offset[k] <= reach);
+  }
+  std::array<int, kMaxLines> dq;
+  // corner[j]: where chain lines dq[j] and dq[j + 1] meet, computed once when dq[j + 1] is pushed
+  // (each is tested against several later lines).
+  std::array<Vec2, kMaxLines> corner;
+  int head = 0, tail = 0;
+  auto line = [&](int k) -> const BoundLine& { return set.lines[static_cast<std::size_t>(k)]; };
+  auto outside = [&](int k, const Vec2& p) { return line(k).normal.dot(p) > offset[k] + eps; };
+  auto at = [](auto& array, int j) -> auto& { return array[static_cast<std::size_t>(j)]; };
+  for (int index = 0; index < near_count; ++index) {
+    const int k = near[static_cast<std::size_t>(index)];
+    while (tail - head > 1 && outside(k, at(corner, tail - 2))) --tail;
+    while (tail - head > 1 && outside(k, at(corner, head))) ++head;
     if (tail - head > 0) {
-      const int back = dq[static_cast<std::size_t>(tail - 1)];
-      const Vec2& nb = set.lines[static_cast<std::size_t>(back)].normal;
-      const Vec2& nk = set.lines[static_cast<std::size_t>(k)].normal;
+      const int back = at(dq, tail - 1);
+      const Vec2& nb = line(back).normal;
+      const Vec2& nk = line(k).normal;
       if (std::abs(cross2(nb, nk)) < kParallel) {
         if (nb.dot(nk) < 0) return false;  // opposite lines with nothing between: empty
         if (offset[k] < offset[back]) {
@@ -191,33 +253,32 @@ bool walk(const LineSet& set, const double* offset, double box, WalkResult& out)
         }
       }
     }
-    dq[static_cast<std::size_t>(tail++)] = k;
+    if (tail - head > 0) {
+      const int back = at(dq, tail - 1);
+      at(corner, tail - 1) = meet(line(back), offset[back], line(k), offset[k]);
+    }
+    at(dq, tail++) = k;
   }
-  while (tail - head > 2 &&
-         outside(dq[static_cast<std::size_t>(head)],
-                 corner(dq[static_cast<std::size_t>(tail - 2)], dq[static_cast<std::size_t>(tail - 1)])))
-    --tail;
-  while (tail - head > 2 &&
-         outside(dq[static_cast<std::size_t>(tail - 1)],
-                 corner(dq[static_cast<std::size_t>(head)], dq[static_cast<std::size_t>(head + 1)])))
-    ++head;
+  while (tail - head > 2 && outside(at(dq, head), at(corner, tail - 2))) --tail;
+  while (tail - head > 2 && outside(at(dq, tail - 1), at(corner, head))) ++head;
   if (tail - head < 3) return false;
   out.count = tail - head;
-  for (int k = 0; k < out.count; ++k)
-    out.edge[static_cast<std::size_t>(k)] = dq[static_cast<std::size_t>(head + k)];
+  for (int k = 0; k < out.count; ++k) {
+    at(out.edge, k) = at(dq, head + k);
+    if (k + 1 < out.count) at(out.vertex, k) = at(corner, head + k);
+  }
+  const int last = at(dq, tail - 1), first = at(dq, head);
+  at(out.vertex, out.count - 1) = meet(line(last), offset[last], line(first), offset[first]);
   return true;
 }
 
 // Vertex k is where edge k meets edge k + 1.
-void walk_polygon(const LineSet& set, const double* offset, const WalkResult& w, detail::Polygon& polygon) {
+void walk_polygon(const LineSet& set, const WalkResult& w, detail::Polygon& polygon) {
   polygon.vertex_count = w.count;
   polygon.binding_mask = 0;
   for (int k = 0; k < w.count; ++k) {
-    const int a = w.edge[static_cast<std::size_t>(k)];
-    const int b = w.edge[static_cast<std::size_t>((k + 1) % w.count)];
-    polygon.vertices[static_cast<std::size_t>(k)] = meet(set.lines[static_cast<std::size_t>(a)], offset[a],
-                                                         set.lines[static_cast<std::size_t>(b)], offset[b]);
-    const int cable = set.lines[static_cast<std::size_t>(a)].cable;
+    polygon.vertices[static_cast<std::size_t>(k)] = w.vertex[static_cast<std::size_t>(k)];
+    const int cable = set.lines[static_cast<std::size_t>(w.edge[static_cast<std::size_t>(k)])].cable;
     if (cable >= 0) polygon.binding_mask |= bit(cable);
   }
 }
@@ -242,11 +303,20 @@ void set_polygon(TensionDistribution& result, const detail::Polygon& polygon, in
   }
 }
 
+// The plane part of the null basis, column-major with leading dimension m: what both the
+// solver's orthonormal N and an arbitrary basis given to polygon_distribution provide.
+struct PlaneView {
+  const double* data;
+  int m;
+  [[nodiscard]] double operator()(int i, int c) const { return data[i + c * m]; }
+};
+
 // The m = n + 2 distribution once the lines are known (the solver caches them per pose).
-template <typename Basis>
-TensionDistribution polygon_solve(const LineSet& set, const CableVector& particular, const Basis& basis,
+// M > 0 fixes the cable count at compile time (the solver's 8-cable path); 0 reads it from τ_p.
+template <int M>
+TensionDistribution polygon_solve(const LineSet& set, const CableVector& particular, PlaneView basis,
                                   const CableVector& tmin, const CableVector& tmax) {
-  const int m = static_cast<int>(particular.size());
+  const int m = M > 0 ? M : static_cast<int>(particular.size());
   const double tol = kTensionTolerance * limit_scale(tmin, tmax);
   std::array<double, kMaxCables> lower, upper;
   for (int i = 0; i < m; ++i) {
@@ -254,18 +324,19 @@ TensionDistribution polygon_solve(const LineSet& set, const CableVector& particu
     upper[static_cast<std::size_t>(i)] = tmax[i] - particular[i];
   }
   std::array<double, kMaxLines> offset;
-  double box = 0;
+  Extent extent;
   WalkResult w;
   detail::Polygon polygon;
   TensionDistribution result;
+  result.tension.resize(m);
   auto tension_at = [&](const Vec2& lambda) {
-    result.tension = particular;
-    result.tension.noalias() += basis * lambda;
+    for (int i = 0; i < m; ++i)
+      result.tension[i] = particular[i] + (basis(i, 0) * lambda.x() + basis(i, 1) * lambda.y());
   };
 
-  if (line_offsets(set, lower.data(), upper.data(), m, 0.0, offset.data(), box) &&
-      walk(set, offset.data(), box, w)) {
-    walk_polygon(set, offset.data(), w, polygon);
+  if (line_offsets(set, lower.data(), upper.data(), m, 0.0, offset.data(), extent) &&
+      walk(set, offset.data(), extent, w)) {
+    walk_polygon(set, w, polygon);
     double area = 0;
     const Vec2 c = detail::area_centroid(polygon.vertices.data(), polygon.vertex_count, area);
     tension_at(c);
@@ -282,12 +353,12 @@ TensionDistribution polygon_solve(const LineSet& set, const CableVector& particu
   // Empty (or numerically empty) polygon: widen every limit by δ and find the smallest δ that
   // makes it non-empty; the centroid of that sliver is the least-violating λ.
   auto nonempty = [&](double relax) {
-    return line_offsets(set, lower.data(), upper.data(), m, relax, offset.data(), box) &&
-           walk(set, offset.data(), box, w);
+    return line_offsets(set, lower.data(), upper.data(), m, relax, offset.data(), extent) &&
+           walk(set, offset.data(), extent, w);
   };
   Vec2 best = Vec2::Zero();
   auto keep = [&]() {
-    walk_polygon(set, offset.data(), w, polygon);
+    walk_polygon(set, w, polygon);
     double area = 0;
     best = detail::area_centroid(polygon.vertices.data(), polygon.vertex_count, area);
   };
@@ -461,14 +532,24 @@ Vec2 area_centroid(const Vec2* v, int count, double& area) {
   const Vec2 origin = v[0];  // shoelace about a vertex: no cancellation far from λ = 0
   double twice_area = 0;
   Vec2 moment = Vec2::Zero();
+  double l1_perimeter = 0;  // >= the perimeter: decides the common case without square roots
+  for (int k = 0; k < count; ++k) {
+    const Vec2 a = v[k] - origin;
+    const Vec2 b = v[k + 1 < count ? k + 1 : 0] - origin;
+    const double c = cross2(a, b);
+    twice_area += c;
+    moment += c * (a + b);
+    l1_perimeter += std::abs(b.x() - a.x()) + std::abs(b.y() - a.y());
+  }
+  if (twice_area > 1e-13 * l1_perimeter * l1_perimeter && twice_area > 0) {
+    area = 0.5 * twice_area;
+    return origin + moment / (3.0 * twice_area);
+  }
   double perimeter = 0;
   Vec2 perimeter_moment = Vec2::Zero();
   for (int k = 0; k < count; ++k) {
     const Vec2 a = v[k] - origin;
     const Vec2 b = v[(k + 1) % count] - origin;
-    const double c = cross2(a, b);
-    twice_area += c;
-    moment += c * (a + b);
     const double length = (b - a).norm();
     perimeter += length;
     perimeter_moment += length * 0.5 * (a + b);
@@ -485,13 +566,13 @@ bool feasible_polygon(const Vec2* rows, const double* lower, const double* upper
   LineSet set;
   build_lines(rows, m, set);
   std::array<double, kMaxLines> offset;
-  double box = 0;
+  Extent extent;
   WalkResult w;
   polygon.vertex_count = 0;
   polygon.binding_mask = 0;
-  if (!line_offsets(set, lower, upper, m, 0.0, offset.data(), box) || !walk(set, offset.data(), box, w))
+  if (!line_offsets(set, lower, upper, m, 0.0, offset.data(), extent) || !walk(set, offset.data(), extent, w))
     return false;
-  walk_polygon(set, offset.data(), w, polygon);
+  walk_polygon(set, w, polygon);
   return true;
 }
 
@@ -499,13 +580,14 @@ bool clipped_polygon(const Vec2* rows, const double* lower, const double* upper,
   LineSet set;
   build_lines(rows, m, set);
   std::array<double, kMaxLines> offset;
-  double box = 0;
+  Extent extent;
   polygon.vertex_count = 0;
   polygon.binding_mask = 0;
-  if (!line_offsets(set, lower, upper, m, 0.0, offset.data(), box)) return false;
+  if (!line_offsets(set, lower, upper, m, 0.0, offset.data(), extent)) return false;
   std::array<Vec2, 2 * kMaxLines + 8> current, next;
   std::array<int, 2 * kMaxLines + 8> current_edge, next_edge;  // line that made each edge (-1: box)
   int n = 4;
+  const double box = extent.box;
   current[0] = Vec2(-box, -box), current[1] = Vec2(box, -box), current[2] = Vec2(box, box),
   current[3] = Vec2(-box, box);
   current_edge.fill(-1);
@@ -552,7 +634,7 @@ TensionDistribution polygon_distribution(const CableVector& particular, const Pl
   for (int i = 0; i < m; ++i) rows[static_cast<std::size_t>(i)] = basis.row(i).transpose();
   LineSet set;
   build_lines(rows.data(), m, set);
-  return polygon_solve(set, particular, basis, tension_min, tension_max);
+  return polygon_solve<0>(set, particular, PlaneView{basis.data(), m}, tension_min, tension_max);
 }
 
 TensionDistribution nearest_distribution(const CableVector& particular, const NullBasis& basis,
@@ -649,21 +731,20 @@ TensionDistribution nearest_distribution(const CableVector& particular, const Nu
 
 // ----------------------------------------------------------------------------------- solver
 
-bool TensionSolver::factor(const WrenchMatrix& w) {
-  const int m = static_cast<int>(w.cols());
-  cable_count_ = m;
-  null_dimension_ = m - 6;
-  full_rank_ = false;
-  lines_.count = 0;
-  if (m < 6 || !w.allFinite()) return false;
-  for (int i = 0; i < m; ++i) {
-    // u_i is a unit vector; a zero force column is a zero-length chord.
-    if (!(w.block<3, 1>(0, i).squaredNorm() > 0.25)) return false;
-  }
-  // Gauss-Jordan with complete pivoting: E W P = [I C], so W1⁻¹ = E for the 6 pivot columns
-  // and the null space is P [-C; I]. Closed form on a 6 x m block, no heap.
-  // Plain arrays and loops: Eigen's dynamic-size blocks cost more than the arithmetic here.
-  double a[6][kMaxCables];
+namespace {
+
+// Gauss-Jordan with complete pivoting: E W P = [I C], so W1⁻¹ = E for the 6 pivot columns and
+// the null space is P [-C; I]. Then an orthonormal N (Gram-Schmidt) and W⁺ = (I - N Nᵀ) E.
+// Hand-written rather than Eigen's FullPivLU + CompleteOrthogonalDecomposition: on a 6 x 8 block
+// those cost several times the arithmetic (dynamic blocks, heap-free but generic); the tests
+// compare N and W⁺ with Eigen's. M > 0 fixes m at compile time (the 8-cable path).
+template <int M>
+bool factor_wrench_matrix(const WrenchMatrix& w, double* pinv, double* null,
+                          std::array<Vec2, kMaxCables>& rows) {
+  constexpr int kCap = M > 0 ? M : kMaxCables;
+  const int m = M > 0 ? M : static_cast<int>(w.cols());
+  const int nk = m - 6;
+  double a[6][static_cast<std::size_t>(kCap)];
   double e[6][6] = {};
   double largest = 0;
   for (int r = 0; r < 6; ++r) {
@@ -673,17 +754,24 @@ bool TensionSolver::factor(const WrenchMatrix& w) {
       largest = std::max(largest, std::abs(a[r][c]));
     }
   }
-  std::array<int, kMaxCables> perm{};
+  std::array<int, static_cast<std::size_t>(kCap)> perm{};
   for (int i = 0; i < m; ++i) perm[static_cast<std::size_t>(i)] = i;
   for (int k = 0; k < 6; ++k) {
-    int row = k, col = k;
-    double pivot = -1;
+    // The largest |a_rc| first (branch-free), then its first position in row-major order.
+    double pivot = 0;
     for (int r = k; r < 6; ++r) {
-      for (int c = k; c < m; ++c) {
-        if (std::abs(a[r][c]) > pivot) pivot = std::abs(a[r][c]), row = r, col = c;
-      }
+      for (int c = k; c < m; ++c) pivot = std::max(pivot, std::abs(a[r][c]));
     }
     if (!(pivot > kRankThreshold * largest)) return false;
+    int row = k, col = k;
+    for (int r = k, found = 0; r < 6 && !found; ++r) {
+      for (int c = k; c < m; ++c) {
+        if (std::abs(a[r][c]) == pivot) {
+          row = r, col = c, found = 1;
+          break;
+        }
+      }
+    }
     if (row != k) {
       for (int c = 0; c < m; ++c) std::swap(a[k][c], a[row][c]);
       for (int c = 0; c < 6; ++c) std::swap(e[k][c], e[row][c]);
@@ -698,51 +786,86 @@ bool TensionSolver::factor(const WrenchMatrix& w) {
     for (int i = 0; i < 6; ++i) {
       if (i == k) continue;
       const double factor = a[i][k];
-      if (factor == 0) continue;
       for (int c = k; c < m; ++c) a[i][c] -= factor * a[k][c];
       for (int c = 0; c < 6; ++c) e[i][c] -= factor * e[k][c];
     }
   }
-  const int nk = null_dimension_;
-  pseudo_inverse_.setZero(m, 6);
-  null_basis_.setZero(m, nk);
+  // Column-major, leading dimension m (the layout of the solver's Eigen matrices).
   for (int j = 0; j < 6; ++j) {
-    for (int c = 0; c < 6; ++c) pseudo_inverse_(perm[static_cast<std::size_t>(j)], c) = e[j][c];
+    for (int c = 0; c < 6; ++c) pinv[perm[static_cast<std::size_t>(j)] + c * m] = e[j][c];
+  }
+  for (int j = 6; j < m; ++j) {
+    for (int c = 0; c < 6; ++c) pinv[perm[static_cast<std::size_t>(j)] + c * m] = 0.0;
   }
   for (int c = 0; c < nk; ++c) {
-    for (int j = 0; j < 6; ++j) null_basis_(perm[static_cast<std::size_t>(j)], c) = -a[j][6 + c];
-    null_basis_(perm[static_cast<std::size_t>(6 + c)], c) = 1.0;
+    double* col = null + c * m;
+    for (int j = 0; j < 6; ++j) col[perm[static_cast<std::size_t>(j)]] = -a[j][6 + c];
+    for (int j = 6; j < m; ++j) col[perm[static_cast<std::size_t>(j)]] = j == 6 + c ? 1.0 : 0.0;
   }
   // Orthonormalise (Gram-Schmidt, twice is enough): the centroid does not depend on the basis,
   // but the walk's conditioning and the QP's identity Hessian do.
   for (int c = 0; c < nk; ++c) {
+    double* col = null + c * m;
     for (int pass = 0; pass < 2; ++pass) {
       for (int j = 0; j < c; ++j) {
+        const double* other = null + j * m;
         double dot = 0;
-        for (int i = 0; i < m; ++i) dot += null_basis_(i, j) * null_basis_(i, c);
-        for (int i = 0; i < m; ++i) null_basis_(i, c) -= dot * null_basis_(i, j);
+        for (int i = 0; i < m; ++i) dot += other[i] * col[i];
+        for (int i = 0; i < m; ++i) col[i] -= dot * other[i];
       }
     }
     double norm2 = 0;
-    for (int i = 0; i < m; ++i) norm2 += null_basis_(i, c) * null_basis_(i, c);
+    for (int i = 0; i < m; ++i) norm2 += col[i] * col[i];
     const double scale = 1.0 / std::sqrt(norm2);
-    for (int i = 0; i < m; ++i) null_basis_(i, c) *= scale;
+    for (int i = 0; i < m; ++i) col[i] *= scale;
   }
   // W⁺ = (I - N Nᵀ) G for any right inverse G: the minimum-norm solution.
   for (int c = 0; c < nk; ++c) {
+    const double* col = null + c * m;
     double projection[6] = {};
-    for (int i = 0; i < m; ++i) {
-      for (int j = 0; j < 6; ++j) projection[j] += null_basis_(i, c) * pseudo_inverse_(i, j);
+    for (int j = 0; j < 6; ++j) {
+      for (int i = 0; i < m; ++i) projection[j] += col[i] * pinv[i + j * m];
     }
-    for (int i = 0; i < m; ++i) {
-      for (int j = 0; j < 6; ++j) pseudo_inverse_(i, j) -= null_basis_(i, c) * projection[j];
+    for (int j = 0; j < 6; ++j) {
+      for (int i = 0; i < m; ++i) pinv[i + j * m] -= col[i] * projection[j];
     }
   }
   if (nk == 2) {
-    std::array<Vec2, kMaxCables> rows;
-    for (int i = 0; i < m; ++i) rows[static_cast<std::size_t>(i)] = null_basis_.row(i).transpose();
-    build_lines(rows.data(), m, lines_);
+    for (int i = 0; i < m; ++i) rows[static_cast<std::size_t>(i)] = Vec2(null[i], null[i + m]);
   }
+  return true;
+}
+
+// τ_p = W⁺ f, W⁺ column-major with leading dimension m.
+template <int M>
+void particular_solution(const double* pinv, int runtime_m, const Vec6& f, double* out) {
+  const int m = M > 0 ? M : runtime_m;
+  for (int i = 0; i < m; ++i) out[i] = pinv[i] * f[0];
+  for (int c = 1; c < 6; ++c) {
+    for (int i = 0; i < m; ++i) out[i] += pinv[i + c * m] * f[c];
+  }
+}
+
+}  // namespace
+
+bool TensionSolver::factor(const WrenchMatrix& w) {
+  const int m = static_cast<int>(w.cols());
+  cable_count_ = m;
+  null_dimension_ = m - 6;
+  full_rank_ = false;
+  lines_.count = 0;
+  if (m < 6 || !w.allFinite()) return false;
+  for (int i = 0; i < m; ++i) {
+    // u_i is a unit vector; a zero force column is a zero-length chord.
+    if (!(w.block<3, 1>(0, i).squaredNorm() > 0.25)) return false;
+  }
+  pseudo_inverse_.resize(m, 6);
+  null_basis_.resize(m, null_dimension_);
+  std::array<Vec2, kMaxCables> rows;
+  const bool ok = m == 8 ? factor_wrench_matrix<8>(w, pseudo_inverse_.data(), null_basis_.data(), rows)
+                         : factor_wrench_matrix<0>(w, pseudo_inverse_.data(), null_basis_.data(), rows);
+  if (!ok) return false;
+  if (null_dimension_ == 2) build_lines(rows.data(), m, lines_);
   full_rank_ = true;
   return true;
 }
@@ -757,10 +880,13 @@ TensionDistribution TensionSolver::solve(const Vec6& wrench, const CableVector& 
     result.margin = -std::numeric_limits<double>::infinity();
     return result;
   }
-  const CableVector particular = pseudo_inverse_ * wrench;
+  CableVector particular(cable_count_);
   if (null_dimension_ == 2) {
-    return polygon_solve(lines_, particular, null_basis_.leftCols<2>(), tension_min, tension_max);
+    // m = 8: the only cable count with a 2-D null space.
+    particular_solution<8>(pseudo_inverse_.data(), 8, wrench, particular.data());
+    return polygon_solve<8>(lines_, particular, PlaneView{null_basis_.data(), 8}, tension_min, tension_max);
   }
+  particular_solution<0>(pseudo_inverse_.data(), cable_count_, wrench, particular.data());
   return detail::nearest_distribution(particular, null_basis_, tension_min, tension_max);
 }
 
@@ -768,24 +894,25 @@ bool TensionSolver::feasible(const Vec6& wrench, const CableVector& tension_min,
                              const CableVector& tension_max) const {
   if (null_dimension_ != 2 || !full_rank_) return solve(wrench, tension_min, tension_max).feasible();
   check_inputs(cable_count_, wrench, tension_min, tension_max);
-  const int m = cable_count_;
+  constexpr int m = 8;  // the only cable count with a 2-D null space
   const double tol = kTensionTolerance * limit_scale(tension_min, tension_max);
-  const CableVector particular = pseudo_inverse_ * wrench;
+  std::array<double, m> particular;
+  particular_solution<m>(pseudo_inverse_.data(), m, wrench, particular.data());
   std::array<double, kMaxCables> lower, upper;
   bool inside = true;  // τ_p itself within the limits: feasible without a walk
   for (int i = 0; i < m; ++i) {
-    lower[static_cast<std::size_t>(i)] = tension_min[i] - particular[i];
-    upper[static_cast<std::size_t>(i)] = tension_max[i] - particular[i];
+    lower[static_cast<std::size_t>(i)] = tension_min[i] - particular[static_cast<std::size_t>(i)];
+    upper[static_cast<std::size_t>(i)] = tension_max[i] - particular[static_cast<std::size_t>(i)];
     inside = inside && lower[static_cast<std::size_t>(i)] <= 0 && upper[static_cast<std::size_t>(i)] >= 0;
   }
   if (inside) return true;
   // solve() calls a polygon feasible when it is non-empty with the limits widened by the
   // tolerance; the same test here keeps the two answers identical.
   std::array<double, kMaxLines> offset;
-  double box = 0;
+  Extent extent;
   WalkResult w;
-  return line_offsets(lines_, lower.data(), upper.data(), m, tol, offset.data(), box) &&
-         walk(lines_, offset.data(), box, w);
+  return line_offsets(lines_, lower.data(), upper.data(), m, tol, offset.data(), extent) &&
+         walk(lines_, offset.data(), extent, w);
 }
 
 TensionDistribution distribute_tensions(const WrenchMatrix& w, const Vec6& wrench,

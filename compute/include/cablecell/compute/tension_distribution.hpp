@@ -51,21 +51,24 @@ struct TensionDistribution {
 
 namespace detail {
 // One bound line of the polygon walk: normal · λ <= offset, the normal of unit length.
+// Plain members, no initialisers: a solver is built per pose and only `count` lines are used.
 struct BoundLine {
-  Vec2 normal = Vec2::Zero();
-  double scale = 0;        // 1 / |n_i|: turns a tension offset into a λ-distance
-  std::int8_t cable = -1;  // -1 for the four lines of the bounding box
-  bool upper = false;      // τ_i <= τ_max,i (else τ_i >= τ_min,i)
+  Vec2 normal;
+  double scale;        // 1 / |n_i|: turns a tension offset into a λ-distance
+  std::int8_t cable;   // -1 for the four lines of the bounding box
+  std::int8_t source;  // offset from slot `source` of [upper + δ (m), δ - lower (m), box]
+  bool upper;          // τ_i <= τ_max,i (else τ_i >= τ_min,i)
 };
 // The 2m bound lines of the strips lower_i <= n_i · λ <= upper_i and 4 box lines, in increasing
 // angle of their outward normals. Depends on the rows n_i of N only (the pose).
 struct BoundLines {
-  std::array<BoundLine, 2 * kMaxCables + 4> lines{};
+  std::array<BoundLine, 2 * kMaxCables + 4> lines;  // the first `count` are set
   int count = 0;
   std::uint32_t constant = 0;  // cables whose row of N vanishes: τ_i = τ_p,i whatever λ
   // The two most independent rows: their parallelogram bounds the polygon (sets the box).
   int box_a = -1, box_b = -1;
-  double box_gain = 0;  // || [n_a; n_b]⁻¹ ||_∞
+  double box_gain = 0;                  // || [n_a; n_b]⁻¹ ||_∞
+  std::array<double, 4> box_inverse{};  // [n_a; n_b]⁻¹, row-major
 };
 }  // namespace detail
 
@@ -113,7 +116,7 @@ namespace detail {
 
 // A convex polygon in λ-space (counter-clockwise) with the cables whose lines are its edges.
 struct Polygon {
-  std::array<Vec2, 2 * kMaxCables + 4> vertices{};
+  std::array<Vec2, 2 * kMaxCables + 4> vertices;  // the first vertex_count are set
   int vertex_count = 0;
   std::uint32_t binding_mask = 0;
 };
