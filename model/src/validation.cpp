@@ -545,9 +545,22 @@ void check_performance(Checker& check, const Cell& cell) {
     std::ostringstream s;
     s.precision(15);
     s << cases << " cases";
-    check.add(
-        "/performance", s.str(),
-        "is too large: at most 5e7 cases (the product of all samples) can be analysed; use fewer samples");
+    // The estimate uses the yes/no feasibility speed of docs/performance.md (about 125 ns a case
+    // on one core); a bounds search makes hundreds of such checks.
+    const double seconds = cases * 125e-9;
+    std::ostringstream why;
+    why.setf(std::ios::fixed);
+    why.precision(0);
+    why << "is too large: at most 5e7 cases (the product of all samples) can be analysed; this set would take"
+        << " about ";
+    if (seconds >= 120) {
+      why << seconds / 60 << " min";
+    } else {
+      why << seconds << " s";
+    }
+    why << " per feasibility check (125 ns a case) and a bounds search makes hundreds of checks; use fewer"
+        << " samples";
+    check.add("/performance", s.str(), why.str());
   }
   for (int i = 0; i < 3; ++i)
     check.finite("/performance/angular_velocity" + index(static_cast<std::size_t>(i)), p.angular_velocity[i]);

@@ -505,9 +505,18 @@ TEST(CellLoader, PerformanceSetTooLarge) {
     j["performance"]["x"]["samples"] = 1000;
     j["performance"]["y"]["samples"] = 1000;
   });
-  // 1000 · 1000 · 2 · 1 · 2 · 4 · 2⁶ = 1.024e9 cases.
+  // 1000 · 1000 · 2 · 1 · 2 · 4 · 2⁶ = 1.024e9 cases, at 125 ns a case 128 s per check.
   expect_only(problems, "/performance", "is too large: at most 5e7 cases");
   EXPECT_EQ(problems[0].value, "1024000000 cases");
+  EXPECT_NE(problems[0].message.find("would take about 2 min per feasibility check (125 ns a case)"),
+            std::string::npos)
+      << problems[0].message;
+  // Just above the limit the estimate is in seconds: 18000 · 3 · 2 · 1 · 2 · 4 · 2⁶ = 5.5e7 cases.
+  const auto seconds = load_modified([](json& j) { j["performance"]["x"]["samples"] = 18000; });
+  ASSERT_EQ(seconds.size(), 1U) << listing(seconds);
+  EXPECT_EQ(seconds[0].value, "55296000 cases");
+  EXPECT_NE(seconds[0].message.find("would take about 7 s per feasibility check"), std::string::npos)
+      << seconds[0].message;
 }
 
 TEST(CellLoader, InertiaNotPositiveDefinite) {
@@ -580,9 +589,23 @@ TEST(CellLoader, BadFilesInTestDataEachHaveOneProblem) {
   // The files the command-line tests use: one problem each, named in the file name.
   const std::filesystem::path dir = std::filesystem::path(CABLECELL_TEST_DATA_DIR) / "bad";
   const std::vector<std::pair<std::string, std::string>> expected = {
+      {"absurd-length.json", "/building/size/0"},
+      {"corrupt-mesh.json", "/building/obstacles/0/shape/path"},
+      {"duplicate-id.json", "/cables/6/id"},
+      {"exit-point-below-platform.json", "/bases/3/exit_points/1/offset"},
+      {"missing-field.json", "/cables/5/anchor"},
+      {"missing-mesh.json", "/building/obstacles/0/shape/path"},
+      {"nan-as-string.json", "/platform/center_of_mass/2"},
       {"negative-mass.json", "/platform/mass"},
+      {"not-finite.json", "/platform/mass"},
+      {"not-json.json", ""},
+      {"performance-set-too-large.json", "/performance"},
+      {"tension-min-above-max.json", "/cable_types/0/tension_min"},
       {"truncated.json", ""},
       {"unknown-anchor.json", "/cables/2/anchor"},
+      {"unknown-crane.json", "/bases/2/crane"},
+      {"wrong-type.json", "/cable_types/0/diameter"},
+      {"zero-diameter.json", "/cable_types/0/diameter"},
   };
   for (const auto& [file, pointer] : expected) {
     const auto loaded = load_cell(dir / file);
