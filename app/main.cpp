@@ -10,7 +10,7 @@
 #ifdef CABLECELL_WITH_GUI
 #include "cli/plot_images.hpp"
 #include "gui/gui_main.hpp"
-#include "gui/svg_to_png.hpp"
+#include "widgets/charts/svg_to_png.hpp"
 #endif
 
 int main(int argc, char** argv) {
@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   if (open_designer) return cablecell::gui::run(argc, argv);
   cablecell::cli::set_svg_to_png(
       [](std::string_view svg, const std::filesystem::path& png, std::string* error) {
-        return cablecell::gui::svg_to_png(svg, png, error);
+        return cablecell::widgets::svg_to_png(svg, png, error);
       });
 #else
   if (open_designer) {

@@ -112,9 +112,11 @@ void render_panel(std::ostringstream& svg, const LinePlot& plot, int id, double 
       << "\" text-anchor=\"middle\" font-size=\"13\" transform=\"rotate(-90 18 " << number(yc) << ")\">"
       << escape(plot.y_label) << "</text>\n";
 
-  // Series, clipped to the plot box.
+  // Series, clipped to the plot box. fill="none": QtSvg (SVG Tiny) has no clipPath and would draw
+  // its rectangle filled black over the plot (the PNG copies are rendered by QtSvg).
   svg << "<clipPath id=\"clip" << id << "\"><rect x=\"" << number(x0) << "\" y=\"" << number(y0)
-      << "\" width=\"" << number(x1 - x0) << "\" height=\"" << number(y1 - y0) << "\"/></clipPath>\n";
+      << "\" width=\"" << number(x1 - x0) << "\" height=\"" << number(y1 - y0)
+      << "\" fill=\"none\"/></clipPath>\n";
   std::size_t palette = 0;
   std::vector<std::pair<std::string, const PlotSeries*>> legend;
   for (const auto& s : plot.series) {

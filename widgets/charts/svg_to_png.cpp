@@ -1,4 +1,4 @@
-#include "gui/svg_to_png.hpp"
+#include "widgets/charts/svg_to_png.hpp"
 
 #include <QByteArray>
 #include <QGuiApplication>
@@ -9,7 +9,7 @@
 
 #include <memory>
 
-namespace cablecell::gui {
+namespace cablecell::widgets {
 namespace {
 
 void ensure_application() {
@@ -55,4 +55,4 @@ bool svg_to_png(std::string_view svg, const std::filesystem::path& png, std::str
   return true;
 }
 
-}  // namespace cablecell::gui
+}  // namespace cablecell::widgets

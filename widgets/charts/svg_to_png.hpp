@@ -5,11 +5,11 @@
 #include <string>
 #include <string_view>
 
-namespace cablecell::gui {
+namespace cablecell::widgets {
 
 // Renders at the SVG's own size times `scale` on white, and saves through QSaveFile. Creates a
 // QGuiApplication on the offscreen platform when none exists (the command line has no window).
 bool svg_to_png(std::string_view svg, const std::filesystem::path& png, std::string* error,
                 double scale = 2.0);
 
-}  // namespace cablecell::gui
+}  // namespace cablecell::widgets

@@ -1,0 +1,111 @@
+// File → Export in the designer: refused without an analysis or with a stale one (the folder
+// left as it was), and the package of a current analysis written and read back.
+#include "qt_test_app.hpp"
+
+#include "paper_cell.hpp"
+#include "widgets/analysis/trajectory_analysis.hpp"
+#include "widgets/document/cell_document.hpp"
+#include "widgets/export/controller_export.hpp"
+
+#include <QTemporaryDir>
+
+#include <fstream>
+#include <sstream>
+
+namespace cablecell::widgets {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::shared_ptr<const TrajectoryAnalysis>& paper_analysis() {
+  static const std::shared_ptr<const TrajectoryAnalysis> analysis = [] {
+    compute::NullProgress progress;
+    return analyse_trajectory(testing::paper_cell(), {}, {}, progress, {});
+  }();
+  return analysis;
+}
+
+std::string read(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class DesignerExport : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(dir_.isValid());
+    document_.reset(testing::paper_cell(), {});
+    choice_.folder = dir_.filePath("controller");
+    choice_.ros2 = true;
+  }
+  void analyse() {
+    ASSERT_TRUE(paper_analysis()->report.complete()) << paper_analysis()->report.message;
+    document_.setResult(QString::fromLatin1(kTrajectoryAnalysisKey), std::any(paper_analysis()),
+                        document_.revision());
+  }
+  QTemporaryDir dir_;
+  CellDocument document_;
+  ControllerExportChoice choice_;
+};
+
+TEST_F(DesignerExport, RefusedWithoutAnAnalysis) {
+  const ControllerExportJob job = prepare_controller_export(document_, choice_);
+  EXPECT_TRUE(job.refusal.contains("no trajectory analysis")) << job.refusal.toStdString();
+  const ControllerExportOutcome out = run_controller_export(job, choice_);
+  EXPECT_FALSE(out.ok);
+  EXPECT_EQ(out.message, job.refusal);
+  EXPECT_FALSE(fs::exists(choice_.folder.toStdString()));
+}
+
+TEST_F(DesignerExport, CurrentAnalysisIsExportedAndReadBack) {
+  analyse();
+  const ControllerExportJob job = prepare_controller_export(document_, choice_);
+  ASSERT_TRUE(job.refusal.isEmpty()) << job.refusal.toStdString();
+  const ControllerExportOutcome out = run_controller_export(job, choice_);
+  ASSERT_TRUE(out.ok) << out.message.toStdString();
+  EXPECT_TRUE(out.message.contains("4181 setpoints (online)")) << out.message.toStdString();
+  const fs::path folder = choice_.folder.toStdString();
+  const auto config = compute::read_controller_config(folder / "config.json");
+  ASSERT_TRUE(config.ok());
+  EXPECT_EQ(config.value->mode, "online");
+  EXPECT_EQ(config.value->samples, 4181U);
+  EXPECT_DOUBLE_EQ(config.value->r_opt[0], paper_analysis()->report.offline.r_opt[0]);
+  EXPECT_TRUE(fs::exists(folder / "trajectory.yaml"));
+}
+
+TEST_F(DesignerExport, StaleAnalysisIsRefusedAndThePreviousPackageKept) {
+  analyse();
+  ASSERT_TRUE(run_controller_export(prepare_controller_export(document_, choice_), choice_).ok);
+  const fs::path folder = choice_.folder.toStdString();
+  const std::string before = read(folder / "setpoints.csv");
+
+  QString error;
+  ASSERT_TRUE(document_.setProperty({ElementKind::Platform, {}}, "mass", 2100.0, &error))
+      << error.toStdString();
+  choice_.mode = compute::ExportCase::RMin;
+  const ControllerExportJob job = prepare_controller_export(document_, choice_);
+  EXPECT_TRUE(job.refusal.contains("stale")) << job.refusal.toStdString();
+  EXPECT_FALSE(run_controller_export(job, choice_).ok);
+  EXPECT_EQ(read(folder / "setpoints.csv"), before);
+  // Undo brings the analysed cell back, but the result stays tied to the revision it was made for.
+  document_.undoStack()->undo();
+  EXPECT_FALSE(prepare_controller_export(document_, choice_).refusal.isEmpty());
+}
+
+TEST_F(DesignerExport, DialogKeepsTheChoice) {
+  ControllerExportDialog dialog;
+  ControllerExportChoice c;
+  c.mode = compute::ExportCase::Offline;
+  c.ros2 = true;
+  c.folder = "/tmp/package";
+  dialog.setChoice(c);
+  const ControllerExportChoice back = dialog.choice();
+  EXPECT_EQ(back.mode, compute::ExportCase::Offline);
+  EXPECT_TRUE(back.ros2);
+  EXPECT_EQ(back.folder, "/tmp/package");
+}
+
+}  // namespace
+}  // namespace cablecell::widgets
