@@ -44,15 +44,18 @@ void BM_CatenaryWarm8Cables(benchmark::State& state) {
 }
 BENCHMARK(BM_CatenaryWarm8Cables);
 
-void BM_CatenaryCold8Cables(benchmark::State& state) {
+// End tensions, lengths and sag of the 8 cables from a cold start (catenary: closed form +
+// stretch, then Newton; hefty: closed form).
+void BM_CableState8Cables(benchmark::State& state, CableModel model) {
   const Setup s;
   const CableChords chords = s.chords(0.0);
   for (auto _ : state) {
-    CableState st = cable_state(s.geometry, chords, s.tension, CableModel::Catenary);
+    CableState st = cable_state(s.geometry, chords, s.tension, model);
     benchmark::DoNotOptimize(st);
   }
 }
-BENCHMARK(BM_CatenaryCold8Cables);
+BENCHMARK_CAPTURE(BM_CableState8Cables, catenary_cold, CableModel::Catenary);
+BENCHMARK_CAPTURE(BM_CableState8Cables, hefty, CableModel::Hefty);
 
 void BM_HeftyLoading8Cables(benchmark::State& state) {
   const Setup s;
@@ -63,16 +66,6 @@ void BM_HeftyLoading8Cables(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_HeftyLoading8Cables);
-
-void BM_HeftyState8Cables(benchmark::State& state) {
-  const Setup s;
-  const CableChords chords = s.chords(0.0);
-  for (auto _ : state) {
-    CableState st = cable_state(s.geometry, chords, s.tension, CableModel::Hefty);
-    benchmark::DoNotOptimize(st);
-  }
-}
-BENCHMARK(BM_HeftyState8Cables);
 
 // One cable, for scale: 12.5 m across, 5.4 m down, 6 kN horizontal.
 void BM_SolveCatenaryOneCableCold(benchmark::State& state) {

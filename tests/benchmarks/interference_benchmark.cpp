@@ -3,6 +3,7 @@
 #include "cablecell/compute/interference.hpp"
 
 #include "../support/paper_cell.hpp"
+#include "../support/performance_poses.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -14,28 +15,11 @@ namespace {
 using namespace cablecell;
 using namespace cablecell::compute;
 
-// The 144 position-orientation pairs of the paper's performance set.
-std::vector<Pose> paper_poses(const model::Cell& cell) {
-  const auto& p = cell.performance;
-  std::vector<Pose> poses;
-  for (int ix = 0; ix < p.x.samples; ++ix)
-    for (int iy = 0; iy < p.y.samples; ++iy)
-      for (int iz = 0; iz < p.z.samples; ++iz)
-        for (int ty = 0; ty < p.theta_y.samples; ++ty)
-          for (int tz = 0; tz < p.theta_z.samples; ++tz) {
-            Pose pose;
-            pose.position = Vec3(p.x.value(ix), p.y.value(iy), p.z.value(iz));
-            pose.angles = Vec3(0, p.theta_y.value(ty), p.theta_z.value(tz));
-            poses.push_back(pose);
-          }
-  return poses;
-}
-
 void run(benchmark::State& state, const model::Cell& cell, bool first_only) {
   const CellGeometry geometry(cell);
   const InterferenceChecker checker(cell, geometry);
   const ParameterVector r = ParameterVector::Constant(4, 2.0);  // interference free in the paper cell
-  std::vector<Pose> poses = paper_poses(cell);
+  std::vector<Pose> poses = testing::performance_poses(cell);
   std::vector<CableChords> chords;
   for (const Pose& pose : poses) chords.push_back(cable_chords(geometry, r, pose));
   std::size_t k = 0;
@@ -85,7 +69,7 @@ void BM_PaperCellAll144Poses(benchmark::State& state) {
   const CellGeometry geometry(cell);
   const InterferenceChecker checker(cell, geometry);
   const ParameterVector r = ParameterVector::Constant(4, 2.0);
-  const std::vector<Pose> poses = paper_poses(cell);
+  const std::vector<Pose> poses = testing::performance_poses(cell);
   std::vector<CableChords> chords;
   for (const Pose& pose : poses) chords.push_back(cable_chords(geometry, r, pose));
   for (auto _ : state) {

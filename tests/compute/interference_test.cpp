@@ -2,6 +2,7 @@
 
 #include "cablecell/compute/rotation.hpp"
 #include "paper_cell.hpp"
+#include "performance_poses.hpp"
 
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
@@ -236,23 +237,6 @@ TEST(BoxBoxDistance, AgreesWithFclOnRandomCases) {
 
 // ---------------------------------------------------------------- the checker
 
-// Every discretised pose of the paper cell's performance set (18 positions x 8 orientations).
-std::vector<Pose> paper_poses(const model::Cell& cell) {
-  const auto& p = cell.performance;
-  std::vector<Pose> poses;
-  for (int ix = 0; ix < p.x.samples; ++ix)
-    for (int iy = 0; iy < p.y.samples; ++iy)
-      for (int iz = 0; iz < p.z.samples; ++iz)
-        for (int ty = 0; ty < p.theta_y.samples; ++ty)
-          for (int tz = 0; tz < p.theta_z.samples; ++tz) {
-            Pose pose;
-            pose.position = Vec3(p.x.value(ix), p.y.value(iy), p.z.value(iz));
-            pose.angles = Vec3(0, p.theta_y.value(ty), p.theta_z.value(tz));
-            poses.push_back(pose);
-          }
-  return poses;
-}
-
 Pose pose_of(double x, double y, double z, double theta_y_deg = 0, double theta_z_deg = 0) {
   Pose pose;
   pose.position = Vec3(x, y, z);
@@ -297,7 +281,7 @@ TEST_F(PaperCell, AnchorsOnBracketsAreNotExempt) {
 TEST_F(PaperCell, InterferenceFreeAtSmallTravelWithTheFloorAsMargin) {
   for (const double r : {0.0, 2.0}) {
     double margin = std::numeric_limits<double>::infinity();
-    for (const Pose& pose : paper_poses(cell)) {
+    for (const Pose& pose : testing::performance_poses(cell)) {
       const auto result = checker.check(cable_chords(geometry, uniform_r(r), pose), pose);
       EXPECT_TRUE(result.free()) << "r = " << r << " at " << pose.position.transpose();
       margin = std::min(margin, result.margin);
@@ -312,7 +296,7 @@ TEST_F(PaperCell, AtFourMetresCableOneGrazesThePlatformAtTwoPoses) {
   // must pass the cube's -x side; with base 1 four metres in and the platform at x = -4, y = 3
   // (tilted) its chord meets the cube's edge or passes within 52 µm of it.
   std::vector<Pose> failing;
-  for (const Pose& pose : paper_poses(cell)) {
+  for (const Pose& pose : testing::performance_poses(cell)) {
     const auto chords = cable_chords(geometry, uniform_r(4), pose);
     const auto result = checker.check(chords, pose);
     if (result.free()) continue;
@@ -342,7 +326,7 @@ TEST_F(PaperCell, AtFourMetresCableOneGrazesThePlatformAtTwoPoses) {
 
 TEST_F(PaperCell, AtTheUpperBoundsCablesOneAndFiveCutThePlatform) {
   int failing = 0;
-  for (const Pose& pose : paper_poses(cell)) {
+  for (const Pose& pose : testing::performance_poses(cell)) {
     const auto result = checker.check(cable_chords(geometry, uniform_r(8), pose), pose);
     if (result.free()) continue;
     ++failing;
@@ -612,7 +596,7 @@ TEST(Interference, MeshPlatformAgreesWithTheBoxPlatform) {
   }
   int compared = 0;
   for (const double r : {4.0, 8.0}) {
-    for (const Pose& pose : paper_poses(box_cell)) {
+    for (const Pose& pose : testing::performance_poses(box_cell)) {
       const auto chords = cable_chords(geometry, uniform_r(r), pose);
       const auto a = box_checker.check(chords, pose), b = mesh_checker.check(chords, pose);
       ASSERT_EQ(a.contacts.size(), b.contacts.size());
@@ -680,7 +664,7 @@ TEST(Interference, ConcurrentChecksGiveTheSequentialAnswers) {
       model::Obstacle{"column", "column", model::CylinderShape{Vec3(-6, 2, 3), 0.3, 6, Vec3::Zero()}}};
   const CellGeometry geometry(cell);
   const InterferenceChecker checker(cell, geometry);
-  const auto poses = paper_poses(cell);
+  const auto poses = testing::performance_poses(cell);
   std::vector<InterferenceResult> expected;
   for (const Pose& pose : poses)
     expected.push_back(checker.check(cable_chords(geometry, uniform_r(3), pose), pose));
