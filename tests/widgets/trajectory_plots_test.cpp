@@ -12,6 +12,8 @@
 #include <QChart>
 #include <QFile>
 #include <QImage>
+#include <QLegend>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QTabWidget>
 #include <QTemporaryDir>
@@ -39,6 +41,11 @@ QLineSeries* line_named(AnalysisChart* chart, const QString& name) {
   return nullptr;
 }
 
+QList<QLegendMarker*> energy_legend(TrajectoryPlots& plots) {
+  AnalysisChart* chart = plots.chart(TrajectoryPlots::Energy);
+  return chart->chart()->legend()->markers(chart->cursor());
+}
+
 class TrajectoryPlotsTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -62,8 +69,8 @@ TEST_F(TrajectoryPlotsTest, TensionsOfThePlayedModeWithTheLimitBand) {
   EXPECT_DOUBLE_EQ(band->upperSeries()->at(0).y(), 31000.0);
   EXPECT_DOUBLE_EQ(chart->xAxis()->min(), 0.0);
   EXPECT_DOUBLE_EQ(chart->xAxis()->max(), a().duration());
-  EXPECT_LT(chart->yAxis()->min(), 100.0);
-  EXPECT_GT(chart->yAxis()->max(), 31000.0);
+  EXPECT_LE(chart->yAxis()->min(), 0.0);
+  EXPECT_GE(chart->yAxis()->max(), 31000.0);
   const auto& online = a().report.online.energy.samples;
   for (int i = 0; i < 8; ++i) {
     QLineSeries* cable = line_named(chart, QString("cable-%1").arg(i + 1));
@@ -130,7 +137,7 @@ TEST_F(TrajectoryPlotsTest, EnergyAndPowerOfTheThreeModes) {
   // The paper's ordering E_OffM > E_Offline > E_Online shows at the end of the plot.
   EXPECT_GT(totals[0], totals[1]);
   EXPECT_GT(totals[1], totals[2]);
-  EXPECT_GT(energy->yAxis()->max(), totals[0] / 1e3);
+  EXPECT_GE(energy->yAxis()->max(), totals[0] / 1e3);
 
   AnalysisChart* power = plots_.chart(TrajectoryPlots::Power);
   ASSERT_EQ(power->dataSeries().size(), 3);
@@ -191,6 +198,8 @@ TEST_F(TrajectoryPlotsTest, CursorFollowsPlaybackAndAClickSeeks) {
     EXPECT_DOUBLE_EQ(chart->cursor()->at(0).y(), chart->yAxis()->min());
     EXPECT_DOUBLE_EQ(chart->cursor()->at(1).y(), chart->yAxis()->max());
   }
+  // The cursor has no legend entry.
+  for (QLegendMarker* marker : energy_legend(plots_)) EXPECT_FALSE(marker->isVisible());
   // Clicking the energy plot at t = 30 s seeks there (to within a pixel of the time axis).
   plots_.tabs()->setCurrentIndex(TrajectoryPlots::Energy);
   AnalysisChart* energy = plots_.chart(TrajectoryPlots::Energy);
@@ -213,7 +222,7 @@ TEST_F(TrajectoryPlotsTest, EveryPlotExportsToPngAndSvg) {
   for (int p = 0; p < TrajectoryPlots::PlotCount; ++p) {
     const auto plot = static_cast<TrajectoryPlots::Plot>(p);
     AnalysisChart* chart = plots_.chart(plot);
-    plots_.tabs()->setCurrentIndex(p);
+    // Every plot but the first is in a hidden tab: exported at a full size all the same.
     const QString png = dir.filePath(TrajectoryPlots::fileStem(plot) + ".png");
     const QString svg = dir.filePath(TrajectoryPlots::fileStem(plot) + ".svg");
     QString error;
@@ -223,6 +232,7 @@ TEST_F(TrajectoryPlotsTest, EveryPlotExportsToPngAndSvg) {
     ASSERT_FALSE(image.isNull()) << png.toStdString();
     EXPECT_GE(image.width(), 400);
     EXPECT_GE(image.height(), 300);
+    EXPECT_EQ(image.size(), chart->size().expandedTo(QSize(400, 300)));
     // Drawn, not blank: the series' colours are there beside the white background.
     int coloured = 0;
     for (int y = 0; y < image.height(); y += 2) {

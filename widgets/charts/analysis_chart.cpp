@@ -2,6 +2,8 @@
 
 #include <QChart>
 #include <QFileInfo>
+#include <QGraphicsLayout>
+#include <QGraphicsScene>
 #include <QImage>
 #include <QLegendMarker>
 #include <QLineSeries>
@@ -25,8 +27,10 @@ AnalysisChart::AnalysisChart(const QString& object_name, const QString& title, c
   chart->legend()->setAlignment(Qt::AlignRight);
   x_ = new QValueAxis();
   x_->setTitleText(x_title);
+  x_->setLabelFormat(QStringLiteral("%g"));
   y_ = new QValueAxis();
   y_->setTitleText(y_title);
+  y_->setLabelFormat(QStringLiteral("%g"));
   chart->addAxis(x_, Qt::AlignBottom);
   chart->addAxis(y_, Qt::AlignLeft);
   setChart(chart);
@@ -36,8 +40,9 @@ AnalysisChart::AnalysisChart(const QString& object_name, const QString& title, c
     cursor_ = new QLineSeries();
     cursor_->setName(tr("now"));
     cursor_->setPen(QPen(QColor(220, 30, 120), 1.5));
+    // Always visible (a hidden series' legend marker reappears when it is shown again);
+    // empty until there is a time.
     addSeries(cursor_, false);
-    cursor_->setVisible(false);
   }
   connect(y_, &QValueAxis::rangeChanged, this, &AnalysisChart::updateCursor);
 }
@@ -46,7 +51,13 @@ void AnalysisChart::addSeries(QAbstractSeries* series, bool in_legend) {
   chart()->addSeries(series);
   series->attachAxis(x_);
   series->attachAxis(y_);
-  if (!in_legend) {
+  if (!in_legend) unlisted_ << series;
+  hideLegendMarkers();
+}
+
+void AnalysisChart::hideLegendMarkers() {
+  // The legend makes new markers for every series whenever the series list changes.
+  for (QAbstractSeries* series : unlisted_) {
     for (QLegendMarker* marker : chart()->legend()->markers(series)) marker->setVisible(false);
   }
 }
@@ -61,9 +72,11 @@ QList<QAbstractSeries*> AnalysisChart::dataSeries() const {
 
 void AnalysisChart::clearData() {
   for (QAbstractSeries* s : dataSeries()) {
+    unlisted_.removeAll(s);
     chart()->removeSeries(s);
     delete s;
   }
+  hideLegendMarkers();
 }
 
 void AnalysisChart::setCursorTime(double time) {
@@ -77,7 +90,6 @@ void AnalysisChart::updateCursor() {
   const double t = *cursor_time_;
   const QList<QPointF> points{{t, y_->min()}, {t, y_->max()}};
   cursor_->replace(points);
-  cursor_->setVisible(true);
 }
 
 bool AnalysisChart::seekAt(const QPointF& position) {
@@ -103,20 +115,44 @@ void AnalysisChart::mouseMoveEvent(QMouseEvent* event) {
   QChartView::mouseMoveEvent(event);
 }
 
-QSize AnalysisChart::exportSize() {
-  // A docked, collapsed chart would export as a thumbnail: never smaller than 400 x 300.
-  const QSize wanted = size().expandedTo(QSize(400, 300));
-  if (wanted != size()) resize(wanted);
-  return wanted;
-}
+namespace {
+
+// The chart laid out at an export size for as long as it lives, then as it was. A chart in a
+// hidden tab has never been laid out for its view, so the view's size is no guide.
+class ExportLayout {
+ public:
+  ExportLayout(QChart* chart, QSize view_size)
+      : chart_(chart), old_(chart->size()), size_(view_size.expandedTo(QSize(400, 300))) {
+    apply(QSizeF(size_));
+  }
+  ~ExportLayout() { apply(old_); }
+  ExportLayout(const ExportLayout&) = delete;
+  ExportLayout& operator=(const ExportLayout&) = delete;
+  [[nodiscard]] QSize size() const { return size_; }
+  void render(QPainter& painter) const {
+    chart_->scene()->render(&painter, QRectF(QPointF(0, 0), QSizeF(size_)), chart_->geometry());
+  }
+
+ private:
+  void apply(const QSizeF& size) {
+    if (chart_->size() == size) return;
+    chart_->resize(size);
+    if (chart_->layout()) chart_->layout()->activate();
+  }
+  QChart* chart_;
+  QSizeF old_;
+  QSize size_;
+};
+
+}  // namespace
 
 QImage AnalysisChart::image() {
-  const QSize size = exportSize();
-  QImage picture(size, QImage::Format_ARGB32_Premultiplied);
+  const ExportLayout layout(chart(), size());
+  QImage picture(layout.size(), QImage::Format_ARGB32_Premultiplied);
   picture.fill(Qt::white);
   QPainter painter(&picture);
   painter.setRenderHint(QPainter::Antialiasing);
-  render(&painter, QRectF(QPointF(0, 0), QSizeF(size)), rect());
+  layout.render(painter);
   painter.end();
   return picture;
 }
@@ -132,21 +168,21 @@ bool AnalysisChart::exportPng(const QString& path, QString* error) {
 }
 
 bool AnalysisChart::exportSvg(const QString& path, QString* error) {
-  const QSize size = exportSize();
   QSaveFile file(path);
   if (!file.open(QIODevice::WriteOnly)) {
     if (error) *error = tr("%1: %2").arg(path, file.errorString());
     return false;
   }
   {
+    const ExportLayout layout(chart(), size());
     QSvgGenerator generator;
     generator.setOutputDevice(&file);
-    generator.setSize(size);
-    generator.setViewBox(QRect(QPoint(0, 0), size));
+    generator.setSize(layout.size());
+    generator.setViewBox(QRect(QPoint(0, 0), layout.size()));
     generator.setTitle(chart()->title());
     generator.setDescription(tr("Cablecell trajectory plot"));
     QPainter painter(&generator);
-    render(&painter, QRectF(QPointF(0, 0), QSizeF(size)), rect());
+    layout.render(painter);
   }
   if (!file.commit()) {
     if (error) *error = tr("%1: %2").arg(path, file.errorString());

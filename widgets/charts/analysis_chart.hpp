@@ -37,7 +37,7 @@ class AnalysisChart : public QChartView {
   // Keeps the cursor spanning the y range after the range changed.
   void updateCursor();
 
-  // The chart as drawn at the widget's size (at least 400 x 300 when the widget is smaller).
+  // The chart drawn at the widget's size (a hidden tab has its tab widget's), at least 400 x 300.
   [[nodiscard]] QImage image();
   bool exportPng(const QString& path, QString* error = nullptr);
   bool exportSvg(const QString& path, QString* error = nullptr);
@@ -51,12 +51,13 @@ class AnalysisChart : public QChartView {
 
  private:
   bool seekAt(const QPointF& position);
-  QSize exportSize();
+  void hideLegendMarkers();
 
   QValueAxis* x_ = nullptr;
   QValueAxis* y_ = nullptr;
   QLineSeries* cursor_ = nullptr;
   std::optional<double> cursor_time_;
+  QList<QAbstractSeries*> unlisted_;  // series without a legend entry
   bool on_time_axis_ = false;
 };
 

@@ -64,6 +64,29 @@ void set_range(QValueAxis* axis, double lo, double hi, double pad = 0.05) {
   }
   const double room = (hi - lo) * pad;
   axis->setRange(lo - room, hi + room);
+  axis->applyNiceNumbers();
+}
+
+// Ticks every 1, 2 or 5 times a power of ten, about eight over `span`, from 0.
+void set_round_ticks(QValueAxis* axis, double span) {
+  const double raw = std::max(span, 1e-3) / 8.0;
+  const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = decade;
+  for (const double factor : {1.0, 2.0, 5.0, 10.0}) {
+    if (factor * decade >= raw) {
+      step = factor * decade;
+      break;
+    }
+  }
+  axis->setTickType(QValueAxis::TicksDynamic);
+  axis->setTickAnchor(0.0);
+  axis->setTickInterval(step);
+}
+
+// [0, end] exactly (the cursor and seeking work in these seconds), ticks at round seconds.
+void set_time_range(QValueAxis* axis, double end) {
+  axis->setRange(0.0, end > 0 ? end : 1.0);
+  set_round_ticks(axis, end);
 }
 
 }  // namespace
@@ -136,7 +159,7 @@ void TrajectoryPlots::setAnalysis(std::shared_ptr<const TrajectoryAnalysis> anal
 void TrajectoryPlots::setMode(PlaybackMode mode) {
   if (mode == mode_) return;
   mode_ = mode;
-  fillTensions();
+  showTensionsOfMode();
 }
 
 void TrajectoryPlots::setCursorTime(double time) {
@@ -146,15 +169,16 @@ void TrajectoryPlots::setCursorTime(double time) {
 void TrajectoryPlots::fillTensions() {
   AnalysisChart* chart = charts_[Tensions];
   chart->clearData();
-  chart->chart()->setTitle(tr("Cable tensions, %1").arg(to_display_string(mode_)));
-  if (!analysis_) return;
-  const auto& energy = analysis_->energyOf(mode_);
+  tension_series_.clear();
+  if (!analysis_) {
+    chart->chart()->setTitle(tr("Cable tensions"));
+    return;
+  }
   const double end = analysis_->duration();
   // One band per distinct pair of limits (one for a cell with a single cable type).
   std::set<std::pair<double, double>> limits;
   for (std::size_t i = 0; i < analysis_->tension_min.size(); ++i)
     limits.emplace(analysis_->tension_min[i], analysis_->tension_max[i]);
-  double lo = 0, hi = 0;
   for (const auto& [t_min, t_max] : limits) {
     auto* lower = new QLineSeries();
     auto* upper = new QLineSeries();
@@ -167,10 +191,26 @@ void TrajectoryPlots::fillTensions() {
     band->setBrush(QColor(60, 180, 90, 40));
     band->setPen(QPen(QColor(60, 150, 80), 1.0, Qt::DashLine));
     chart->addSeries(band);
-    hi = std::max(hi, t_max);
   }
   const auto& ids = analysis_->report.cable_ids;
   for (std::size_t i = 0; i < ids.size(); ++i) {
+    QLineSeries* series = line(QString::fromStdString(ids[i]), series_color(i));
+    chart->addSeries(series);
+    tension_series_.push_back(series);
+  }
+  set_time_range(chart->xAxis(), end);
+  showTensionsOfMode();
+}
+
+void TrajectoryPlots::showTensionsOfMode() {
+  AnalysisChart* chart = charts_[Tensions];
+  chart->chart()->setTitle(tr("Cable tensions, %1").arg(to_display_string(mode_)));
+  if (!analysis_) return;
+  // Only the points change with the mode: replacing them is much cheaper than new series.
+  const auto& energy = analysis_->energyOf(mode_);
+  double hi = 0;
+  for (const double t_max : analysis_->tension_max) hi = std::max(hi, t_max);
+  for (std::size_t i = 0; i < tension_series_.size(); ++i) {
     QList<QPointF> points;
     points.reserve(static_cast<qsizetype>(energy.samples.size()));
     for (const auto& s : energy.samples) {
@@ -179,12 +219,9 @@ void TrajectoryPlots::fillTensions() {
       points.append({s.time, tau});
       hi = std::max(hi, tau);
     }
-    QLineSeries* series = line(QString::fromStdString(ids[i]), series_color(i));
-    series->replace(points);
-    chart->addSeries(series);
+    tension_series_[i]->replace(points);
   }
-  chart->xAxis()->setRange(0.0, end);
-  set_range(chart->yAxis(), lo, hi, 0.03);
+  set_range(chart->yAxis(), 0.0, hi, 0.0);
 }
 
 void TrajectoryPlots::fillParameters() {
@@ -220,7 +257,7 @@ void TrajectoryPlots::fillParameters() {
       }
     }
   }
-  chart->xAxis()->setRange(0.0, end);
+  set_time_range(chart->xAxis(), end);
   set_range(chart->yAxis(), lo, hi);
 }
 
@@ -243,8 +280,8 @@ void TrajectoryPlots::fillEnergy() {
     series->replace(points);
     chart->addSeries(series);
   }
-  chart->xAxis()->setRange(0.0, analysis_->duration());
-  set_range(chart->yAxis(), 0.0, hi, 0.03);
+  set_time_range(chart->xAxis(), analysis_->duration());
+  set_range(chart->yAxis(), 0.0, hi, 0.0);
 }
 
 void TrajectoryPlots::fillPower() {
@@ -269,8 +306,8 @@ void TrajectoryPlots::fillPower() {
     series->replace(points);
     chart->addSeries(series);
   }
-  chart->xAxis()->setRange(0.0, analysis_->duration());
-  set_range(chart->yAxis(), 0.0, hi, 0.03);
+  set_time_range(chart->xAxis(), analysis_->duration());
+  set_range(chart->yAxis(), 0.0, hi, 0.0);
 }
 
 void TrajectoryPlots::fillBoundarySums() {
@@ -295,6 +332,7 @@ void TrajectoryPlots::fillBoundarySums() {
   const auto n = static_cast<double>(std::max(analysis_->boundary_sum_r_min.size(), std::size_t{1}));
   chart->xAxis()->setRange(0.5, n + 0.5);
   chart->xAxis()->setLabelFormat(QStringLiteral("%.0f"));
+  set_round_ticks(chart->xAxis(), n);
   set_range(chart->yAxis(), lo, hi);
 }
 

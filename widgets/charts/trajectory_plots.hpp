@@ -10,9 +10,11 @@
 #include <QWidget>
 
 #include <memory>
+#include <vector>
 
-class QTabWidget;
+class QLineSeries;
 class QPushButton;
+class QTabWidget;
 
 namespace cablecell::widgets {
 
@@ -45,6 +47,7 @@ class TrajectoryPlots : public QWidget {
 
  private:
   void fillTensions();
+  void showTensionsOfMode();
   void fillParameters();
   void fillEnergy();
   void fillPower();
@@ -54,6 +57,7 @@ class TrajectoryPlots : public QWidget {
   PlaybackMode mode_ = PlaybackMode::Online;
   QTabWidget* tabs_ = nullptr;
   AnalysisChart* charts_[PlotCount] = {};
+  std::vector<QLineSeries*> tension_series_;  // per cable, owned by the tensions chart
 };
 
 }  // namespace cablecell::widgets

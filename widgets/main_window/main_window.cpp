@@ -181,10 +181,11 @@ void MainWindow::createDocks() {
   props->raise();
   splitDockWidget(props, chart, Qt::Vertical);
   // Timeline right under the view, then jobs/log/results beside the plots.
+  // Split before tabifying: splitting a tabbed dock only adds another tab.
   splitDockWidget(timeline, jobs, Qt::Vertical);
+  splitDockWidget(jobs, plots, Qt::Horizontal);
   tabifyDockWidget(jobs, log_dock);
   tabifyDockWidget(jobs, results);
-  splitDockWidget(jobs, plots, Qt::Horizontal);
   jobs->raise();
 
   connect(runner_, &JobRunner::jobFinished, this, [this](int id) {
