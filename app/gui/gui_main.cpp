@@ -1,5 +1,6 @@
 #include "gui/gui_main.hpp"
 
+#include "widgets/analysis/playback.hpp"
 #include "widgets/jobs/job_runner.hpp"
 #include "widgets/main_window/main_window.hpp"
 #include "widgets/view/vtk_opengl_widget.hpp"
@@ -56,12 +57,17 @@ int run(int argc, char** argv) {
       window.askSaveChanges = [] { return QMessageBox::Discard; };
       window.resize(1600, 1000);
       QTimer::singleShot(500, &window, [&window, screenshot] {
-        // CABLECELL_SCREENSHOT_JOB=feasibility checks the performance set instead of the bounds.
-        const bool bounds = qEnvironmentVariable("CABLECELL_SCREENSHOT_JOB") != QLatin1String("feasibility");
-        const int job = bounds ? window.runBoundsJob() : window.runFeasibilityJob();
+        // CABLECELL_SCREENSHOT_JOB=feasibility checks the performance set instead of the bounds;
+        // =trajectory analyses the first trajectory and shows the animation half way through.
+        const QString which = qEnvironmentVariable("CABLECELL_SCREENSHOT_JOB");
+        const bool trajectory = which == QLatin1String("trajectory");
+        const int job = trajectory                              ? window.runTrajectoryJob()
+                        : which == QLatin1String("feasibility") ? window.runFeasibilityJob()
+                                                                : window.runBoundsJob();
         QObject::connect(window.jobRunner(), &widgets::JobRunner::jobFinished, &window,
-                         [&window, screenshot, job](int id) {
+                         [&window, screenshot, job, trajectory](int id) {
                            if (id != job) return;
+                           if (trajectory) window.playback()->seek(0.5 * window.playback()->duration());
                            QTimer::singleShot(800, &window, [&window, screenshot] {
                              const bool saved = window.grab().save(screenshot);
                              std::cerr << (saved ? "saved " : "could not save ") << screenshot.toStdString()
