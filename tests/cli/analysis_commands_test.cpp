@@ -9,11 +9,7 @@
 
 namespace {
 
-cablecell::testing::ProcessResult cablecell_run(const std::vector<std::string>& args) {
-  std::vector<std::string> command{CABLECELL_BINARY};
-  command.insert(command.end(), args.begin(), args.end());
-  return cablecell::testing::run_process(command);
-}
+using cablecell::testing::run_cablecell;
 
 nlohmann::json parsed(const cablecell::testing::ProcessResult& r) {
   auto j = nlohmann::json::parse(r.out, nullptr, false);
@@ -22,8 +18,8 @@ nlohmann::json parsed(const cablecell::testing::ProcessResult& r) {
 }
 
 TEST(TensionsCommand, FeasiblePoseGivesEveryCableAndTheWrenchMatrix) {
-  const auto r = cablecell_run({"tensions", "--example", "paper-2014", "--r", "3,3,3,3", "--pose", "0,-1,1,0,0,30",
-                                "--acc", "0,0,0.5", "--json"});
+  const auto r = run_cablecell({"tensions", "--example", "paper-2014", "--r", "3,3,3,3", "--pose",
+                                "0,-1,1,0,0,30", "--acc", "0,0,0.5", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = parsed(r);
   EXPECT_TRUE(j["feasible"].get<bool>());
@@ -50,29 +46,29 @@ TEST(TensionsCommand, FeasiblePoseGivesEveryCableAndTheWrenchMatrix) {
 
 TEST(TensionsCommand, UnreachableLoadIsInfeasibleWithExitOne) {
   // 20 m/s² upwards needs more than eight cables at 31 kN can give in this layout.
-  const auto r = cablecell_run({"tensions", "--example", "paper-2014", "--pose", "0,-1,1,0,0,0", "--acc", "0,0,200",
-                                "--json"});
+  const auto r = run_cablecell(
+      {"tensions", "--example", "paper-2014", "--pose", "0,-1,1,0,0,0", "--acc", "0,0,200", "--json"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_FALSE(parsed(r)["feasible"].get<bool>());
 }
 
 TEST(TensionsCommand, BadArgumentsNameTheOptionAndExitTwo) {
-  auto r = cablecell_run({"tensions", "--example", "paper-2014", "--pose", "0,0,1"});
+  auto r = run_cablecell({"tensions", "--example", "paper-2014", "--pose", "0,0,1"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--pose"), std::string::npos) << r.err;
-  r = cablecell_run({"tensions", "--example", "paper-2014", "--pose", "0,-1,1,0,0,0", "--r", "3,3,3,9"});
+  r = run_cablecell({"tensions", "--example", "paper-2014", "--pose", "0,-1,1,0,0,0", "--r", "3,3,3,9"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("r4"), std::string::npos) << r.err;
-  r = cablecell_run({"tensions", "--example", "paper-2014", "--pose", "0,-1,1,0,0,0", "--model", "rubber"});
+  r = run_cablecell({"tensions", "--example", "paper-2014", "--pose", "0,-1,1,0,0,0", "--model", "rubber"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("rubber"), std::string::npos) << r.err;
-  r = cablecell_run({"tensions", "--example", "nope", "--pose", "0,-1,1,0,0,0"});
+  r = run_cablecell({"tensions", "--example", "nope", "--pose", "0,-1,1,0,0,0"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("paper-2014"), std::string::npos) << r.err;  // lists the known examples
 }
 
 TEST(FeasibilityCommand, CountsCasesAndFailures) {
-  auto r = cablecell_run({"feasibility", "--example", "paper-2014", "--r", "3,3,3,3", "--json"});
+  auto r = run_cablecell({"feasibility", "--example", "paper-2014", "--r", "3,3,3,3", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto j = parsed(r);
   EXPECT_TRUE(j["feasible"].get<bool>());
@@ -80,7 +76,7 @@ TEST(FeasibilityCommand, CountsCasesAndFailures) {
   EXPECT_EQ(j["poses"], 144);
   EXPECT_GT(j["tension_margin"].get<double>(), 0.0);
 
-  r = cablecell_run({"feasibility", "--example", "paper-2014", "--r", "7.5,7.5,7.5,7.5", "--json"});
+  r = run_cablecell({"feasibility", "--example", "paper-2014", "--r", "7.5,7.5,7.5,7.5", "--json"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   j = parsed(r);
   EXPECT_FALSE(j["feasible"].get<bool>());
@@ -90,7 +86,7 @@ TEST(FeasibilityCommand, CountsCasesAndFailures) {
 }
 
 TEST(BoundsAndOfflineCommands, PaperCellBoxIsCertifiedAndROptIsRMax) {
-  const auto r = cablecell_run({"offline", "--example", "paper-2014", "--json"});
+  const auto r = run_cablecell({"offline", "--example", "paper-2014", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = parsed(r);
   EXPECT_TRUE(j["bounds"]["certified"].get<bool>());
@@ -105,7 +101,7 @@ TEST(BoundsAndOfflineCommands, PaperCellBoxIsCertifiedAndROptIsRMax) {
   EXPECT_EQ(j["poses"].size(), 144u);
   EXPECT_EQ(j["cross_check"]["method"], "LN_BOBYQA");
 
-  const auto text = cablecell_run({"bounds", "--example", "paper-2014"});
+  const auto text = run_cablecell({"bounds", "--example", "paper-2014"});
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("certified"), std::string::npos);
   EXPECT_NE(text.out.find("r4"), std::string::npos);

@@ -4,6 +4,7 @@
 #include "cablecell/model/examples.hpp"
 #include "paper_cell.hpp"
 #include "run_process.hpp"
+#include "text_file.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -14,23 +15,14 @@
 
 namespace {
 
+using cablecell::testing::run_cablecell;
+
 namespace fs = std::filesystem;
 using cablecell::testing::ProcessResult;
+using cablecell::testing::read_text_file;
 using nlohmann::json;
 
-ProcessResult cablecell(std::vector<std::string> args) {
-  args.insert(args.begin(), CABLECELL_BINARY);
-  return cablecell::testing::run_process(args);
-}
-
 std::string bad(const std::string& name) { return std::string(CABLECELL_TEST_DATA_DIR) + "/bad/" + name; }
-
-std::string read(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 class CellCommands : public ::testing::Test {
  protected:
@@ -48,7 +40,7 @@ class CellCommands : public ::testing::Test {
 };
 
 TEST_F(CellCommands, ValidateAcceptsThePaperCell) {
-  const auto r = cablecell({"validate", paper_});
+  const auto r = run_cablecell({"validate", paper_});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find(": valid (2 cranes, 4 bases, 4 parameters, 8 cables, 9216 performance cases)"),
             std::string::npos)
@@ -62,7 +54,7 @@ TEST_F(CellCommands, ValidateListsEveryProblemOneALine) {
   j["cable_types"][0]["tension_min"] = 40000;
   const auto file = dir_ / "three.json";
   std::ofstream(file) << j.dump(2);
-  const auto r = cablecell({"validate", file.string()});
+  const auto r = run_cablecell({"validate", file.string()});
   EXPECT_EQ(r.exit_code, 2);
   std::istringstream lines(r.out);
   std::string header, line;
@@ -77,7 +69,7 @@ TEST_F(CellCommands, ValidateListsEveryProblemOneALine) {
 }
 
 TEST_F(CellCommands, ValidateJsonReportsPointerValueAndMessage) {
-  const auto r = cablecell({"validate", bad("negative-mass.json"), "--json"});
+  const auto r = run_cablecell({"validate", bad("negative-mass.json"), "--json"});
   EXPECT_EQ(r.exit_code, 2);
   const json j = json::parse(r.out);
   EXPECT_FALSE(j["valid"].get<bool>());
@@ -88,7 +80,7 @@ TEST_F(CellCommands, ValidateJsonReportsPointerValueAndMessage) {
 }
 
 TEST_F(CellCommands, ValidateJsonOnAValidCell) {
-  const auto r = cablecell({"validate", paper_, "--json"});
+  const auto r = run_cablecell({"validate", paper_, "--json"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_TRUE(j["valid"].get<bool>());
@@ -98,7 +90,7 @@ TEST_F(CellCommands, ValidateJsonOnAValidCell) {
 }
 
 TEST_F(CellCommands, ValidateTruncatedFile) {
-  const auto r = cablecell({"validate", bad("truncated.json"), "--json"});
+  const auto r = run_cablecell({"validate", bad("truncated.json"), "--json"});
   EXPECT_EQ(r.exit_code, 2);
   const json j = json::parse(r.out);
   ASSERT_EQ(j["problems"].size(), 1U);
@@ -108,36 +100,36 @@ TEST_F(CellCommands, ValidateTruncatedFile) {
 }
 
 TEST_F(CellCommands, ValidateMissingFile) {
-  const auto r = cablecell({"validate", (dir_ / "nothing.json").string()});
+  const auto r = run_cablecell({"validate", (dir_ / "nothing.json").string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.out.find("cannot open the cell file: No such file or directory"), std::string::npos) << r.out;
 }
 
 TEST_F(CellCommands, ValidateWithoutAFileIsAUsageError) {
-  const auto r = cablecell({"validate"});
+  const auto r = run_cablecell({"validate"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("cablecell validate: expected CELL.json [--json]"), std::string::npos) << r.err;
 }
 
 TEST_F(CellCommands, ValidateUnknownOption) {
-  const auto r = cablecell({"validate", paper_, "--jsn"});
+  const auto r = run_cablecell({"validate", paper_, "--jsn"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("unknown option '--jsn'"), std::string::npos) << r.err;
 }
 
 TEST_F(CellCommands, ExampleWithoutNameListsTheExamples) {
-  const auto r = cablecell({"example"});
+  const auto r = run_cablecell({"example"});
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("  paper-2014\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("  paper-2014-movable-cranes\n"), std::string::npos) << r.out;
-  const auto listed = cablecell({"example", "--json"});
+  const auto listed = run_cablecell({"example", "--json"});
   EXPECT_EQ(listed.exit_code, 0);
   const json names = json::parse(listed.out);
   EXPECT_EQ(names.size(), 2U);
 }
 
 TEST_F(CellCommands, ExampleToStandardOutputIsTheBundledCell) {
-  const auto r = cablecell({"example", "paper-2014"});
+  const auto r = run_cablecell({"example", "paper-2014"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out, cablecell::model::example_json("paper-2014"));
   const auto loaded = cablecell::model::cell_from_json_text(r.out);
@@ -147,18 +139,18 @@ TEST_F(CellCommands, ExampleToStandardOutputIsTheBundledCell) {
 
 TEST_F(CellCommands, ExampleToAFileWithShortAndLongOption) {
   const auto file = dir_ / "out.json";
-  auto r = cablecell({"example", "paper-2014-movable-cranes", "-o", file.string()});
+  auto r = run_cablecell({"example", "paper-2014-movable-cranes", "-o", file.string()});
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(read(file), cablecell::model::example_json("paper-2014-movable-cranes"));
-  r = cablecell({"example", "paper-2014", "--output=" + file.string()});
+  EXPECT_EQ(read_text_file(file), cablecell::model::example_json("paper-2014-movable-cranes"));
+  r = run_cablecell({"example", "paper-2014", "--output=" + file.string()});
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(read(file), cablecell::model::example_json("paper-2014"));
+  EXPECT_EQ(read_text_file(file), cablecell::model::example_json("paper-2014"));
   // And the written file validates.
-  EXPECT_EQ(cablecell({"validate", file.string()}).exit_code, 0);
+  EXPECT_EQ(run_cablecell({"validate", file.string()}).exit_code, 0);
 }
 
 TEST_F(CellCommands, ExampleUnknownNameListsTheExamples) {
-  const auto r = cablecell({"example", "paper-2015"});
+  const auto r = run_cablecell({"example", "paper-2015"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("unknown example 'paper-2015'"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("paper-2014-movable-cranes"), std::string::npos) << r.err;
@@ -166,13 +158,13 @@ TEST_F(CellCommands, ExampleUnknownNameListsTheExamples) {
 }
 
 TEST_F(CellCommands, ExampleIntoAMissingFolderFailsAndSaysWhy) {
-  const auto r = cablecell({"example", "paper-2014", "-o", (dir_ / "missing" / "x.json").string()});
+  const auto r = run_cablecell({"example", "paper-2014", "-o", (dir_ / "missing" / "x.json").string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("No such file or directory"), std::string::npos) << r.err;
 }
 
 TEST_F(CellCommands, InfoSummarisesThePaperCell) {
-  const auto r = cablecell({"info", paper_});
+  const auto r = run_cablecell({"info", paper_});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("Performance set: 9216 cases"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("Cranes (2):"), std::string::npos) << r.out;
@@ -187,7 +179,7 @@ TEST_F(CellCommands, InfoSummarisesThePaperCell) {
 TEST_F(CellCommands, InfoJsonOfTheMovableCranesExample) {
   const auto file = dir_ / "movable.json";
   std::ofstream(file) << cablecell::model::example_json("paper-2014-movable-cranes");
-  const auto r = cablecell({"info", file.string(), "--json"});
+  const auto r = run_cablecell({"info", file.string(), "--json"});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["performance"]["cases"], 9216);
@@ -203,7 +195,7 @@ TEST_F(CellCommands, InfoJsonOfTheMovableCranesExample) {
 }
 
 TEST_F(CellCommands, InfoOnABadCellPrintsTheProblems) {
-  const auto r = cablecell({"info", bad("unknown-anchor.json")});
+  const auto r = run_cablecell({"info", bad("unknown-anchor.json")});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("/cables/2/anchor: \"B33\""), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty());
@@ -211,7 +203,7 @@ TEST_F(CellCommands, InfoOnABadCellPrintsTheProblems) {
 
 TEST_F(CellCommands, HelpForEachCommand) {
   for (const char* command : {"validate", "example", "info"}) {
-    const auto r = cablecell({command, "--help"});
+    const auto r = run_cablecell({command, "--help"});
     EXPECT_EQ(r.exit_code, 0) << command;
     EXPECT_NE(r.out.find(std::string("Usage: cablecell ") + command), std::string::npos) << r.out;
   }

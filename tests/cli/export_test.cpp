@@ -12,13 +12,10 @@
 
 namespace {
 
+using cablecell::testing::run_cablecell;
+
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-cablecell::testing::ProcessResult cablecell_run(std::vector<std::string> args) {
-  args.insert(args.begin(), CABLECELL_BINARY);
-  return cablecell::testing::run_process(args);
-}
 
 std::size_t line_count(const fs::path& file) {
   std::ifstream in(file);
@@ -42,7 +39,7 @@ class Export : public ::testing::Test {
 
 TEST_F(Export, PaperCellPackageWithRos2) {
   const fs::path out = dir_ / "controller";
-  const auto r = cablecell_run(
+  const auto r = run_cablecell(
       {"export", "--example", "paper-2014", "--mode", "online", "--ros2", "--json", "--out", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   const json j = json::parse(r.out);
@@ -66,18 +63,18 @@ TEST_F(Export, PaperCellPackageWithRos2) {
 }
 
 TEST_F(Export, BadOptionsNameTheOption) {
-  auto r = cablecell_run(
+  auto r = run_cablecell(
       {"export", "--example", "paper-2014", "--mode", "fastest", "--out", (dir_ / "p").string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--mode: 'fastest' is not online, offline or rmin"), std::string::npos) << r.err;
-  r = cablecell_run({"export", "--example", "paper-2014"});
+  r = run_cablecell({"export", "--example", "paper-2014"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--out DIR is required"), std::string::npos) << r.err;
-  r = cablecell_run(
+  r = run_cablecell(
       {"export", "--example", "paper-2014", "--trajectory", "nowhere", "--out", (dir_ / "p").string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no trajectory 'nowhere'"), std::string::npos) << r.err;
-  r = cablecell_run(
+  r = run_cablecell(
       {"export", "--example", "paper-2014", "--energy", "free", "--out", (dir_ / "p").string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--energy: 'free'"), std::string::npos) << r.err;
@@ -91,7 +88,7 @@ TEST_F(Export, InfeasibleCaseIsRefusedAndNothingIsWritten) {
   const fs::path file = dir_ / "fast.json";
   std::ofstream(file) << cell.dump(2);
   const fs::path out = dir_ / "controller";
-  const auto r = cablecell_run({"export", file.string(), "--out", out.string()});
+  const auto r = run_cablecell({"export", file.string(), "--out", out.string()});
   EXPECT_EQ(r.exit_code, 1) << r.err << r.out;
   EXPECT_NE(r.err.find("refused: the analysis is not complete (infeasible)"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("is infeasible"), std::string::npos) << r.err;
@@ -103,7 +100,7 @@ TEST_F(Export, FolderWithOtherFilesIsLeftAlone) {
   fs::create_directories(out);
   std::ofstream(out / "budget.ods") << "precious";
   const auto r =
-      cablecell_run({"export", "--example", "paper-2014", "--mode", "offline", "--out", out.string()});
+      run_cablecell({"export", "--example", "paper-2014", "--mode", "offline", "--out", out.string()});
   EXPECT_EQ(r.exit_code, 2) << r.err << r.out;
   EXPECT_NE(r.err.find("not a Cablecell controller package"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::exists(out / "budget.ods"));

@@ -2,6 +2,7 @@
 // against each other, the files written, and the paper's ordering of the three energies.
 #include "cablecell/model/examples.hpp"
 #include "run_process.hpp"
+#include "text_file.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -12,20 +13,11 @@
 
 namespace {
 
+using cablecell::testing::run_cablecell;
+
 namespace fs = std::filesystem;
+using cablecell::testing::read_text_file;
 using nlohmann::json;
-
-cablecell::testing::ProcessResult cablecell_run(std::vector<std::string> args) {
-  args.insert(args.begin(), CABLECELL_BINARY);
-  return cablecell::testing::run_process(args);
-}
-
-std::string read(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 class Report : public ::testing::Test {
  protected:
@@ -39,7 +31,7 @@ class Report : public ::testing::Test {
 
 TEST_F(Report, PaperExampleJsonFilesAndOrdering) {
   const fs::path out = dir_ / "out";
-  const auto r = cablecell_run({"report", "--example", "paper-2014", "--json", "--out", out.string()});
+  const auto r = run_cablecell({"report", "--example", "paper-2014", "--json", "--out", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["status"], "complete");
@@ -88,7 +80,7 @@ TEST_F(Report, PaperExampleJsonFilesAndOrdering) {
       EXPECT_FALSE(fs::exists(png)) << png;
       continue;
     }
-    const std::string bytes = read(png);
+    const std::string bytes = read_text_file(png);
     ASSERT_GT(bytes.size(), 24U) << png;
     EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << png;
     auto big_endian = [&](std::size_t at) {
@@ -97,7 +89,7 @@ TEST_F(Report, PaperExampleJsonFilesAndOrdering) {
              (static_cast<unsigned>(static_cast<unsigned char>(bytes[at + 2])) << 8U) |
              static_cast<unsigned>(static_cast<unsigned char>(bytes[at + 3]));
     };
-    const std::string svg_text = read(out / (std::string(plot) + ".svg"));
+    const std::string svg_text = read_text_file(out / (std::string(plot) + ".svg"));
     const auto width_at = svg_text.find("width=\"") + 7;
     const unsigned svg_width = static_cast<unsigned>(std::stoul(svg_text.substr(width_at)));
     EXPECT_EQ(big_endian(16), 2 * svg_width) << png;  // IHDR width
@@ -105,9 +97,9 @@ TEST_F(Report, PaperExampleJsonFilesAndOrdering) {
     // Curves, axes and text compress far worse than a blank page (~10 kB at this size).
     EXPECT_GT(bytes.size(), 30'000U) << png;
   }
-  const json written = json::parse(read(out / "report.json"));
+  const json written = json::parse(read_text_file(out / "report.json"));
   EXPECT_EQ(written["E_Online_J"].get<double>(), e_on);
-  std::istringstream csv(read(out / "samples.csv"));
+  std::istringstream csv(read_text_file(out / "samples.csv"));
   std::string header, line;
   std::getline(csv, header);
   EXPECT_EQ(header.rfind("t_s,x_m,y_m,z_m,theta_x_deg,theta_y_deg,theta_z_deg,r_min_r1_m", 0), 0U) << header;
@@ -121,7 +113,7 @@ TEST_F(Report, PaperExampleJsonFilesAndOrdering) {
   EXPECT_EQ(rows, j["trajectory_samples"].get<int>());
   // The last cell of the last row is the online cumulative energy.
   EXPECT_NEAR(std::stod(last.substr(last.rfind(',') + 1)), e_on, 1e-6 * e_on);
-  const std::string svg = read(out / "energy.svg");
+  const std::string svg = read_text_file(out / "energy.svg");
   EXPECT_EQ(svg.rfind("<?xml", 0), 0U);
   EXPECT_NE(svg.find("E_Online"), std::string::npos);
   EXPECT_NE(svg.find("<polyline"), std::string::npos);
@@ -129,7 +121,7 @@ TEST_F(Report, PaperExampleJsonFilesAndOrdering) {
 }
 
 TEST_F(Report, HumanTableBesideThePaper) {
-  const auto r = cablecell_run({"report", "--example", "paper-2014"});
+  const auto r = run_cablecell({"report", "--example", "paper-2014"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("E_ΣOffM"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("4.5556e+05 J"), std::string::npos) << r.out;
@@ -140,17 +132,17 @@ TEST_F(Report, HumanTableBesideThePaper) {
 }
 
 TEST_F(Report, BadInputExitsTwo) {
-  auto r = cablecell_run({"report", "--example", "paper-2014", "--trajectory", "nowhere"});
+  auto r = run_cablecell({"report", "--example", "paper-2014", "--trajectory", "nowhere"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("'nowhere'"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("paper-trajectory"), std::string::npos) << r.err;
-  r = cablecell_run({"report", "--example", "paper-2014", "--mode", "sideways"});
+  r = run_cablecell({"report", "--example", "paper-2014", "--mode", "sideways"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--mode: 'sideways'"), std::string::npos) << r.err;
-  r = cablecell_run({"report", "--example", "paper-2014", "--iterations", "0"});
+  r = run_cablecell({"report", "--example", "paper-2014", "--iterations", "0"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--iterations: '0'"), std::string::npos) << r.err;
-  r = cablecell_run({"report", (dir_ / "missing.json").string()});
+  r = run_cablecell({"report", (dir_ / "missing.json").string()});
   EXPECT_EQ(r.exit_code, 2);
 }
 
@@ -164,7 +156,7 @@ TEST_F(Report, InfeasibleTrajectoryExitsOne) {
   traj["max_acceleration"] = json::array({10.0, 10.0, 10.0, 40.0, 40.0, 40.0});
   const fs::path file = dir_ / "fast.json";
   std::ofstream(file) << cell.dump(2);
-  const auto r = cablecell_run({"report", file.string(), "--json"});
+  const auto r = run_cablecell({"report", file.string(), "--json"});
   EXPECT_EQ(r.exit_code, 1) << r.err << r.out;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["status"], "infeasible");
@@ -179,7 +171,7 @@ TEST_F(Report, TrajectoryOutsideThePerformanceSetIsRefusedWithItsFirstSample) {
   cell["trajectories"][0]["via_points"][1] = json::array({9.0, -5.0, 2.0, 0, 0, 0});
   const fs::path file = dir_ / "far.json";
   std::ofstream(file) << cell.dump(2);
-  const auto r = cablecell_run({"report", file.string(), "--json"});
+  const auto r = run_cablecell({"report", file.string(), "--json"});
   EXPECT_EQ(r.exit_code, 2) << r.err << r.out;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["status"], "bad input");
@@ -201,7 +193,7 @@ TEST_F(Report, TrajectoryThroughAnObstacleIsRefusedWithItsFirstSample) {
                                                   {"rotation", {0, 0, 0}}}}}});
   const fs::path file = dir_ / "crate.json";
   std::ofstream(file) << cell.dump(2);
-  const auto r = cablecell_run({"report", file.string()});
+  const auto r = run_cablecell({"report", file.string()});
   EXPECT_EQ(r.exit_code, 2) << r.err << r.out;
   EXPECT_NE(r.err.find("obstacle 'crate'"), std::string::npos) << r.err << r.out;
   EXPECT_NE(r.err.find("sample "), std::string::npos) << r.err;

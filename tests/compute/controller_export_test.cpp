@@ -5,6 +5,7 @@
 #include "cablecell/compute/cable_models.hpp"
 #include "cablecell/compute/progress.hpp"
 #include "paper_cell.hpp"
+#include "text_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,6 +20,7 @@ namespace cablecell::compute {
 namespace {
 
 namespace fs = std::filesystem;
+using cablecell::testing::read_text_file;
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
@@ -34,13 +36,6 @@ std::vector<std::string> lines(const std::string& text) {
   std::string line;
   while (std::getline(s, line)) out.push_back(line);
   return out;
-}
-
-std::string read(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 class ControllerExport : public ::testing::Test {
@@ -265,7 +260,7 @@ TEST_F(ControllerExport, FolderIsReplacedWholeAndUserFilesAreNeverOverwritten) {
   // A second export without ROS 2 replaces the whole folder: no stale YAML is left behind.
   ASSERT_TRUE(write_controller_package(package(ExportCase::Offline), target));
   EXPECT_FALSE(fs::exists(target / "trajectory.yaml"));
-  EXPECT_NE(read(target / "config.json").find("\"mode\": \"offline\""), std::string::npos);
+  EXPECT_NE(read_text_file(target / "config.json").find("\"mode\": \"offline\""), std::string::npos);
   // No staging folders remain beside it.
   for (const auto& entry : fs::directory_iterator(dir_)) EXPECT_EQ(entry.path().filename(), "package");
 
@@ -275,7 +270,7 @@ TEST_F(ControllerExport, FolderIsReplacedWholeAndUserFilesAreNeverOverwritten) {
   std::string error;
   EXPECT_FALSE(write_controller_package(package(ExportCase::Online), user, &error));
   EXPECT_NE(error.find("not a Cablecell controller package"), std::string::npos) << error;
-  EXPECT_EQ(read(user / "thesis.tex"), "do not lose me");
+  EXPECT_EQ(read_text_file(user / "thesis.tex"), "do not lose me");
   EXPECT_FALSE(fs::exists(user / "config.json"));
 
   std::ofstream(dir_ / "file") << "x";
@@ -303,7 +298,7 @@ TEST_F(ControllerExport, KilledExportLeavesTheOldPackageOrTheNewOne) {
     ::waitpid(child, &status, 0);
     const auto config = read_controller_config(target / "config.json");
     ASSERT_TRUE(config.ok()) << "round " << round;
-    EXPECT_EQ(lines(read(target / "setpoints.csv")).size(), expected_lines) << "round " << round;
+    EXPECT_EQ(lines(read_text_file(target / "setpoints.csv")).size(), expected_lines) << "round " << round;
   }
 }
 

@@ -1,6 +1,7 @@
 // Saving is atomic: a failed write leaves the old file intact and says why.
 #include "cablecell/model/cell_io.hpp"
 #include "paper_cell.hpp"
+#include "text_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -17,13 +18,7 @@ namespace cablecell::model {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using cablecell::testing::read_text_file;
 
 class AtomicSave : public ::testing::Test {
  protected:
@@ -50,7 +45,7 @@ TEST_F(AtomicSave, WritesTheCellText) {
   const auto file = dir_ / "cell.json";
   std::string error;
   ASSERT_TRUE(save_cell(testing::paper_cell(), file, &error)) << error;
-  EXPECT_EQ(read(file), cell_to_json_text(testing::paper_cell()));
+  EXPECT_EQ(read_text_file(file), cell_to_json_text(testing::paper_cell()));
   expect_only_file(file);
 }
 
@@ -60,7 +55,7 @@ TEST_F(AtomicSave, ReplacesAnExistingFileAndKeepsItsPermissions) {
   fs::permissions(file, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
   std::string error;
   ASSERT_TRUE(write_file_atomically(file, "new contents", &error)) << error;
-  EXPECT_EQ(read(file), "new contents");
+  EXPECT_EQ(read_text_file(file), "new contents");
   EXPECT_EQ(fs::status(file).permissions() & fs::perms::all,
             fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
   expect_only_file(file);
@@ -80,7 +75,7 @@ TEST_F(AtomicSave, TargetThatIsADirectoryFailsAndStaysIntact) {
   std::string error;
   EXPECT_FALSE(save_cell(testing::paper_cell(), target, &error));
   EXPECT_NE(error.find("is a directory"), std::string::npos) << error;
-  EXPECT_EQ(read(target / "inside.txt"), "keep");
+  EXPECT_EQ(read_text_file(target / "inside.txt"), "keep");
   expect_only_file(target);
 }
 
@@ -101,7 +96,7 @@ TEST_F(AtomicSave, FailedWriteLeavesTheOldFileIntact) {
   std::signal(SIGXFSZ, old_handler);
   EXPECT_FALSE(saved_ok);
   EXPECT_NE(error.find("write failed: File too large"), std::string::npos) << error;
-  EXPECT_EQ(read(file), old_text);
+  EXPECT_EQ(read_text_file(file), old_text);
   expect_only_file(file);
 }
 
@@ -114,7 +109,7 @@ TEST_F(AtomicSave, ReadOnlyDirectoryLeavesTheOldFileIntact) {
   std::string error;
   EXPECT_FALSE(save_cell(testing::paper_cell(), file, &error));
   EXPECT_NE(error.find("Permission denied"), std::string::npos) << error;
-  EXPECT_EQ(read(file), "old");
+  EXPECT_EQ(read_text_file(file), "old");
 }
 
 TEST_F(AtomicSave, SymbolicLinkKeepsPointingAtTheNewContents) {
@@ -125,7 +120,7 @@ TEST_F(AtomicSave, SymbolicLinkKeepsPointingAtTheNewContents) {
   std::string error;
   ASSERT_TRUE(write_file_atomically(link, "new", &error)) << error;
   EXPECT_TRUE(fs::is_symlink(link));
-  EXPECT_EQ(read(real), "new");
+  EXPECT_EQ(read_text_file(real), "new");
 }
 
 TEST_F(AtomicSave, EmptyFileNameIsRefused) {

@@ -92,4 +92,12 @@ inline ProcessResult run_process(const std::vector<std::string>& args, const std
   return result;
 }
 
+// The `cablecell` under test (CABLECELL_BINARY, set by tests/CMakeLists.txt) with `args`.
+// (Appended, not inserted at the front: GCC 12 sees a null dereference in vector::insert at begin.)
+inline ProcessResult run_cablecell(const std::vector<std::string>& args, const std::string& input = {}) {
+  std::vector<std::string> command{CABLECELL_BINARY};
+  command.insert(command.end(), args.begin(), args.end());
+  return run_process(command, input);
+}
+
 }  // namespace cablecell::testing

@@ -1,6 +1,7 @@
 // File → Export in the designer: refused without an analysis or with a stale one (the folder
 // left as it was), and the package of a current analysis written and read back.
 #include "qt_test_app.hpp"
+#include "text_file.hpp"
 
 #include "paper_cell.hpp"
 #include "widgets/analysis/trajectory_analysis.hpp"
@@ -16,6 +17,7 @@ namespace cablecell::widgets {
 namespace {
 
 namespace fs = std::filesystem;
+using cablecell::testing::read_text_file;
 
 const std::shared_ptr<const TrajectoryAnalysis>& paper_analysis() {
   static const std::shared_ptr<const TrajectoryAnalysis> analysis = [] {
@@ -23,13 +25,6 @@ const std::shared_ptr<const TrajectoryAnalysis>& paper_analysis() {
     return analyse_trajectory(testing::paper_cell(), {}, {}, progress, {});
   }();
   return analysis;
-}
-
-std::string read(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 class DesignerExport : public ::testing::Test {
@@ -79,7 +74,7 @@ TEST_F(DesignerExport, StaleAnalysisIsRefusedAndThePreviousPackageKept) {
   analyse();
   ASSERT_TRUE(run_controller_export(prepare_controller_export(document_, choice_), choice_).ok);
   const fs::path folder = choice_.folder.toStdString();
-  const std::string before = read(folder / "setpoints.csv");
+  const std::string before = read_text_file(folder / "setpoints.csv");
 
   QString error;
   ASSERT_TRUE(document_.setProperty({ElementKind::Platform, {}}, "mass", 2100.0, &error))
@@ -88,7 +83,7 @@ TEST_F(DesignerExport, StaleAnalysisIsRefusedAndThePreviousPackageKept) {
   const ControllerExportJob job = prepare_controller_export(document_, choice_);
   EXPECT_TRUE(job.refusal.contains("stale")) << job.refusal.toStdString();
   EXPECT_FALSE(run_controller_export(job, choice_).ok);
-  EXPECT_EQ(read(folder / "setpoints.csv"), before);
+  EXPECT_EQ(read_text_file(folder / "setpoints.csv"), before);
   // Undo brings the analysed cell back, but the result stays tied to the revision it was made for.
   document_.undoStack()->undo();
   EXPECT_FALSE(prepare_controller_export(document_, choice_).refusal.isEmpty());
