@@ -7,6 +7,12 @@
 #include "widgets/analysis/trajectory_analysis.hpp"
 #include "widgets/document/cell_document.hpp"
 #include "widgets/export/controller_export.hpp"
+#include "widgets/jobs/job_runner.hpp"
+#include "widgets/main_window/main_window.hpp"
+
+#include <QAction>
+#include <QMenuBar>
+#include <QMessageBox>
 
 #include <QTemporaryDir>
 
@@ -100,6 +106,39 @@ TEST_F(DesignerExport, DialogKeepsTheChoice) {
   EXPECT_EQ(back.mode, compute::ExportCase::Offline);
   EXPECT_TRUE(back.ros2);
   EXPECT_EQ(back.folder, "/tmp/package");
+}
+
+// File → Export in the window: the menu entry exists, a refusal writes nothing and says why in
+// the log, and an export of a current analysis runs as a job and writes the package.
+TEST_F(DesignerExport, MainWindowExportsAsAJob) {
+  MainWindow window;
+  window.askSaveChanges = [] { return QMessageBox::Discard; };
+  window.document()->reset(testing::paper_cell(), {});
+  bool has_entry = false;
+  for (QAction* menu : window.menuBar()->actions()) {
+    if (menu->menu() == nullptr) continue;
+    for (QAction* a : menu->menu()->actions())
+      has_entry |= a->text() == QObject::tr("&Export controller package...");
+  }
+  EXPECT_TRUE(has_entry);
+
+  QString refusal;
+  EXPECT_EQ(window.exportControllerPackage(choice_, &refusal), -1);
+  EXPECT_TRUE(refusal.contains("no trajectory analysis")) << refusal.toStdString();
+  EXPECT_FALSE(fs::exists(choice_.folder.toStdString()));
+
+  window.document()->setResult(QString::fromLatin1(kTrajectoryAnalysisKey), std::any(paper_analysis()),
+                               window.document()->revision());
+  choice_.mode = compute::ExportCase::Offline;
+  const int job = window.exportControllerPackage(choice_, &refusal);
+  ASSERT_GE(job, 0) << refusal.toStdString();
+  ASSERT_TRUE(window.jobRunner()->wait(job, 60000));
+  ASSERT_EQ(window.jobRunner()->info(job)->state, JobState::Finished)
+      << window.jobRunner()->info(job)->error.toStdString();
+  const auto config = compute::read_controller_config(fs::path(choice_.folder.toStdString()) / "config.json");
+  ASSERT_TRUE(config.ok());
+  EXPECT_EQ(config.value->mode, "offline");
+  EXPECT_DOUBLE_EQ(config.value->r[0], paper_analysis()->report.offline.r_opt[0]);
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ ControllerExportJob prepare_controller_export(const CellDocument& document,
       stored != nullptr ? std::any_cast<std::shared_ptr<const TrajectoryAnalysis>>(stored) : nullptr;
   if (held == nullptr || !*held) {
     job.refusal =
-        QObject::tr("There is no trajectory analysis to export: run Analysis → Trajectory analysis first.");
+        QObject::tr("There is no trajectory analysis to export: run Jobs → Analyse the trajectory first.");
     return job;
   }
   if (document.resultIsStale(key)) {

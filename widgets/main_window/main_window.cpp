@@ -31,6 +31,7 @@
 #include <QFileInfo>
 #include <QListWidget>
 #include <QMenuBar>
+#include <QMessageBox>
 #include <QSaveFile>
 #include <QSettings>
 #include <QStandardPaths>
@@ -236,8 +237,16 @@ void MainWindow::createActions() {
         QFileDialog::getSaveFileName(this, tr("Save cell as"), document_->filePath(), tr(kFileFilter));
     if (!path.isEmpty()) saveTo(path);
   });
-  // File → Export (the controller package of the trajectory analysis) belongs here, beside
-  // the save actions; it reads trajectoryAnalysis() and refuses a stale one.
+  file->addSeparator();
+  file->addAction(tr("&Export controller package..."), this, [this] {
+    ControllerExportDialog dialog(this);
+    dialog.setChoice(export_choice_);
+    if (dialog.exec() != QDialog::Accepted) return;
+    export_choice_ = dialog.choice();
+    QString refusal;
+    if (exportControllerPackage(export_choice_, &refusal) < 0)
+      QMessageBox::warning(this, tr("Export controller package"), refusal);
+  });
   file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
@@ -640,6 +649,23 @@ int MainWindow::runTrajectoryJob(const QString& trajectory_id) {
               {ElementKind::Trajectory, report.trajectory_id.empty() ? id : report.trajectory_id}, true);
         }
       });
+}
+
+int MainWindow::exportControllerPackage(const ControllerExportChoice& choice, QString* refusal) {
+  // The analysis and a copy of the cell are taken here, on the GUI thread; the worker writes.
+  ControllerExportJob job = prepare_controller_export(*document_, choice);
+  if (!job.refusal.isEmpty()) {
+    log(job.refusal, {}, true);
+    if (refusal) *refusal = job.refusal;
+    return -1;
+  }
+  return runner_->startTyped<ControllerExportOutcome>(
+      tr("Export controller package"),
+      [job = std::move(job), choice](compute::ProgressSink& progress, std::stop_token) {
+        progress.stage("writing the controller package");
+        return run_controller_export(job, choice);
+      },
+      [this](const ControllerExportOutcome& outcome) { log(outcome.message, {}, !outcome.ok); });
 }
 
 bool MainWindow::saveViewScreenshot(const QString& path, QString* error) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "widgets/document/element.hpp"
+#include "widgets/export/controller_export.hpp"
 
 #include <QMainWindow>
 #include <QMessageBox>
@@ -80,6 +81,9 @@ class MainWindow : public QMainWindow {
   int runTrajectoryJob(const QString& trajectory_id = {});
   // The 3D view as drawn now, written atomically; false without OpenGL or when the write fails.
   bool saveViewScreenshot(const QString& path, QString* error = nullptr);
+  // File → Export: writes the controller package of the current trajectory analysis in a job;
+  // returns the job id, or -1 with `refusal` set (no analysis, a stale one, no folder).
+  int exportControllerPackage(const ControllerExportChoice& choice, QString* refusal = nullptr);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -98,6 +102,7 @@ class MainWindow : public QMainWindow {
 
   CellDocument* document_ = nullptr;
   JobRunner* runner_ = nullptr;
+  ControllerExportChoice export_choice_;  // the last export dialog choice, offered again
   CellView* view_ = nullptr;
   CellTree* tree_ = nullptr;
   PropertyEditor* properties_ = nullptr;
