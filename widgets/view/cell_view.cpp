@@ -7,6 +7,7 @@
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QLabel>
+#include <QMouseEvent>
 #include <QStackedLayout>
 
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -33,6 +34,7 @@ CellView::CellView(QWidget* parent) : QWidget(parent), scene_(std::make_unique<C
     gl_->renderWindow()->AddRenderer(scene_->renderer());
     stack_->addWidget(gl_);
     stack_->setCurrentWidget(gl_);
+    gl_->installEventFilter(this);
     connect(gl_, &VtkOpenGLWidget::contextFailed, this, &CellView::showFallback);
     connect(gl_, &VtkOpenGLWidget::clicked, this, [this](QPoint display) {
       const ElementRef ref = scene_->pick(display.x(), display.y());
@@ -64,7 +66,7 @@ void CellView::setDocument(CellDocument* document) {
   document_ = document;
   if (!document_) return;
   connect(document_, &CellDocument::cellReset, this, &CellView::rebuild);
-  connect(document_, &CellDocument::propertyChanged, this, &CellView::rebuild);
+  connect(document_, &CellDocument::propertyChanged, this, &CellView::onPropertyChanged);
   connect(document_, &CellDocument::poseChanged, this, &CellView::updateConfiguration);
   connect(document_, &CellDocument::resultsChanged, this, &CellView::updateBounds);
   rebuild();
@@ -77,6 +79,67 @@ void CellView::rebuild() {
                   path.isEmpty() ? std::filesystem::path()
                                  : std::filesystem::path(QFileInfo(path).absolutePath().toStdString()));
   updateConfiguration();
+}
+
+void CellView::onPropertyChanged(const ElementRef& ref, const QString& key) {
+  // r is not part of the static scene (grid, walls, meshes): a slider or a base drag moves the
+  // moving parts only, which keeps a drag update well under the 50 ms target.
+  if (ref.kind == ElementKind::Parameter && key == QLatin1String("initial")) {
+    scene_->setParameters(document_->cell().parameters);
+    updateConfiguration();
+    return;
+  }
+  rebuild();
+}
+
+bool CellView::startBridgeDrag(const QPointF& widget_position) {
+  if (!document_ || override_active_) return false;
+  const ElementRef pressed = pickAt(widget_position.toPoint());
+  const auto target = bridge_drag_target(document_->cell(), pressed, document_->parameterValues());
+  if (!target) return false;
+  const auto at = widgetPosition(target->reference);
+  const auto ahead = widgetPosition(target->reference + target->axis);
+  if (!at || !ahead) return false;
+  drag_ = BridgeDrag::start(*document_, *target, widget_position, *ahead - *at);
+  if (!drag_) return false;
+  drag_pressed_ = pressed;
+  return true;
+}
+
+bool CellView::eventFilter(QObject* watched, QEvent* event) {
+  if (watched != gl_ || !gl_) return QWidget::eventFilter(watched, event);
+  switch (event->type()) {
+    case QEvent::MouseButtonPress: {
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      // Modifiers keep their camera meaning (Shift pans), so only a plain left press drags.
+      if (mouse->button() != Qt::LeftButton || mouse->modifiers() != Qt::NoModifier) break;
+      return startBridgeDrag(mouse->position());
+    }
+    case QEvent::MouseMove: {
+      if (!drag_) break;
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      QElapsedTimer timer;
+      timer.start();
+      drag_->moveTo(mouse->position());
+      last_drag_update_ms_ = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
+      return true;
+    }
+    case QEvent::MouseButtonRelease: {
+      auto* mouse = static_cast<QMouseEvent*>(event);
+      if (!drag_ || mouse->button() != Qt::LeftButton) break;
+      const bool moved = drag_->moved();
+      drag_.reset();
+      // A press and release without motion is still a click that selects what it hit.
+      if (!moved) emit elementPicked(drag_pressed_);
+      return true;
+    }
+    case QEvent::MouseButtonDblClick:
+      if (drag_) return true;
+      break;
+    default:
+      break;
+  }
+  return QWidget::eventFilter(watched, event);
 }
 
 void CellView::updateBounds() {
@@ -112,6 +175,8 @@ void CellView::updateConfiguration() {
 }
 
 void CellView::setDisplayOverride(const DisplayOverride& state) {
+  // Playback takes the view: a drag in progress ends where it is (its steps stay one undo step).
+  drag_.reset();
   override_ = state;
   override_active_ = true;
   updateConfiguration();

@@ -4,6 +4,7 @@
 
 #include "widgets/document/element.hpp"
 #include "widgets/document/pose_evaluation.hpp"
+#include "widgets/view/bridge_drag.hpp"
 #include "widgets/view/scene.hpp"
 
 #include <QImage>
@@ -11,6 +12,7 @@
 #include <QWidget>
 
 #include <memory>
+#include <optional>
 
 class QLabel;
 class QStackedLayout;
@@ -47,6 +49,11 @@ class CellView : public QWidget {
   [[nodiscard]] const PoseEvaluation& evaluation() const { return evaluation_; }
   // Milliseconds of the last tension update + scene update (not the GL draw).
   [[nodiscard]] double lastUpdateMilliseconds() const { return last_update_ms_; }
+  // Milliseconds of the last base or crane drag update: the document edit, the tensions and the
+  // scene update it triggers (not the GL draw).
+  [[nodiscard]] double lastDragUpdateMilliseconds() const { return last_drag_update_ms_; }
+  // The base or crane drag in progress (press on a driven base, exit point or crane to release).
+  [[nodiscard]] const std::optional<BridgeDrag>& bridgeDrag() const { return drag_; }
 
   // Renders now and returns the picture (null without OpenGL).
   QImage grabImage();
@@ -73,7 +80,13 @@ class CellView : public QWidget {
   void elementPicked(const cablecell::widgets::ElementRef& ref);
   void evaluationChanged(const cablecell::widgets::PoseEvaluation& evaluation);
 
+ protected:
+  // Left presses on a driven base or crane start a drag instead of rotating the camera.
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
  private:
+  bool startBridgeDrag(const QPointF& widget_position);
+  void onPropertyChanged(const ElementRef& ref, const QString& key);
   void showFallback(const QString& reason);
   void rebuild();
   void updateConfiguration();
@@ -86,6 +99,9 @@ class CellView : public QWidget {
   QLabel* fallback_ = nullptr;
   PoseEvaluation evaluation_;
   double last_update_ms_ = 0;
+  double last_drag_update_ms_ = 0;
+  std::optional<BridgeDrag> drag_;
+  ElementRef drag_pressed_;  // what the drag's press hit, selected on release without motion
   bool override_active_ = false;
   DisplayOverride override_;
   compute::ParameterVector shown_r_;

@@ -34,6 +34,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <exception>
 #include <numbers>
 
 namespace cablecell::widgets {
@@ -85,6 +86,23 @@ vtkSmartPointer<vtkActor> tube(const Vec3& a, const Vec3& b, double radius, int 
   line->SetPoint2(b.data());
   vtkNew<vtkTubeFilter> filter;
   filter->SetInputConnection(line->GetOutputPort());
+  filter->SetRadius(radius);
+  filter->SetNumberOfSides(sides);
+  filter->CappingOn();
+  return actor_for(filter->GetOutputPort());
+}
+
+// A tube along a polyline (a catenary cable).
+vtkSmartPointer<vtkActor> tube(const std::vector<Vec3>& polyline, double radius, int sides) {
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  lines->InsertNextCell(static_cast<int>(polyline.size()));
+  for (const Vec3& p : polyline) lines->InsertCellPoint(points->InsertNextPoint(p.data()));
+  vtkNew<vtkPolyData> data;
+  data->SetPoints(points);
+  data->SetLines(lines);
+  vtkNew<vtkTubeFilter> filter;
+  filter->SetInputData(data);
   filter->SetRadius(radius);
   filter->SetNumberOfSides(sides);
   filter->CappingOn();
@@ -263,6 +281,17 @@ vtkActor* CellScene::addActor(std::vector<vtkSmartPointer<vtkProp>>& group, vtkS
 void CellScene::setCell(const model::Cell& cell, const std::filesystem::path& base_dir) {
   cell_ = cell;
   base_dir_ = base_dir;
+  geometry_.reset();
+  interference_.reset();
+  contacts_.clear();
+  try {
+    geometry_.emplace(cell_);
+    interference_ = std::make_unique<compute::InterferenceChecker>(cell_, *geometry_, base_dir_);
+  } catch (const std::exception&) {
+    // An invalid cell (the editor refuses most, a file may still hold one) or an unreadable
+    // mesh: the scene is drawn without the catenary curves and the interference highlight.
+    interference_.reset();
+  }
   r_ = compute::ParameterVector(static_cast<Eigen::Index>(cell.parameters.size()));
   for (std::size_t k = 0; k < cell.parameters.size(); ++k)
     r_[static_cast<Eigen::Index>(k)] = cell.parameters[k].initial;
@@ -484,7 +513,7 @@ void CellScene::buildMoving() {
     }
   }
 
-  // Cables, coloured by tension.
+  // Cables, coloured by tension, straight or as their catenary curves.
   double low = std::numeric_limits<double>::infinity(), high = 0.0;
   for (std::size_t i = 0; i < eval_.tension_min.size(); ++i) {
     low = std::min(low, eval_.tension_min[i]);
@@ -496,6 +525,61 @@ void CellScene::buildMoving() {
   }
   tension_colors_->SetTableRange(low, high);
   color_bar_->SetVisibility(eval_.status == PoseEvaluation::Status::Feasible);
+
+  std::array<compute::CatenarySolution, compute::kMaxCables> catenaries;
+  const bool catenary = solveCatenaries(catenaries);
+  contacts_.clear();
+  std::vector<bool> interfering_cable(cell_.cables.size(), false);
+  std::vector<bool> interfering_obstacle(cell_.building.obstacles.size(), false);
+  if (geometry_ && interference_ && geometry_->cable_count() == static_cast<int>(cell_.cables.size()) &&
+      r_.size() == geometry_->parameter_count()) {
+    try {
+      contacts_ = interference_->check(compute::cable_chords(*geometry_, r_, pose_), pose_).contacts;
+    } catch (const std::exception&) {
+      contacts_.clear();
+    }
+    for (const auto& contact : contacts_) {
+      const auto mark_cable = [&](int i) {
+        if (i >= 0 && static_cast<std::size_t>(i) < interfering_cable.size())
+          interfering_cable[static_cast<std::size_t>(i)] = true;
+      };
+      switch (contact.kind) {
+        case compute::ContactKind::CableCable:
+          mark_cable(contact.first);
+          mark_cable(contact.second);
+          break;
+        case compute::ContactKind::CablePlatform:
+          mark_cable(contact.first);
+          break;
+        case compute::ContactKind::CableObstacle:
+          mark_cable(contact.first);
+          [[fallthrough]];
+        case compute::ContactKind::PlatformObstacle:
+          if (contact.second >= 0 && static_cast<std::size_t>(contact.second) < interfering_obstacle.size())
+            interfering_obstacle[static_cast<std::size_t>(contact.second)] = true;
+          break;
+        case compute::ContactKind::PlatformOutside:
+          break;
+      }
+      vtkActor* marker = addActor(moving_props_, sphere(contact.point, 0.16), {});
+      set_color(marker, kInterferenceColor);
+    }
+  }
+  for (auto& prop : static_props_) {
+    const ElementRef ref = elementOf(prop);
+    if (ref.kind != ElementKind::Obstacle) continue;
+    auto* actor = vtkActor::SafeDownCast(prop);
+    for (std::size_t o = 0; o < cell_.building.obstacles.size() && actor; ++o) {
+      if (cell_.building.obstacles[o].id != ref.id) continue;
+      if (interfering_obstacle[o]) {
+        set_color(actor, kInterferenceColor);
+      } else {
+        set_color(actor, 0.55, 0.45, 0.4);
+      }
+    }
+  }
+
+  cable_curves_.clear();
   for (std::size_t i = 0; i < cell_.cables.size(); ++i) {
     const auto& cable = cell_.cables[i];
     Vec3 a = Vec3::Zero(), b = Vec3::Zero();
@@ -514,20 +598,41 @@ void CellScene::buildMoving() {
     if (!placed || !anchor) {
       cable_ends_.push_back(Vec3::Zero());
       cable_ends_.push_back(Vec3::Zero());
+      cable_curves_.emplace_back();
       cable_colors_.push_back({kNotComputedColor[0], kNotComputedColor[1], kNotComputedColor[2]});
       continue;
     }
     b = anchor_world(*anchor, pose_);
     cable_ends_.push_back(a);
     cable_ends_.push_back(b);
+    std::vector<Vec3> curve{a, b};
+    const auto& solution = catenaries[i];
+    if (catenary && i < static_cast<std::size_t>(compute::kMaxCables) && solution.converged &&
+        !solution.slack) {
+      const auto& properties = geometry_->cable(static_cast<int>(i));
+      const auto points =
+          compute::catenary_points(solution, properties.weight_per_length,
+                                   properties.young_modulus * properties.area, kCatenaryDrawPoints);
+      // The curve's plane: x horizontal from A towards B, z up; a vertical chord has x = 0.
+      Vec3 horizontal(b.x() - a.x(), b.y() - a.y(), 0.0);
+      horizontal = horizontal.norm() > 0 ? Vec3(horizontal.normalized()) : Vec3::UnitX();
+      curve.clear();
+      for (const auto& p : points) curve.push_back(a + p.x * horizontal + p.z * Vec3::UnitZ());
+      // The solution ends at B to ~1e-11; the drawn end is snapped to the anchor sphere.
+      curve.back() = b;
+    }
     std::array<double, 3> rgb{kNotComputedColor[0], kNotComputedColor[1], kNotComputedColor[2]};
-    if (eval_.status == PoseEvaluation::Status::Feasible && i < eval_.tension.size()) {
+    if (interfering_cable[i]) {
+      rgb = {kInterferenceColor[0], kInterferenceColor[1], kInterferenceColor[2]};
+    } else if (eval_.status == PoseEvaluation::Status::Feasible && i < eval_.tension.size()) {
       tension_colors_->GetColor(eval_.tension[i], rgb.data());
     } else if (eval_.status == PoseEvaluation::Status::Infeasible) {
       rgb = {kInfeasibleColor[0], kInfeasibleColor[1], kInfeasibleColor[2]};
     }
     cable_colors_.push_back(rgb);
-    vtkActor* actor = addActor(moving_props_, tube(a, b, kCableRadius, 12), {ElementKind::Cable, cable.id});
+    auto drawn = curve.size() == 2 ? tube(a, b, kCableRadius, 12) : tube(curve, kCableRadius, 12);
+    cable_curves_.push_back(std::move(curve));
+    vtkActor* actor = addActor(moving_props_, drawn, {ElementKind::Cable, cable.id});
     set_color(actor, rgb.data());
     actor->GetProperty()->SetAmbient(0.3);
   }
@@ -535,7 +640,9 @@ void CellScene::buildMoving() {
   const char* status = eval_.status == PoseEvaluation::Status::Feasible     ? "Tensions: "
                        : eval_.status == PoseEvaluation::Status::Infeasible ? "Tensions infeasible: "
                                                                             : "Tensions not computed: ";
-  status_text_->SetInput((std::string(status) + eval_.message.toStdString()).c_str());
+  std::string text = std::string(status) + eval_.message.toStdString();
+  if (!contacts_.empty()) text += "; interference: " + std::to_string(contacts_.size()) + " contact(s)";
+  status_text_->SetInput(text.c_str());
 }
 
 void CellScene::setBounds(const compute::ParameterVector& lower, const compute::ParameterVector& upper,
@@ -684,8 +791,29 @@ std::optional<std::array<double, 2>> CellScene::project(const Vec3& world) const
 }
 
 Vec3 CellScene::cableMidpoint(std::size_t cable) const {
+  if (cable < cable_curves_.size() && cable_curves_[cable].size() > 2) {
+    return cable_curves_[cable][cable_curves_[cable].size() / 2];
+  }
   if (2 * cable + 1 >= cable_ends_.size()) return Vec3::Zero();
   return 0.5 * (cable_ends_[2 * cable] + cable_ends_[2 * cable + 1]);
+}
+
+bool CellScene::solveCatenaries(std::array<compute::CatenarySolution, compute::kMaxCables>& solutions) const {
+  if (cell_.analysis.cable_model != model::CableModel::Catenary || !geometry_) return false;
+  if (eval_.status != PoseEvaluation::Status::Feasible) return false;
+  const int n = geometry_->cable_count();
+  if (n != static_cast<int>(cell_.cables.size()) || eval_.tension.size() != cell_.cables.size() ||
+      r_.size() != geometry_->parameter_count())
+    return false;
+  try {
+    const auto chords = compute::cable_chords(*geometry_, r_, pose_);
+    compute::CableVector tension(n);
+    for (int i = 0; i < n; ++i) tension[i] = eval_.tension[static_cast<std::size_t>(i)];
+    (void)compute::cable_state(*geometry_, chords, tension, model::CableModel::Catenary, &solutions);
+    return true;
+  } catch (const std::exception&) {
+    return false;
+  }
 }
 
 double CellScene::colorBarMin() const { return tension_colors_->GetTableRange()[0]; }

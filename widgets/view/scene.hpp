@@ -3,6 +3,9 @@
 // the workspace box with its discretised positions. GUI thread only.
 #pragma once
 
+#include "cablecell/compute/cable_models.hpp"
+#include "cablecell/compute/cell_geometry.hpp"
+#include "cablecell/compute/interference.hpp"
 #include "cablecell/compute/types.hpp"
 #include "cablecell/model/cell.hpp"
 #include "widgets/document/element.hpp"
@@ -21,6 +24,7 @@
 
 #include <array>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <unordered_map>
 #include <vector>
@@ -44,6 +48,11 @@ enum class CameraView { Top, Front, Side, Iso };
 inline constexpr double kNotComputedColor[3] = {0.55, 0.55, 0.55};
 inline constexpr double kInfeasibleColor[3] = {0.9, 0.05, 0.05};
 inline constexpr double kPlatformColor[3] = {0.95, 0.55, 0.15};
+// Interfering cables and obstacles, and the contact points, at the pose shown.
+inline constexpr double kInterferenceColor[3] = {1.0, 0.0, 0.0};
+
+// Points drawn per catenary cable: a 0.3 m sag over a 20 m span stays smooth at this count.
+inline constexpr int kCatenaryDrawPoints = 41;
 
 class CellScene {
  public:
@@ -56,6 +65,9 @@ class CellScene {
 
   // Rebuilds everything; `base_dir` resolves relative mesh paths.
   void setCell(const model::Cell& cell, const std::filesystem::path& base_dir);
+  // Adopts edited parameters (limits, r) without rebuilding the static scene; the next
+  // setConfiguration draws them.
+  void setParameters(const std::vector<model::Parameter>& parameters) { cell_.parameters = parameters; }
   // Moves the bridges, bases, cables and platform; colours the cables.
   void setConfiguration(const compute::ParameterVector& r, const compute::Pose& pose,
                         const PoseEvaluation& eval);
@@ -76,7 +88,14 @@ class CellScene {
 
   // For tests and the screenshot script.
   [[nodiscard]] std::optional<std::array<double, 2>> project(const model::Vec3& world) const;
+  // The middle of the cable as drawn: the chord's midpoint, or the catenary's middle point.
   [[nodiscard]] model::Vec3 cableMidpoint(std::size_t cable) const;
+  // The polyline drawn per cable, exit point to anchor: two points for a straight tube,
+  // kCatenaryDrawPoints along the curve with the catenary model.
+  [[nodiscard]] const std::vector<std::vector<model::Vec3>>& cableCurves() const { return cable_curves_; }
+  // Interference at the pose shown (compute::InterferenceChecker::check); empty when free or
+  // not computed.
+  [[nodiscard]] const std::vector<compute::Contact>& contacts() const { return contacts_; }
   [[nodiscard]] const std::vector<std::array<double, 3>>& cableColors() const { return cable_colors_; }
   [[nodiscard]] double colorBarMin() const;
   [[nodiscard]] double colorBarMax() const;
@@ -89,6 +108,9 @@ class CellScene {
   void buildMoving();
   void updateHighlight();
   void buildBounds();
+  // Catenary solutions for the drawn curves; false when the model is not catenary or there
+  // are no tensions to solve for.
+  bool solveCatenaries(std::array<compute::CatenarySolution, compute::kMaxCables>& solutions) const;
 
   model::Cell cell_;
   std::filesystem::path base_dir_;
@@ -111,6 +133,11 @@ class CellScene {
   std::unordered_map<vtkProp*, ElementRef> elements_;
   std::vector<model::Vec3> cable_ends_;  // exit point then anchor, per cable
   std::vector<std::array<double, 3>> cable_colors_;
+  std::vector<std::vector<model::Vec3>> cable_curves_;
+  // Built with the cell, not per configuration: the checker loads the obstacle meshes.
+  std::optional<compute::CellGeometry> geometry_;
+  std::unique_ptr<compute::InterferenceChecker> interference_;
+  std::vector<compute::Contact> contacts_;
   bool camera_placed_ = false;
 };
 
