@@ -428,7 +428,11 @@ CableState cable_state(const CellGeometry& geometry, const CableChords& chords, 
     const double h = 0.5 * w * l;
     if (model == CableModel::Hefty) {
       hefty_end_tensions(t, h, a, state.tension_platform[i], state.tension_exit[i]);
-      if (taut) {
+      // The catenary's slack test, w x / (2 fx) = w l / (2 τ) past kSlackSpanRatio: beyond it the
+      // parabola's length and sag mean nothing (and overflow as τ → 0).
+      const bool hefty_taut = taut && 0.5 * w * l / t <= kSlackSpanRatio;
+      if (taut && !hefty_taut) state.slack_mask |= 1u << i;
+      if (hefty_taut) {
         const double ratio = w * l * a.cosine / t;
         state.unstrained_length[i] = l * (1.0 + ratio * ratio / 24.0) / (1.0 + t / ea);
         state.sag[i] = ratio * l / 8.0;

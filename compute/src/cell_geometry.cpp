@@ -13,8 +13,11 @@ namespace {
 CellGeometry::CellGeometry(const model::Cell& cell) {
   const auto m = static_cast<Eigen::Index>(cell.cables.size());
   const auto p = static_cast<Eigen::Index>(cell.parameters.size());
-  if (m < 1 || m > kMaxCables) fail("the cell has " + std::to_string(m) + " cables (1.." + std::to_string(kMaxCables) + " supported)");
-  if (p > kMaxParameters) fail("the cell has " + std::to_string(p) + " parameters (at most " + std::to_string(kMaxParameters) + ")");
+  if (m < 1 || m > kMaxCables)
+    fail("the cell has " + std::to_string(m) + " cables (1.." + std::to_string(kMaxCables) + " supported)");
+  if (p > kMaxParameters)
+    fail("the cell has " + std::to_string(p) + " parameters (at most " + std::to_string(kMaxParameters) +
+         ")");
 
   // Which parameter (and how) moves each base and crane.
   struct Driver {
@@ -50,7 +53,8 @@ CellGeometry::CellGeometry(const model::Cell& cell) {
     const auto [base, exit] = cell.find_exit_point(cable.exit_point);
     const auto* anchor = cell.find_anchor(cable.anchor);
     const auto* type = cell.find_cable_type(cable.type);
-    if (base == nullptr || exit == nullptr) fail("cable " + cable.id + ": unknown exit point " + cable.exit_point);
+    if (base == nullptr || exit == nullptr)
+      fail("cable " + cable.id + ": unknown exit point " + cable.exit_point);
     if (anchor == nullptr) fail("cable " + cable.id + ": unknown anchor " + cable.anchor);
     if (type == nullptr) fail("cable " + cable.id + ": unknown cable type " + cable.type);
     const auto* crane = cell.find_crane(base->crane);
@@ -62,7 +66,8 @@ CellGeometry::CellGeometry(const model::Cell& cell) {
     // A = bridge_origin + p·rail + s·along + offset (bridge frame), with p and s affine in r.
     double s0 = base->position;
     double p0 = crane->rail_position;
-    Vec3 origin = crane->bridge_origin + exit->offset.x() * along + exit->offset.y() * rail + exit->offset.z() * up;
+    Vec3 origin =
+        crane->bridge_origin + exit->offset.x() * along + exit->offset.y() * rail + exit->offset.z() * up;
     if (const auto it = base_driver.find(base->id); it != base_driver.end()) {
       s0 = it->second.origin;
       derivative_[static_cast<std::size_t>(it->second.parameter)].col(i) += it->second.direction * along;
@@ -111,7 +116,8 @@ CableVector CellGeometry::tension_max() const {
   return t;
 }
 
-CableChords cable_chords(const CablePoints& exit_points, const CablePoints& anchors_platform, const Pose& pose) {
+CableChords cable_chords(const CablePoints& exit_points, const CablePoints& anchors_platform,
+                         const Pose& pose) {
   CableChords c;
   const Mat3 rot = rotation_matrix(pose.angles);
   c.exit_points = exit_points;
@@ -121,8 +127,14 @@ CableChords cable_chords(const CablePoints& exit_points, const CablePoints& anch
   c.directions = c.exit_points - c.anchors;
   c.lengths = c.directions.colwise().norm().transpose();
   for (Eigen::Index i = 0; i < c.directions.cols(); ++i) {
-    // A zero-length chord has no direction; leave it zero so W shows the rank loss.
-    if (c.lengths[i] > 0) c.directions.col(i) /= c.lengths[i];
+    // A zero-length chord has no direction; leave it zero so W shows the rank loss. "Zero" is
+    // below a nanometre: an anchor placed on its exit point lands a few ulps away (1e-15 m), and
+    // dividing by that would give a unit vector of rounding noise and a full-rank W.
+    if (c.lengths[i] > kShortestChord) {
+      c.directions.col(i) /= c.lengths[i];
+    } else {
+      c.directions.col(i).setZero();
+    }
   }
   return c;
 }

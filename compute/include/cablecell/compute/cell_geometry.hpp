@@ -72,15 +72,20 @@ class CellGeometry {
   std::vector<std::vector<int>> groups_;
 };
 
-// Unit vectors u_i from anchor to exit point and chord lengths l_i.
+// Chords shorter than this (m) count as zero length: their direction is left zero.
+inline constexpr double kShortestChord = 1e-9;
+
+// Unit vectors u_i from anchor to exit point and chord lengths l_i (u_i = 0 for a chord of zero
+// length, shorter than kShortestChord).
 struct CableChords {
-  CablePoints exit_points;   // A_i, world
-  CablePoints anchors;       // B_i, world
+  CablePoints exit_points;       // A_i, world
+  CablePoints anchors;           // B_i, world
   CablePoints relative_anchors;  // R·b_i (anchor relative to O_p, world axes)
-  CablePoints directions;    // u_i = (A_i - B_i) / l_i
-  CableVector lengths;       // l_i
+  CablePoints directions;        // u_i = (A_i - B_i) / l_i
+  CableVector lengths;           // l_i
 };
 CableChords cable_chords(const CellGeometry& geometry, const ParameterVector& r, const Pose& pose);
-CableChords cable_chords(const CablePoints& exit_points, const CablePoints& anchors_platform, const Pose& pose);
+CableChords cable_chords(const CablePoints& exit_points, const CablePoints& anchors_platform,
+                         const Pose& pose);
 
 }  // namespace cablecell::compute
