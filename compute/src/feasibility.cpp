@@ -15,9 +15,12 @@ namespace cablecell::compute {
 
 const char* to_string(FailureKind kind) {
   switch (kind) {
-    case FailureKind::Tension: return "tension";
-    case FailureKind::RankDeficient: return "rank-deficient";
-    case FailureKind::Interference: return "interference";
+    case FailureKind::Tension:
+      return "tension";
+    case FailureKind::RankDeficient:
+      return "rank-deficient";
+    case FailureKind::Interference:
+      return "interference";
   }
   return "?";
 }
@@ -28,13 +31,42 @@ PoseTensions solve_pose(const CellGeometry& geometry, const ParameterVector& r, 
   out.chords = cable_chords(geometry, r, pose);
   const CableLoading loading = cable_loading(geometry, out.chords, cable_model);
   // The half-weights of the cables load the platform too: the chords balance f minus them.
-  const Vec6 f = required_wrench(geometry.platform(), rotation_matrix(pose.angles), motion) - loading.weight_wrench;
+  const Vec6 f =
+      required_wrench(geometry.platform(), rotation_matrix(pose.angles), motion) - loading.weight_wrench;
   out.distribution = distribute_tensions(wrench_matrix(out.chords), f, loading.chord_min, loading.chord_max);
   return out;
 }
 
-FeasibilityEvaluator::FeasibilityEvaluator(const CellGeometry& geometry, const InterferenceChecker& interference,
-                                           PerformanceCases cases)
+namespace detail {
+
+PoseWrench::PoseWrench(const PlatformInertia& platform, const Mat3& rotation, double gravity)
+    : mass_(platform.mass), offset_(rotation * platform.center_of_mass) {
+  const double m = mass_;
+  const Vec3& d = offset_;
+  inertia_ = rotation * platform.inertia * rotation.transpose() +
+             m * (d.dot(d) * Mat3::Identity() - d * d.transpose());
+  weight_ = Vec3(0.0, 0.0, m * gravity);
+  weight_moment_ = d.cross(weight_);
+}
+
+Vec6 PoseWrench::operator()(const Motion& motion) const {
+  const double m = mass_;
+  const Vec3& d = offset_;
+  const Vec3& a = motion.acceleration;
+  const Vec3& w = motion.angular_velocity;
+  const Vec3& alpha = motion.angular_acceleration;
+  const Vec3 force = m * (a + alpha.cross(d) + w.cross(w.cross(d)));
+  const Vec3 moment = m * d.cross(a) + inertia_ * alpha + w.cross(inertia_ * w);
+  Vec6 f;
+  f.head<3>() = force + weight_ - motion.external_wrench.head<3>();
+  f.tail<3>() = moment + weight_moment_ - motion.external_wrench.tail<3>();
+  return f;
+}
+
+}  // namespace detail
+
+FeasibilityEvaluator::FeasibilityEvaluator(const CellGeometry& geometry,
+                                           const InterferenceChecker& interference, PerformanceCases cases)
     : geometry_(geometry), interference_(interference), cases_(std::move(cases)) {}
 
 namespace {
@@ -66,17 +98,18 @@ FeasibilityReport FeasibilityEvaluator::evaluate(const ParameterVector& r, const
   const CablePoints exits = geometry_.exit_points(r);
 
   auto evaluate_pose = [&](std::size_t p) {
-    if (stop.stop_requested() || (options.first_failure_only && failed.load(std::memory_order_relaxed))) return;
+    if (stop.stop_requested() || (options.first_failure_only && failed.load(std::memory_order_relaxed)))
+      return;
     PoseOutcome& out = outcomes[p];
     out.evaluated = true;
     const Pose& pose = cases_.poses[p];
     const CableChords chords = cable_chords(exits, geometry_.anchors(), pose);
-    const Mat3 rot = rotation_matrix(pose.angles);
+    const detail::PoseWrench required(geometry_.platform(), rotation_matrix(pose.angles));
     const CableLoading loading = cable_loading(geometry_, chords, options.cable_model);
     TensionSolver solver;
     const bool full_rank = solver.factor(wrench_matrix(chords));
     for (std::size_t k = 0; k < motion_count; ++k) {
-      const Vec6 f = required_wrench(geometry_.platform(), rot, cases_.motions[k]) - loading.weight_wrench;
+      const Vec6 f = required(cases_.motions[k]) - loading.weight_wrench;
       FailingCase failure;
       failure.pose = static_cast<int>(p);
       failure.motion = static_cast<int>(k);
@@ -87,7 +120,7 @@ FeasibilityReport FeasibilityEvaluator::evaluate(const ParameterVector& r, const
         if (solver.feasible(f, loading.chord_min, loading.chord_max)) continue;
         failure.kind = FailureKind::Tension;
       } else {
-        const TensionDistribution d = solver.solve(f, loading.chord_min, loading.chord_max);
+        const TensionSummary d = solver.summarise(f, loading.chord_min, loading.chord_max);
         out.tension_margin = std::min(out.tension_margin, d.margin);
         if (d.feasible()) continue;
         failure.kind = FailureKind::Tension;
@@ -123,9 +156,10 @@ FeasibilityReport FeasibilityEvaluator::evaluate(const ParameterVector& r, const
     }
   };
 
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pose_count), [&](const tbb::blocked_range<std::size_t>& range) {
-    for (std::size_t p = range.begin(); p != range.end(); ++p) evaluate_pose(p);
-  });
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pose_count),
+                    [&](const tbb::blocked_range<std::size_t>& range) {
+                      for (std::size_t p = range.begin(); p != range.end(); ++p) evaluate_pose(p);
+                    });
 
   // Merge in pose order so the report does not depend on the thread count.
   FeasibilityReport report;

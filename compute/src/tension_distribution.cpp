@@ -890,6 +890,43 @@ TensionDistribution TensionSolver::solve(const Vec6& wrench, const CableVector& 
   return detail::nearest_distribution(particular, null_basis_, tension_min, tension_max);
 }
 
+TensionSummary TensionSolver::summarise(const Vec6& wrench, const CableVector& tension_min,
+                                        const CableVector& tension_max) const {
+  auto from_solve = [&] {
+    const TensionDistribution d = solve(wrench, tension_min, tension_max);
+    return TensionSummary{d.status, d.conflict_mask, d.margin};
+  };
+  if (null_dimension_ != 2 || !full_rank_) return from_solve();
+  check_inputs(cable_count_, wrench, tension_min, tension_max);
+  // polygon_solve<8>'s first path with the same arithmetic in the same order; everything else
+  // (degenerate or empty polygons, a centroid outside the limits) is left to solve().
+  constexpr int m = 8;
+  std::array<double, m> particular;
+  particular_solution<m>(pseudo_inverse_.data(), m, wrench, particular.data());
+  std::array<double, kMaxCables> lower, upper;
+  for (int i = 0; i < m; ++i) {
+    lower[static_cast<std::size_t>(i)] = tension_min[i] - particular[static_cast<std::size_t>(i)];
+    upper[static_cast<std::size_t>(i)] = tension_max[i] - particular[static_cast<std::size_t>(i)];
+  }
+  std::array<double, kMaxLines> offset;
+  Extent extent;
+  WalkResult w;
+  if (!line_offsets(lines_, lower.data(), upper.data(), m, 0.0, offset.data(), extent) ||
+      !walk(lines_, offset.data(), extent, w))
+    return from_solve();
+  double area = 0;
+  const Vec2 c = detail::area_centroid(w.vertex.data(), w.count, area);
+  const PlaneView basis{null_basis_.data(), m};
+  double margin = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < m; ++i) {
+    const double tau = particular[static_cast<std::size_t>(i)] + (basis(i, 0) * c.x() + basis(i, 1) * c.y());
+    margin = std::min(margin, std::min(tau - tension_min[i], tension_max[i] - tau));
+  }
+  // A slack below -tol (solve()'s violation test) needs margin < 0: the tolerance only then.
+  if (margin < 0 && margin < -kTensionTolerance * limit_scale(tension_min, tension_max)) return from_solve();
+  return TensionSummary{TensionStatus::Feasible, 0, margin};
+}
+
 bool TensionSolver::feasible(const Vec6& wrench, const CableVector& tension_min,
                              const CableVector& tension_max) const {
   if (null_dimension_ != 2 || !full_rank_) return solve(wrench, tension_min, tension_max).feasible();

@@ -1,5 +1,9 @@
 #include "cablecell/compute/feasibility.hpp"
 
+#include "cablecell/compute/dynamics.hpp"
+#include "cablecell/compute/rotation.hpp"
+#include "cablecell/compute/wrench_matrix.hpp"
+
 #include "cell_analysis.hpp"
 #include "paper_cell.hpp"
 #include "ring_cell.hpp"
@@ -58,10 +62,11 @@ TEST(Feasibility, RingCellTensionFailureNamesTheCasesAndMargins) {
 
 TEST(Feasibility, PaperCellWithBasesThreeMetresInIsFeasibleOnAll9216Cases) {
   testing::CellAnalysis s(testing::paper_cell());
-  const FeasibilityReport report = s.evaluator.evaluate(testing::parameters({3, 3, 3, 3}), FeasibilityOptions{});
+  const FeasibilityReport report =
+      s.evaluator.evaluate(testing::parameters({3, 3, 3, 3}), FeasibilityOptions{});
   EXPECT_EQ(report.case_count, 9216u);
-  EXPECT_TRUE(report.feasible()) << report.tension_failures << " tension failures, " << report.interference_failures
-                                 << " interfering poses";
+  EXPECT_TRUE(report.feasible()) << report.tension_failures << " tension failures, "
+                                 << report.interference_failures << " interfering poses";
   EXPECT_GT(report.tension_margin, 0.0);
   EXPECT_TRUE(s.evaluator.feasible(testing::parameters({3, 3, 3, 3}), model::CableModel::Hefty));
 }
@@ -99,13 +104,48 @@ TEST(Feasibility, PaperCellWithBasesPushedTogetherFailsAndTheReportIsThreadCount
   EXPECT_FALSE(quick.complete);
 }
 
+// The report's shortcuts (the pose's part of the required wrench hoisted, summarise() instead
+// of solve()) give the same bits as the plain calls on every case, feasible or not.
+TEST(Feasibility, ReportShortcutsMatchRequiredWrenchAndSolveBitForBit) {
+  testing::CellAnalysis s(testing::paper_cell());
+  const auto& cases = s.evaluator.cases();
+  int infeasible = 0, compared = 0;
+  for (const double v : {3.0, 7.5, 9.0}) {
+    const ParameterVector r = testing::parameters({v, v, v, v});
+    for (const Pose& pose : cases.poses) {
+      const CableChords chords = cable_chords(s.geometry, r, pose);
+      const Mat3 rotation = rotation_matrix(pose.angles);
+      const CableLoading loading = cable_loading(s.geometry, chords, model::CableModel::Hefty);
+      const detail::PoseWrench pose_wrench(s.geometry.platform(), rotation);
+      TensionSolver solver;
+      solver.factor(wrench_matrix(chords));
+      for (const Motion& motion : cases.motions) {
+        const Vec6 expected = required_wrench(s.geometry.platform(), rotation, motion);
+        const Vec6 hoisted = pose_wrench(motion);
+        for (int i = 0; i < 6; ++i) ASSERT_EQ(hoisted[i], expected[i]) << i;
+        const Vec6 f = expected - loading.weight_wrench;
+        const TensionDistribution d = solver.solve(f, loading.chord_min, loading.chord_max);
+        const TensionSummary summary = solver.summarise(f, loading.chord_min, loading.chord_max);
+        ASSERT_EQ(summary.status, d.status);
+        ASSERT_EQ(summary.conflict_mask, d.conflict_mask);
+        ASSERT_EQ(summary.margin, d.margin);
+        infeasible += d.feasible() ? 0 : 1;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_EQ(compared, 3 * 9216);
+  EXPECT_GT(infeasible, 0);  // the fall-backs to solve() were exercised too
+}
+
 TEST(Feasibility, SolvePoseBalancesTheRequiredWrench) {
   const auto cell = testing::paper_cell();
   const CellGeometry geometry(cell);
   const Pose pose{Vec3(1, -1, 1), Vec3(0, -0.05, 0.4)};
   Motion motion;
   motion.acceleration = Vec3(0.3, -0.2, 0.5);
-  const PoseTensions t = solve_pose(geometry, testing::parameters({5, 5, 5, 5}), pose, motion, model::CableModel::Straight);
+  const PoseTensions t =
+      solve_pose(geometry, testing::parameters({5, 5, 5, 5}), pose, motion, model::CableModel::Straight);
   ASSERT_TRUE(t.distribution.feasible());
   for (int i = 0; i < 8; ++i) {
     EXPECT_GE(t.distribution.tension[i], 100.0 - 1e-6);

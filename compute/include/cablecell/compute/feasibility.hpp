@@ -19,12 +19,12 @@ const char* to_string(FailureKind kind);
 
 struct FailingCase {
   FailureKind kind = FailureKind::Tension;
-  int pose = -1;    // index into PerformanceCases::poses
-  int motion = -1;  // index into PerformanceCases::motions (-1 for interference)
+  int pose = -1;             // index into PerformanceCases::poses
+  int motion = -1;           // index into PerformanceCases::motions (-1 for interference)
   std::uint32_t cables = 0;  // bit i: cable i is involved
   ContactKind contact = ContactKind::CableCable;  // for interference
-  int other = -1;   // the other cable or obstacle of a contact
-  double margin = 0;  // tension margin (N) or clearance (m); negative
+  int other = -1;                                 // the other cable or obstacle of a contact
+  double margin = 0;                              // tension margin (N) or clearance (m); negative
 };
 
 struct FeasibilityReport {
@@ -33,10 +33,12 @@ struct FeasibilityReport {
   std::size_t tension_failures = 0;       // cases
   std::size_t interference_failures = 0;  // poses
   std::vector<FailingCase> failures;      // in (pose, motion) order, at most max_listed
-  double tension_margin = 0;       // smallest tension margin over every case (N)
-  double interference_margin = 0;  // smallest clearance over every pose (m)
-  bool complete = true;            // false when stopped early (first failure or cancel)
-  [[nodiscard]] bool feasible() const { return tension_failures == 0 && interference_failures == 0 && complete; }
+  double tension_margin = 0;              // smallest tension margin over every case (N)
+  double interference_margin = 0;         // smallest clearance over every pose (m)
+  bool complete = true;                   // false when stopped early (first failure or cancel)
+  [[nodiscard]] bool feasible() const {
+    return tension_failures == 0 && interference_failures == 0 && complete;
+  }
 };
 
 struct FeasibilityOptions {
@@ -66,6 +68,23 @@ class FeasibilityEvaluator {
   const InterferenceChecker& interference_;
   PerformanceCases cases_;
 };
+
+namespace detail {
+// required_wrench() for one rotation and many motions: the pose's parts (d = R·O_pC, I_p, the
+// weight's moment) once, the same arithmetic per motion, so the same bits (a test compares).
+class PoseWrench {
+ public:
+  PoseWrench(const PlatformInertia& platform, const Mat3& rotation, double gravity = model::kGravity);
+  [[nodiscard]] Vec6 operator()(const Motion& motion) const;
+
+ private:
+  double mass_;
+  Vec3 offset_;         // d
+  Mat3 inertia_;        // I_p
+  Vec3 weight_;         // m g e_z
+  Vec3 weight_moment_;  // d × m g e_z
+};
+}  // namespace detail
 
 // The chord tension distribution for one pose and motion with the chosen cable model (the
 // building block shared by feasibility, offline and online): loading, required wrench, solve.

@@ -49,6 +49,14 @@ struct TensionDistribution {
   [[nodiscard]] bool feasible() const { return status == TensionStatus::Feasible; }
 };
 
+// What a feasibility sweep keeps of a distribution: no tensions, no polygon.
+struct TensionSummary {
+  TensionStatus status = TensionStatus::Infeasible;
+  std::uint32_t conflict_mask = 0;  // as TensionDistribution::conflict_mask
+  double margin = 0;                // as TensionDistribution::margin
+  [[nodiscard]] bool feasible() const { return status == TensionStatus::Feasible; }
+};
+
 namespace detail {
 // One bound line of the polygon walk: normal · λ <= offset, the normal of unit length.
 // Plain members, no initialisers: a solver is built per pose and only `count` lines are used.
@@ -81,6 +89,10 @@ class TensionSolver {
   // std::invalid_argument when the wrench or the limits are not finite or have the wrong size.
   [[nodiscard]] TensionDistribution solve(const Vec6& wrench, const CableVector& tension_min,
                                           const CableVector& tension_max) const;
+  // solve()'s status, margin and conflict mask, bit for bit, without filling the tensions and
+  // the polygon (the full feasibility report solves 9216 cases per configuration).
+  [[nodiscard]] TensionSummary summarise(const Vec6& wrench, const CableVector& tension_min,
+                                         const CableVector& tension_max) const;
   // Only whether a feasible τ exists (faster: no centroid). Same answer as solve().feasible().
   [[nodiscard]] bool feasible(const Vec6& wrench, const CableVector& tension_min,
                               const CableVector& tension_max) const;
