@@ -430,6 +430,12 @@ struct InterferenceChecker::Impl {
   struct Tally {
     InterferenceResult result;
     bool first_only = false;
+    static Tally start(bool first_only) {
+      Tally t;
+      t.first_only = first_only;
+      t.result.margin = kInfinity;
+      return t;
+    }
     // touching: the shapes meet (distance 0) even if the clearance rounds to >= 0.
     bool add(ContactKind kind, int first, int second, double clearance, const Vec3& point,
              bool touching = false) {
@@ -696,9 +702,7 @@ bool InterferenceChecker::Impl::check_building(const Mat3& rot, const Vec3& posi
 InterferenceResult InterferenceChecker::check(const CableChords& chords, const Pose& pose,
                                               bool first_only) const {
   const Impl& s = *impl_;
-  Impl::Tally tally;
-  tally.first_only = first_only;
-  tally.result.margin = kInfinity;
+  Impl::Tally tally = Impl::Tally::start(first_only);
   const Mat3 rot = rotation_matrix(pose.angles);
   // Cheapest first, so that first_only answers early and the margin prunes the FCL pairs.
   if (s.check_building(rot, pose.position, tally)) return std::move(tally.result);
@@ -711,9 +715,7 @@ InterferenceResult InterferenceChecker::check(const CableChords& chords, const P
 
 InterferenceResult InterferenceChecker::check_platform(const Pose& pose, bool first_only) const {
   const Impl& s = *impl_;
-  Impl::Tally tally;
-  tally.first_only = first_only;
-  tally.result.margin = kInfinity;
+  Impl::Tally tally = Impl::Tally::start(first_only);
   const Mat3 rot = rotation_matrix(pose.angles);
   if (s.check_building(rot, pose.position, tally)) return std::move(tally.result);
   s.check_platform_obstacles(rot, pose.position, tally);

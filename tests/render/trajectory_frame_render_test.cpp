@@ -5,6 +5,7 @@
 #include "render_app.hpp"
 
 #include "cablecell/compute/rotation.hpp"
+#include "paper_analysis.hpp"
 #include "paper_cell.hpp"
 #include "widgets/analysis/playback.hpp"
 #include "widgets/analysis/trajectory_analysis.hpp"
@@ -25,13 +26,7 @@ namespace {
 
 using testing::color_distance;
 
-const std::shared_ptr<const TrajectoryAnalysis>& paper_analysis() {
-  static const std::shared_ptr<const TrajectoryAnalysis> analysis = [] {
-    compute::NullProgress progress;
-    return analyse_trajectory(testing::paper_cell(), {}, {}, progress, {});
-  }();
-  return analysis;
-}
+using testing::paper_analysis;
 
 class TrajectoryFrameRender : public ::testing::Test {
  protected:

@@ -3,6 +3,7 @@
 #include "qt_test_app.hpp"
 #include "text_file.hpp"
 
+#include "paper_analysis.hpp"
 #include "paper_cell.hpp"
 #include "widgets/analysis/trajectory_analysis.hpp"
 #include "widgets/document/cell_document.hpp"
@@ -25,13 +26,7 @@ namespace {
 namespace fs = std::filesystem;
 using cablecell::testing::read_text_file;
 
-const std::shared_ptr<const TrajectoryAnalysis>& paper_analysis() {
-  static const std::shared_ptr<const TrajectoryAnalysis> analysis = [] {
-    compute::NullProgress progress;
-    return analyse_trajectory(testing::paper_cell(), {}, {}, progress, {});
-  }();
-  return analysis;
-}
+using testing::paper_analysis;
 
 class DesignerExport : public ::testing::Test {
  protected:

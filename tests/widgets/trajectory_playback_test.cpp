@@ -3,6 +3,7 @@
 // cell, results going stale after an edit, and a cancelled job leaving the document as it was.
 #include "qt_test_app.hpp"
 
+#include "paper_analysis.hpp"
 #include "paper_cell.hpp"
 #include "widgets/analysis/playback.hpp"
 #include "widgets/analysis/results_panel.hpp"
@@ -28,14 +29,7 @@
 namespace cablecell::widgets {
 namespace {
 
-// The whole report takes seconds in unoptimised builds: computed once for this program.
-const std::shared_ptr<const TrajectoryAnalysis>& paper_analysis() {
-  static const std::shared_ptr<const TrajectoryAnalysis> analysis = [] {
-    compute::NullProgress progress;
-    return analyse_trajectory(testing::paper_cell(), {}, {}, progress, {});
-  }();
-  return analysis;
-}
+using testing::paper_analysis;
 
 void expect_vector_near(const compute::ParameterVector& actual, const compute::ParameterVector& expected,
                         double tolerance, const char* what) {

@@ -2,6 +2,7 @@
 // cursor following playback, a click seeking, and PNG / SVG exports.
 #include "qt_test_app.hpp"
 
+#include "paper_analysis.hpp"
 #include "paper_cell.hpp"
 #include "widgets/analysis/playback.hpp"
 #include "widgets/analysis/trajectory_analysis.hpp"
@@ -25,14 +26,7 @@
 namespace cablecell::widgets {
 namespace {
 
-// The whole report takes seconds in unoptimised builds: computed once for this program.
-const std::shared_ptr<const TrajectoryAnalysis>& paper_analysis() {
-  static const std::shared_ptr<const TrajectoryAnalysis> analysis = [] {
-    compute::NullProgress progress;
-    return analyse_trajectory(testing::paper_cell(), {}, {}, progress, {});
-  }();
-  return analysis;
-}
+using testing::paper_analysis;
 
 QLineSeries* line_named(AnalysisChart* chart, const QString& name) {
   for (QAbstractSeries* s : chart->dataSeries()) {
