@@ -14,8 +14,10 @@
 #include <Eigen/SVD>
 
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <numbers>
+#include <vector>
 
 namespace cablecell::compute {
 namespace {
@@ -205,6 +207,27 @@ struct PaperPose {
   }
 };
 
+// The distribution with the given cables pinned (τ_min = τ_max) at their tension in `free`, and
+// its polygon's vertices as tensions: a zero-area polygon (a segment, or a point).
+struct Pinned {
+  TensionDistribution distribution;
+  std::vector<CableVector> vertices;
+};
+Pinned pin_cables(const PaperPose& p, const TensionDistribution& free, std::initializer_list<int> cables) {
+  CableVector tmin = p.geometry.tension_min(), tmax = p.geometry.tension_max();
+  for (const int i : cables) tmin[i] = tmax[i] = free.tension[i];
+  TensionSolver solver;
+  EXPECT_TRUE(solver.factor(p.w));
+  Pinned out{solver.solve(p.f, tmin, tmax), {}};
+  expect_no_nan(out.distribution);
+  EXPECT_NEAR(out.distribution.area, 0.0, 1e-6);
+  const CableVector particular = solver.pseudo_inverse() * p.f;
+  for (int k = 0; k < out.distribution.vertex_count; ++k)
+    out.vertices.push_back(particular +
+                           solver.null_basis() * out.distribution.vertices[static_cast<std::size_t>(k)]);
+  return out;
+}
+
 TEST(ZeroAreaPolygon, OneCablePinnedToOneTensionGivesASegment) {
   const PaperPose p;
   const TensionDistribution free =
@@ -212,21 +235,13 @@ TEST(ZeroAreaPolygon, OneCablePinnedToOneTensionGivesASegment) {
   ASSERT_TRUE(free.feasible());
   ASSERT_GT(free.area, 0.0);
   // τ_min = τ_max for cable 3, at the tension it has now: the strip has zero width.
-  CableVector tmin = p.geometry.tension_min(), tmax = p.geometry.tension_max();
-  tmin[3] = tmax[3] = free.tension[3];
-  TensionSolver solver;
-  ASSERT_TRUE(solver.factor(p.w));
-  const TensionDistribution d = solver.solve(p.f, tmin, tmax);
-  expect_no_nan(d);
+  const Pinned pinned = pin_cables(p, free, {3});
+  const TensionDistribution& d = pinned.distribution;
   ASSERT_EQ(d.status, TensionStatus::Feasible) << "margin " << d.margin;
-  EXPECT_NEAR(d.area, 0.0, 1e-6);
   // Every vertex lies on the line τ_3 = pinned (the walk may repeat the ends of the segment).
-  ASSERT_GE(d.vertex_count, 1);
-  const CableVector particular = solver.pseudo_inverse() * p.f;
-  for (int k = 0; k < d.vertex_count; ++k) {
-    const CableVector at = particular + solver.null_basis() * d.vertices[static_cast<std::size_t>(k)];
-    EXPECT_NEAR(at[3], free.tension[3], 1e-3) << "vertex " << k;
-  }
+  ASSERT_GE(pinned.vertices.size(), 1U);
+  for (std::size_t k = 0; k < pinned.vertices.size(); ++k)
+    EXPECT_NEAR(pinned.vertices[k][3], free.tension[3], 1e-3) << "vertex " << k;
   EXPECT_NEAR(d.margin, 0.0, 1e-3);  // on cable 3's limits
   EXPECT_NEAR(d.tension[3], free.tension[3], 1e-3);
   EXPECT_LT((p.w * d.tension - p.f).norm(), 1e-6 * p.f.norm());
@@ -237,21 +252,13 @@ TEST(ZeroAreaPolygon, TwoCablesPinnedGiveAPoint) {
   const TensionDistribution free =
       distribute_tensions(p.w, p.f, p.geometry.tension_min(), p.geometry.tension_max());
   ASSERT_TRUE(free.feasible());
-  CableVector tmin = p.geometry.tension_min(), tmax = p.geometry.tension_max();
-  for (int i : {2, 5}) tmin[i] = tmax[i] = free.tension[i];
-  TensionSolver solver;
-  ASSERT_TRUE(solver.factor(p.w));
-  const TensionDistribution d = solver.solve(p.f, tmin, tmax);
-  expect_no_nan(d);
+  const Pinned pinned = pin_cables(p, free, {2, 5});
+  const TensionDistribution& d = pinned.distribution;
   ASSERT_EQ(d.status, TensionStatus::Feasible) << "margin " << d.margin;
-  EXPECT_NEAR(d.area, 0.0, 1e-6);
   // Every vertex is the one point (the walk may repeat it).
-  ASSERT_GE(d.vertex_count, 1);
-  const CableVector particular = solver.pseudo_inverse() * p.f;
-  for (int k = 0; k < d.vertex_count; ++k) {
-    const CableVector at = particular + solver.null_basis() * d.vertices[static_cast<std::size_t>(k)];
-    EXPECT_LT((at - free.tension).cwiseAbs().maxCoeff(), 1e-3) << "vertex " << k;
-  }
+  ASSERT_GE(pinned.vertices.size(), 1U);
+  for (std::size_t k = 0; k < pinned.vertices.size(); ++k)
+    EXPECT_LT((pinned.vertices[k] - free.tension).cwiseAbs().maxCoeff(), 1e-3) << "vertex " << k;
   // Two pinned cables fix λ: the tension is the free centroid's.
   EXPECT_LT((d.tension - free.tension).cwiseAbs().maxCoeff(), 1e-3);
 }
