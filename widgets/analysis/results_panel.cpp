@@ -97,13 +97,13 @@ QString ResultsPanel::value(const QString& quantity) const {
 void ResultsPanel::updateResults() {
   table_->setRowCount(0);
   const QString key = QString::fromLatin1(kTrajectoryAnalysisKey);
-  const std::any* stored = document_ ? document_->result(key) : nullptr;
-  const auto* held = stored ? std::any_cast<std::shared_ptr<const TrajectoryAnalysis>>(stored) : nullptr;
-  if (!held || !*held) {
+  const std::shared_ptr<const TrajectoryAnalysis> held =
+      document_ ? stored_trajectory_analysis(*document_) : nullptr;
+  if (!held) {
     status_->setText(tr("No trajectory analysed yet."));
     return;
   }
-  const TrajectoryAnalysis& analysis = **held;
+  const TrajectoryAnalysis& analysis = *held;
   const compute::PaperReport& report = analysis.report;
   QString status = tr("Trajectory \"%1\": %2")
                        .arg(QString::fromStdString(report.trajectory_id),

@@ -1,5 +1,7 @@
 #include "widgets/analysis/trajectory_analysis.hpp"
 
+#include "widgets/document/cell_document.hpp"
+
 #include "cablecell/compute/offline.hpp"
 
 #include <QCoreApplication>
@@ -9,6 +11,12 @@
 #include <limits>
 
 namespace cablecell::widgets {
+
+std::shared_ptr<const TrajectoryAnalysis> stored_trajectory_analysis(const CellDocument& document) {
+  const std::any* stored = document.result(QString::fromLatin1(kTrajectoryAnalysisKey));
+  const auto* held = stored ? std::any_cast<std::shared_ptr<const TrajectoryAnalysis>>(stored) : nullptr;
+  return held ? *held : nullptr;
+}
 
 namespace {
 

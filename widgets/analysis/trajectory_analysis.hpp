@@ -23,6 +23,11 @@ namespace cablecell::widgets {
 // The document result of the trajectory job (a std::shared_ptr<const TrajectoryAnalysis>).
 inline constexpr char kTrajectoryAnalysisKey[] = "Trajectory analysis";
 
+struct TrajectoryAnalysis;
+class CellDocument;
+// The document's trajectory analysis, or null when there is none (stale ones included).
+std::shared_ptr<const TrajectoryAnalysis> stored_trajectory_analysis(const CellDocument& document);
+
 // The three ways of driving the same trajectory that the paper compares.
 enum class PlaybackMode { RMin, ROpt, Online };
 inline constexpr PlaybackMode kPlaybackModes[] = {PlaybackMode::RMin, PlaybackMode::ROpt,

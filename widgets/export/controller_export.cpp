@@ -18,10 +18,8 @@ ControllerExportJob prepare_controller_export(const CellDocument& document,
                                               const ControllerExportChoice& choice) {
   ControllerExportJob job;
   const QString key = QString::fromLatin1(kTrajectoryAnalysisKey);
-  const std::any* stored = document.result(key);
-  const auto* held =
-      stored != nullptr ? std::any_cast<std::shared_ptr<const TrajectoryAnalysis>>(stored) : nullptr;
-  if (held == nullptr || !*held) {
+  const std::shared_ptr<const TrajectoryAnalysis> held = stored_trajectory_analysis(document);
+  if (!held) {
     job.refusal =
         QObject::tr("There is no trajectory analysis to export: run Jobs → Analyse the trajectory first.");
     return job;
@@ -37,8 +35,8 @@ ControllerExportJob prepare_controller_export(const CellDocument& document,
     return job;
   }
   job.cell = document.cell();
-  job.keep_alive = *held;
-  job.report = &(*held)->report;
+  job.keep_alive = held;
+  job.report = &held->report;
   job.source = document.filePath().isEmpty() ? document.displayName() : document.filePath();
   return job;
 }

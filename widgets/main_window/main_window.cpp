@@ -604,9 +604,7 @@ int MainWindow::runBoundsJob() {
 }
 
 std::shared_ptr<const TrajectoryAnalysis> MainWindow::trajectoryAnalysis() const {
-  const std::any* stored = document_->result(QString::fromLatin1(kTrajectoryAnalysisKey));
-  const auto* held = stored ? std::any_cast<std::shared_ptr<const TrajectoryAnalysis>>(stored) : nullptr;
-  return held ? *held : nullptr;
+  return stored_trajectory_analysis(*document_);
 }
 
 void MainWindow::syncAnalysis() {
