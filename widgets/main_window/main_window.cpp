@@ -98,6 +98,11 @@ MainWindow::MainWindow(QWidget* parent)
     properties_->setElement(ref);
   });
   connect(view_, &CellView::elementPicked, this, &MainWindow::selectElement);
+  connect(view_, &CellView::editRefused, this, [this](const QString& reason, const ElementRef& ref) {
+    log(tr("Refused: %1").arg(reason), ref, true);
+  });
+  connect(view_, &CellView::statusMessage, this,
+          [this](const QString& message) { statusBar()->showMessage(message, 5000); });
   connect(view_, &CellView::evaluationChanged, chart_, &TensionChart::setEvaluation);
   connect(properties_, &PropertyEditor::editRefused, this,
           [this](const QString& reason, const ElementRef& ref) {

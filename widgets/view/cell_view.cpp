@@ -1,6 +1,7 @@
 #include "widgets/view/cell_view.hpp"
 
 #include "cablecell/compute/bounds.hpp"
+#include "widgets/analysis/trajectory_analysis.hpp"
 #include "widgets/document/cell_document.hpp"
 #include "widgets/view/vtk_opengl_widget.hpp"
 
@@ -10,7 +11,11 @@
 #include <QMouseEvent>
 #include <QStackedLayout>
 
+#include <vtkBoxRepresentation.h>
+#include <vtkBoxWidget2.h>
+#include <vtkCommand.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkProperty.h>
 #include <vtkRenderer.h>
 
 #include <cmath>
@@ -37,15 +42,36 @@ CellView::CellView(QWidget* parent) : QWidget(parent), scene_(std::make_unique<C
     gl_->installEventFilter(this);
     connect(gl_, &VtkOpenGLWidget::contextFailed, this, &CellView::showFallback);
     connect(gl_, &VtkOpenGLWidget::clicked, this, [this](QPoint display) {
+      // A click on the handle (press and release without motion) keeps the selection.
+      if (handle_pressed_) return;
       const ElementRef ref = scene_->pick(display.x(), display.y());
       emit elementPicked(ref);
     });
+    handle_representation_ = vtkSmartPointer<vtkBoxRepresentation>::New();
+    handle_representation_->SetPlaceFactor(1.0);
+    handle_representation_->GetOutlineProperty()->SetColor(0.85, 0.1, 0.85);
+    handle_representation_->GetHandleProperty()->SetColor(0.85, 0.1, 0.85);
+    handle_widget_ = vtkSmartPointer<vtkBoxWidget2>::New();
+    handle_widget_->SetInteractor(gl_->interactor());
+    handle_widget_->SetCurrentRenderer(scene_->renderer());
+    handle_widget_->SetRepresentation(handle_representation_);
+    // Rotation would need an angle edit the handle cannot clamp; right button keeps zooming.
+    handle_widget_->RotationEnabledOff();
+    handle_widget_->ScalingEnabledOff();
+    for (const unsigned long event :
+         {vtkCommand::StartInteractionEvent, vtkCommand::InteractionEvent, vtkCommand::EndInteractionEvent})
+      handle_widget_->AddObserver(event, this, &CellView::onHandleEvent);
   } else {
     showFallback(reason);
   }
 }
 
-CellView::~CellView() = default;
+CellView::~CellView() {
+  if (handle_widget_) {
+    handle_widget_->RemoveAllObservers();
+    handle_widget_->EnabledOff();
+  }
+}
 
 QString CellView::fallbackMessage() const { return gl_ ? QString() : fallback_->text(); }
 
@@ -79,6 +105,8 @@ void CellView::rebuild() {
                   path.isEmpty() ? std::filesystem::path()
                                  : std::filesystem::path(QFileInfo(path).absolutePath().toStdString()));
   updateConfiguration();
+  // A handle drag rebuilds on every move: the handle stays where the mouse has it until release.
+  if (!handle_drag_) updateHandle();
 }
 
 void CellView::onPropertyChanged(const ElementRef& ref, const QString& key) {
@@ -112,7 +140,10 @@ bool CellView::eventFilter(QObject* watched, QEvent* event) {
     case QEvent::MouseButtonPress: {
       auto* mouse = static_cast<QMouseEvent*>(event);
       // Modifiers keep their camera meaning (Shift pans), so only a plain left press drags.
+      if (mouse->button() == Qt::LeftButton) handle_pressed_ = handleUnder(mouse->position());
       if (mouse->button() != Qt::LeftButton || mouse->modifiers() != Qt::NoModifier) break;
+      // The handle's faces and centre come before what lies behind them.
+      if (handle_pressed_) break;
       return startBridgeDrag(mouse->position());
     }
     case QEvent::MouseMove: {
@@ -152,7 +183,78 @@ void CellView::updateBounds() {
   } else {
     scene_->clearBounds();
   }
+  // r_opt is known once a trajectory analysis reached the offline optimum.
+  const auto analysis = stored_trajectory_analysis(*document_);
+  if (analysis && analysis->report.offline.ok &&
+      analysis->report.offline.r_opt.size() ==
+          static_cast<Eigen::Index>(document_->cell().parameters.size())) {
+    scene_->setOptimum(analysis->report.offline.r_opt,
+                       document_->resultIsStale(QString::fromLatin1(kTrajectoryAnalysisKey)));
+  } else {
+    scene_->clearOptimum();
+  }
   refresh();
+}
+
+bool CellView::handleShown() const { return handle_widget_ && handle_widget_->GetEnabled() != 0; }
+
+bool CellView::handleUnder(const QPointF& widget_position) const {
+  if (!handleShown() || !gl_) return false;
+  const double ratio = gl_->devicePixelRatioF();
+  const int height = static_cast<int>(std::lround(gl_->height() * ratio));
+  const int x = static_cast<int>(std::lround(widget_position.x() * ratio));
+  const int y = height - 1 - static_cast<int>(std::lround(widget_position.y() * ratio));
+  return handle_representation_->ComputeInteractionState(x, y) != vtkBoxRepresentation::Outside;
+}
+
+void CellView::updateHandle() {
+  if (!handle_widget_ || !document_) return;
+  const ElementRef& selected = scene_->selection();
+  handle_target_ = handle_target(document_->cell(), selected, scene_->elementBounds(selected));
+  if (!handle_target_) {
+    if (handle_widget_->GetEnabled()) handle_widget_->EnabledOff();
+    return;
+  }
+  place_representation(*handle_representation_, handle_target_->box);
+  handle_widget_->SetTranslationEnabled(handle_target_->movable ? 1 : 0);
+  handle_widget_->SetMoveFacesEnabled(handle_target_->resizable ? 1 : 0);
+  if (!handle_widget_->GetEnabled()) handle_widget_->EnabledOn();
+  refresh();
+}
+
+void CellView::onHandleEvent(vtkObject*, unsigned long event, void*) {
+  if (!document_ || !handle_target_) return;
+  switch (event) {
+    case vtkCommand::StartInteractionEvent:
+      handle_drag_ = HandleDrag::start(*document_, *handle_target_);
+      handle_refusal_.clear();
+      break;
+    case vtkCommand::InteractionEvent: {
+      if (!handle_drag_) return;
+      QElapsedTimer timer;
+      timer.start();
+      const HandleBox wanted =
+          box_from_corners(representation_corners(*handle_representation_), handle_target_->box.axes);
+      QString error;
+      if (!handle_drag_->moveTo(wanted, &error) && error != handle_refusal_) {
+        handle_refusal_ = error;
+        emit editRefused(error, handle_target_->element);
+      }
+      last_handle_update_ms_ = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
+      break;
+    }
+    case vtkCommand::EndInteractionEvent: {
+      if (!handle_drag_) return;
+      const QString note = handle_drag_->clampNote();
+      handle_drag_.reset();
+      if (!note.isEmpty()) emit statusMessage(tr("Handle: %1").arg(note));
+      // The handle snaps to what the cell holds now (clamped, or the last accepted value).
+      updateHandle();
+      break;
+    }
+    default:
+      break;
+  }
 }
 
 void CellView::updateConfiguration() {
@@ -195,6 +297,7 @@ void CellView::refresh() {
 void CellView::setSelection(const ElementRef& ref) {
   if (scene_->selection() == ref) return;
   scene_->setSelection(ref);
+  if (!handle_drag_) updateHandle();
   refresh();
 }
 

@@ -6,6 +6,11 @@
 #include "widgets/document/pose_evaluation.hpp"
 #include "widgets/view/bridge_drag.hpp"
 #include "widgets/view/scene.hpp"
+#include "widgets/view/shape_handle.hpp"
+
+#include <vtkBoxRepresentation.h>
+#include <vtkBoxWidget2.h>
+#include <vtkSmartPointer.h>
 
 #include <QImage>
 #include <QPointer>
@@ -55,6 +60,16 @@ class CellView : public QWidget {
   // The base or crane drag in progress (press on a driven base, exit point or crane to release).
   [[nodiscard]] const std::optional<BridgeDrag>& bridgeDrag() const { return drag_; }
 
+  // The box handle of the selected building, performance set or obstacle (vtkBoxWidget2 on the
+  // GL widget's interactor); nothing shown for other selections or without OpenGL.
+  [[nodiscard]] const std::optional<HandleTarget>& handleTarget() const { return handle_target_; }
+  [[nodiscard]] bool handleShown() const;
+  [[nodiscard]] vtkBoxRepresentation* handleRepresentation() const { return handle_representation_; }
+  // The handle drag in progress (between the widget's start and end of interaction).
+  [[nodiscard]] const std::optional<HandleDrag>& handleDrag() const { return handle_drag_; }
+  // Milliseconds of the last handle move: the document edit and the scene rebuild it triggers.
+  [[nodiscard]] double lastHandleUpdateMilliseconds() const { return last_handle_update_ms_; }
+
   // Renders now and returns the picture (null without OpenGL).
   QImage grabImage();
   // Picks at a widget position (logical pixels, origin top left).
@@ -79,6 +94,10 @@ class CellView : public QWidget {
  signals:
   void elementPicked(const cablecell::widgets::ElementRef& ref);
   void evaluationChanged(const cablecell::widgets::PoseEvaluation& evaluation);
+  // A handle drag the document refused (`reason` from model::validate, with the JSON pointer).
+  void editRefused(const QString& reason, const cablecell::widgets::ElementRef& ref);
+  // What a clamp of a handle drag held, once per drag.
+  void statusMessage(const QString& message);
 
  protected:
   // Left presses on a driven base or crane start a drag instead of rotating the camera.
@@ -86,6 +105,10 @@ class CellView : public QWidget {
 
  private:
   bool startBridgeDrag(const QPointF& widget_position);
+  // Whether a press at the widget position would take the handle (a face or the centre).
+  bool handleUnder(const QPointF& widget_position) const;
+  void updateHandle();
+  void onHandleEvent(vtkObject* caller, unsigned long event, void* call_data);
   void onPropertyChanged(const ElementRef& ref, const QString& key);
   void showFallback(const QString& reason);
   void rebuild();
@@ -102,6 +125,13 @@ class CellView : public QWidget {
   double last_drag_update_ms_ = 0;
   std::optional<BridgeDrag> drag_;
   ElementRef drag_pressed_;  // what the drag's press hit, selected on release without motion
+  vtkSmartPointer<vtkBoxWidget2> handle_widget_;
+  vtkSmartPointer<vtkBoxRepresentation> handle_representation_;
+  std::optional<HandleTarget> handle_target_;
+  std::optional<HandleDrag> handle_drag_;
+  QString handle_refusal_;       // the last refusal of this drag, logged once
+  bool handle_pressed_ = false;  // the left press went to the handle: its click selects nothing
+  double last_handle_update_ms_ = 0;
   bool override_active_ = false;
   DisplayOverride override_;
   compute::ParameterVector shown_r_;

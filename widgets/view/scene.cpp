@@ -297,7 +297,11 @@ void CellScene::setCell(const model::Cell& cell, const std::filesystem::path& ba
     r_[static_cast<Eigen::Index>(k)] = cell.parameters[k].initial;
   buildStatic();
   buildMoving();
-  if (bounds_lower_.size() != r_.size()) clearBounds();
+  if (bounds_lower_.size() != r_.size()) {
+    bounds_lower_.resize(0);
+    bounds_upper_.resize(0);
+  }
+  if (optimum_.size() != r_.size()) optimum_.resize(0);
   buildBounds();
   updateHighlight();
   if (!camera_placed_) {
@@ -350,7 +354,9 @@ void CellScene::buildStatic() {
     actor->GetProperty()->BackfaceCullingOff();
     vtkNew<vtkOutlineSource> edges;
     edges->SetBounds(lo.x(), hi.x(), lo.y(), hi.y(), lo.z(), hi.z());
-    vtkActor* outline = addActor(static_props_, actor_for(edges->GetOutputPort()), {});
+    // The edges (not the walls, which would catch every click) pick the building.
+    vtkActor* outline =
+        addActor(static_props_, actor_for(edges->GetOutputPort()), {ElementKind::Building, {}});
     set_color(outline, 0.45, 0.5, 0.6);
   }
   // Obstacles.
@@ -386,7 +392,8 @@ void CellScene::buildStatic() {
     const auto& p = cell_.performance;
     vtkNew<vtkOutlineSource> outline;
     outline->SetBounds(p.x.min, p.x.max, p.y.min, p.y.max, p.z.min, p.z.max);
-    vtkActor* actor = addActor(static_props_, actor_for(outline->GetOutputPort()), {});
+    vtkActor* actor =
+        addActor(static_props_, actor_for(outline->GetOutputPort()), {ElementKind::Performance, {}});
     set_color(actor, 0.1, 0.5, 0.2);
     actor->GetProperty()->SetLineWidth(1.5);
     vtkNew<vtkPoints> points;
@@ -659,44 +666,93 @@ void CellScene::clearBounds() {
   buildBounds();
 }
 
+void CellScene::setOptimum(const compute::ParameterVector& r_opt, bool stale) {
+  optimum_ = r_opt;
+  optimum_stale_ = stale;
+  buildBounds();
+}
+
+void CellScene::clearOptimum() {
+  optimum_.resize(0);
+  buildBounds();
+}
+
+std::optional<std::pair<Vec3, Vec3>> CellScene::driveLine(const model::Drive& drive) const {
+  if (drive.target == model::Drive::Target::Base) {
+    const model::MobileBase* base = cell_.find_base(drive.id);
+    if (!base) return std::nullopt;
+    for (std::size_t c = 0; c < cell_.cranes.size(); ++c) {
+      if (cell_.cranes[c].id == base->crane)
+        return std::pair{bridge_start(cell_, c, r_), cell_.cranes[c].bridge_direction};
+    }
+    return std::nullopt;
+  }
+  const model::Crane* crane = cell_.find_crane(drive.id);
+  if (!crane) return std::nullopt;
+  return std::pair{crane->bridge_origin, crane->rail_direction};
+}
+
+Vec3 CellScene::overlayPoint(const model::Drive& drive, const std::pair<Vec3, Vec3>& line, double value) {
+  return line.first + (drive.origin + drive.direction * value) * line.second + Vec3(0, 0, kBoundsLift);
+}
+
 void CellScene::buildBounds() {
   clearGroup(bounds_props_);
-  if (bounds_lower_.size() == 0 || bounds_lower_.size() != bounds_upper_.size()) return;
-  for (std::size_t k = 0; k < cell_.parameters.size() && static_cast<Eigen::Index>(k) < bounds_lower_.size();
-       ++k) {
+  optimum_markers_.clear();
+  const bool bounds = bounds_lower_.size() > 0 && bounds_lower_.size() == bounds_upper_.size();
+  for (std::size_t k = 0; k < cell_.parameters.size(); ++k) {
     const auto& parameter = cell_.parameters[k];
     const auto K = static_cast<Eigen::Index>(k);
     const ElementRef ref{ElementKind::Parameter, parameter.id};
     for (const auto& drive : parameter.drives) {
-      Vec3 start = Vec3::Zero(), axis = Vec3::UnitX();
-      if (drive.target == model::Drive::Target::Base) {
-        const model::MobileBase* base = cell_.find_base(drive.id);
-        if (!base) continue;
-        for (std::size_t c = 0; c < cell_.cranes.size(); ++c) {
-          if (cell_.cranes[c].id == base->crane) {
-            start = bridge_start(cell_, c, r_);
-            axis = cell_.cranes[c].bridge_direction;
-          }
+      const auto line = driveLine(drive);
+      if (!line) continue;
+      if (bounds && K < bounds_lower_.size()) {
+        const Vec3 a = overlayPoint(drive, *line, bounds_lower_[K]);
+        const Vec3 b = overlayPoint(drive, *line, bounds_upper_[K]);
+        vtkActor* interval = addActor(bounds_props_, tube(a, b, 0.12, 12), ref);
+        if (bounds_stale_) {
+          set_color(interval, 0.6, 0.6, 0.6, 0.8);
+        } else {
+          set_color(interval, 0.1, 0.75, 0.25);
         }
-      } else {
-        const model::Crane* crane = cell_.find_crane(drive.id);
-        if (!crane) continue;
-        start = crane->bridge_origin;
-        axis = crane->rail_direction;
+        const double value = K < r_.size() ? r_[K] : parameter.initial;
+        vtkActor* dot = addActor(bounds_props_, sphere(overlayPoint(drive, *line, value), 0.22), ref);
+        set_color(dot, 0.95, 0.2, 0.6);
       }
-      const Vec3 lift(0, 0, 0.75);
-      const Vec3 a = start + (drive.origin + drive.direction * bounds_lower_[K]) * axis + lift;
-      const Vec3 b = start + (drive.origin + drive.direction * bounds_upper_[K]) * axis + lift;
-      vtkActor* interval = addActor(bounds_props_, tube(a, b, 0.12, 12), ref);
-      if (bounds_stale_) {
-        set_color(interval, 0.6, 0.6, 0.6, 0.8);
-      } else {
-        set_color(interval, 0.1, 0.75, 0.25);
+      if (K < optimum_.size() && std::isfinite(optimum_[K])) {
+        // A slab across the interval, taller than the pink dot of the current r so both show
+        // when r sits at r_opt.
+        const Vec3 at = overlayPoint(drive, *line, optimum_[K]);
+        Vec3 across = Vec3::UnitZ().cross(line->second);
+        across = across.norm() > 1e-9 ? Vec3(across.normalized()) : Vec3::UnitX();
+        vtkNew<vtkCubeSource> source;
+        source->SetCenter(at.data());
+        source->SetXLength(0.12);
+        source->SetYLength(kOptimumMarkerWidth);
+        source->SetZLength(kOptimumMarkerHeight);
+        vtkSmartPointer<vtkActor> slab = actor_for(source->GetOutputPort());
+        // Turn the slab's x onto the axis about its centre.
+        auto turn = vtkSmartPointer<vtkTransform>::New();
+        turn->Translate(at.data());
+        vtkNew<vtkMatrix4x4> m;
+        for (int r = 0; r < 3; ++r) {
+          m->SetElement(r, 0, line->second[r]);
+          m->SetElement(r, 1, across[r]);
+          m->SetElement(r, 2, r == 2 ? 1.0 : 0.0);
+        }
+        turn->Concatenate(m);
+        turn->Translate((-at).eval().data());
+        slab->SetUserTransform(turn);
+        vtkActor* marker = addActor(bounds_props_, slab, ref);
+        if (optimum_stale_) {
+          set_color(marker, kStaleOptimumColor);
+        } else {
+          set_color(marker, kOptimumColor);
+        }
+        marker->GetProperty()->SetAmbient(0.4);
+        optimum_markers_.push_back(at);
       }
-      const double value = K < r_.size() ? r_[K] : parameter.initial;
-      const Vec3 marker = start + (drive.origin + drive.direction * value) * axis + lift;
-      vtkActor* dot = addActor(bounds_props_, sphere(marker, 0.22), ref);
-      set_color(dot, 0.95, 0.2, 0.6);
     }
   }
 }
@@ -706,30 +762,35 @@ void CellScene::setSelection(const ElementRef& ref) {
   updateHighlight();
 }
 
-void CellScene::updateHighlight() {
+std::optional<std::array<Vec3, 2>> CellScene::elementBounds(const ElementRef& ref) const {
+  if (!ref.valid()) return std::nullopt;
   double bounds[6] = {VTK_DOUBLE_MAX, VTK_DOUBLE_MIN, VTK_DOUBLE_MAX,
                       VTK_DOUBLE_MIN, VTK_DOUBLE_MAX, VTK_DOUBLE_MIN};
   bool found = false;
-  if (selection_.valid()) {
-    for (const auto& [prop, ref] : elements_) {
-      if (ref != selection_) continue;
-      auto* actor = vtkActor::SafeDownCast(prop);
-      if (!actor) continue;
-      const double* b = actor->GetBounds();
-      for (int k = 0; k < 3; ++k) {
-        bounds[2 * k] = std::min(bounds[2 * k], b[2 * k]);
-        bounds[2 * k + 1] = std::max(bounds[2 * k + 1], b[2 * k + 1]);
-      }
-      found = true;
+  for (const auto& [prop, element] : elements_) {
+    if (element != ref) continue;
+    auto* actor = vtkActor::SafeDownCast(prop);
+    if (!actor) continue;
+    const double* b = actor->GetBounds();
+    for (int k = 0; k < 3; ++k) {
+      bounds[2 * k] = std::min(bounds[2 * k], b[2 * k]);
+      bounds[2 * k + 1] = std::max(bounds[2 * k + 1], b[2 * k + 1]);
     }
+    found = true;
   }
-  if (!found) {
+  if (!found) return std::nullopt;
+  return std::array<Vec3, 2>{Vec3(bounds[0], bounds[2], bounds[4]), Vec3(bounds[1], bounds[3], bounds[5])};
+}
+
+void CellScene::updateHighlight() {
+  const auto bounds = elementBounds(selection_);
+  if (!bounds) {
     highlight_->VisibilityOff();
     return;
   }
   const double pad = 0.08;
-  highlight_source_->SetBounds(bounds[0] - pad, bounds[1] + pad, bounds[2] - pad, bounds[3] + pad,
-                               bounds[4] - pad, bounds[5] + pad);
+  const Vec3 lo = (*bounds)[0] - Vec3::Constant(pad), hi = (*bounds)[1] + Vec3::Constant(pad);
+  highlight_source_->SetBounds(lo.x(), hi.x(), lo.y(), hi.y(), lo.z(), hi.z());
   highlight_->VisibilityOn();
 }
 

@@ -27,6 +27,7 @@
 #include <memory>
 #include <optional>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace cablecell::widgets {
@@ -50,6 +51,13 @@ inline constexpr double kInfeasibleColor[3] = {0.9, 0.05, 0.05};
 inline constexpr double kPlatformColor[3] = {0.95, 0.55, 0.15};
 // Interfering cables and obstacles, and the contact points, at the pose shown.
 inline constexpr double kInterferenceColor[3] = {1.0, 0.0, 0.0};
+// The offline optimum r_opt on each bridge (the r_opt colour of the plots), grey once stale.
+inline constexpr double kOptimumColor[3] = {0.16, 0.43, 0.78};
+inline constexpr double kStaleOptimumColor[3] = {0.72, 0.72, 0.76};
+// The bounds overlay runs this high above its bridge or rail (m); the r_opt slab's size on it.
+inline constexpr double kBoundsLift = 0.75;
+inline constexpr double kOptimumMarkerWidth = 0.5;
+inline constexpr double kOptimumMarkerHeight = 0.9;
 
 // Points drawn per catenary cable: a 0.3 m sag over a 20 m span stays smooth at this count.
 inline constexpr int kCatenaryDrawPoints = 41;
@@ -77,6 +85,16 @@ class CellScene {
   void setBounds(const compute::ParameterVector& lower, const compute::ParameterVector& upper, bool stale);
   void clearBounds();
   [[nodiscard]] bool hasBounds() const { return bounds_lower_.size() > 0; }
+  // The offline optimum r_opt marked on each bridge or rail (blue; grey when stale), beside the
+  // bounds or without them.
+  void setOptimum(const compute::ParameterVector& r_opt, bool stale);
+  void clearOptimum();
+  [[nodiscard]] bool hasOptimum() const { return optimum_.size() > 0; }
+  [[nodiscard]] bool optimumIsStale() const { return optimum_stale_; }
+  // World centre of each r_opt marker drawn, in parameter then drive order.
+  [[nodiscard]] const std::vector<model::Vec3>& optimumMarkers() const { return optimum_markers_; }
+  // World bounds (min, max) of everything drawn for `ref`; nothing when it is not drawn.
+  [[nodiscard]] std::optional<std::array<model::Vec3, 2>> elementBounds(const ElementRef& ref) const;
   [[nodiscard]] const ElementRef& selection() const { return selection_; }
 
   // The element under a display position (VTK pixels, origin bottom left); None for nothing.
@@ -108,6 +126,10 @@ class CellScene {
   void buildMoving();
   void updateHighlight();
   void buildBounds();
+  // Where a drive's coordinate runs: the start of its bridge (or rails) and the unit axis.
+  [[nodiscard]] std::optional<std::pair<model::Vec3, model::Vec3>> driveLine(const model::Drive& drive) const;
+  static model::Vec3 overlayPoint(const model::Drive& drive, const std::pair<model::Vec3, model::Vec3>& line,
+                                  double value);
   // Catenary solutions for the drawn curves; false when the model is not catenary or there
   // are no tensions to solve for.
   bool solveCatenaries(std::array<compute::CatenarySolution, compute::kMaxCables>& solutions) const;
@@ -130,6 +152,9 @@ class CellScene {
   std::vector<vtkSmartPointer<vtkProp>> bounds_props_;
   compute::ParameterVector bounds_lower_, bounds_upper_;
   bool bounds_stale_ = false;
+  compute::ParameterVector optimum_;
+  bool optimum_stale_ = false;
+  std::vector<model::Vec3> optimum_markers_;
   std::unordered_map<vtkProp*, ElementRef> elements_;
   std::vector<model::Vec3> cable_ends_;  // exit point then anchor, per cable
   std::vector<std::array<double, 3>> cable_colors_;
