@@ -4,11 +4,13 @@
 
 #include <QAreaSeries>
 #include <QChart>
+#include <QElapsedTimer>
 #include <QFileDialog>
 #include <QHBoxLayout>
 #include <QLineSeries>
 #include <QPushButton>
 #include <QTabWidget>
+#include <QTimer>
 #include <QVBoxLayout>
 #include <QValueAxis>
 
@@ -145,21 +147,62 @@ TrajectoryPlots::TrajectoryPlots(QWidget* parent) : QWidget(parent) {
   connect(svg, &QPushButton::clicked, this, [this] { exportCurrent(QStringLiteral("svg")); });
   for (AnalysisChart* chart : charts_)
     connect(chart, &AnalysisChart::seekRequested, this, &TrajectoryPlots::seekRequested);
+  step_timer_ = new QTimer(this);
+  step_timer_->setSingleShot(true);
+  step_timer_->setInterval(0);
+  connect(step_timer_, &QTimer::timeout, this, &TrajectoryPlots::runSteps);
 }
 
 void TrajectoryPlots::setAnalysis(std::shared_ptr<const TrajectoryAnalysis> analysis) {
   analysis_ = std::move(analysis);
-  fillTensions();
-  fillParameters();
-  fillEnergy();
-  fillPower();
-  fillBoundarySums();
+  steps_.clear();
+  longest_step_ms_ = 0;
+  // The tab in view first: it is the one the user is looking at.
+  const std::function<void()> fills[PlotCount] = {[this] { fillTensions(); }, [this] { fillParameters(); },
+                                                  [this] { fillEnergy(); }, [this] { fillPower(); },
+                                                  [this] { fillBoundarySums(); }};
+  const int shown = std::clamp(tabs_->currentIndex(), 0, PlotCount - 1);
+  fills[shown]();
+  for (int p = 0; p < PlotCount; ++p) {
+    if (p != shown) fills[p]();
+  }
+  if (deferred_) {
+    step_timer_->start();
+  } else {
+    finishFilling();
+  }
+}
+
+void TrajectoryPlots::runSteps() {
+  // A few cheap steps per turn, but never a second one after 8 ms: the loop stays responsive.
+  QElapsedTimer turn;
+  turn.start();
+  while (!steps_.empty() && turn.nsecsElapsed() < 8'000'000) {
+    QElapsedTimer timer;
+    timer.start();
+    const std::function<void()> step = std::move(steps_.front());
+    steps_.pop_front();
+    step();
+    longest_step_ms_ = std::max(longest_step_ms_, static_cast<double>(timer.nsecsElapsed()) * 1e-6);
+  }
+  if (!steps_.empty()) step_timer_->start();
+}
+
+void TrajectoryPlots::finishFilling() {
+  step_timer_->stop();
+  while (!steps_.empty()) runSteps();
+  step_timer_->stop();
 }
 
 void TrajectoryPlots::setMode(PlaybackMode mode) {
   if (mode == mode_) return;
   mode_ = mode;
   showTensionsOfMode();
+  if (deferred_) {
+    step_timer_->start();
+  } else {
+    finishFilling();
+  }
 }
 
 void TrajectoryPlots::setCursorTime(double time) {
@@ -167,6 +210,11 @@ void TrajectoryPlots::setCursorTime(double time) {
 }
 
 void TrajectoryPlots::fillTensions() {
+  queue([this] { fillTensionsNow(); });
+  showTensionsOfMode();
+}
+
+void TrajectoryPlots::fillTensionsNow() {
   AnalysisChart* chart = charts_[Tensions];
   chart->clearData();
   tension_series_.clear();
@@ -199,118 +247,178 @@ void TrajectoryPlots::fillTensions() {
     tension_series_.push_back(series);
   }
   set_time_range(chart->xAxis(), end);
-  showTensionsOfMode();
 }
 
 void TrajectoryPlots::showTensionsOfMode() {
-  AnalysisChart* chart = charts_[Tensions];
-  chart->chart()->setTitle(tr("Cable tensions, %1").arg(to_display_string(mode_)));
-  if (!analysis_) return;
-  // Only the points change with the mode: replacing them is much cheaper than new series.
-  const auto& energy = analysis_->energyOf(mode_);
-  double hi = 0;
-  for (const double t_max : analysis_->tension_max) hi = std::max(hi, t_max);
-  for (std::size_t i = 0; i < tension_series_.size(); ++i) {
-    QList<QPointF> points;
-    points.reserve(static_cast<qsizetype>(energy.samples.size()));
-    for (const auto& s : energy.samples) {
-      if (!s.feasible || static_cast<Eigen::Index>(i) >= s.tension.size()) break;
-      const double tau = s.tension[static_cast<Eigen::Index>(i)];
-      points.append({s.time, tau});
-      hi = std::max(hi, tau);
+  // Only the points change with the mode: replacing them is much cheaper than new series. One
+  // step per cable; the range first, from the data.
+  queue([this] {
+    AnalysisChart* chart = charts_[Tensions];
+    chart->chart()->setTitle(tr("Cable tensions, %1").arg(to_display_string(mode_)));
+    if (!analysis_) return;
+    double hi = 0;
+    for (const double t_max : analysis_->tension_max) hi = std::max(hi, t_max);
+    for (const auto& s : analysis_->energyOf(mode_).samples) {
+      if (!s.feasible) break;
+      for (Eigen::Index i = 0; i < s.tension.size(); ++i) hi = std::max(hi, s.tension[i]);
     }
-    tension_series_[i]->replace(points);
+    set_range(chart->yAxis(), 0.0, hi, 0.0);
+  });
+  const std::size_t cables = analysis_ ? analysis_->report.cable_ids.size() : 0;
+  for (std::size_t i = 0; i < cables; ++i) {
+    queue([this, i] {
+      if (!analysis_ || i >= tension_series_.size()) return;
+      const auto& energy = analysis_->energyOf(mode_);
+      QList<QPointF> points;
+      points.reserve(static_cast<qsizetype>(energy.samples.size()));
+      for (const auto& s : energy.samples) {
+        if (!s.feasible || static_cast<Eigen::Index>(i) >= s.tension.size()) break;
+        points.append({s.time, s.tension[static_cast<Eigen::Index>(i)]});
+      }
+      tension_series_[i]->replace(points);
+    });
   }
-  set_range(chart->yAxis(), 0.0, hi, 0.0);
 }
 
 void TrajectoryPlots::fillParameters() {
-  AnalysisChart* chart = charts_[Parameters];
-  chart->clearData();
-  if (!analysis_) return;
-  const auto& report = analysis_->report;
-  const double end = analysis_->duration();
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (std::size_t k = 0; k < report.parameter_ids.size(); ++k) {
-    const auto K = static_cast<Eigen::Index>(k);
-    const QString id = QString::fromStdString(report.parameter_ids[k]);
-    QList<QPointF> points;
-    points.reserve(static_cast<qsizetype>(report.online.energy.samples.size()));
+  queue([this] {
+    AnalysisChart* chart = charts_[Parameters];
+    chart->clearData();
+    if (!analysis_) return;
+    const auto& report = analysis_->report;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (const auto& s : report.online.energy.samples) {
-      if (K >= s.r.size()) break;
-      points.append({s.time, s.r[K]});
-      lo = std::min(lo, s.r[K]);
-      hi = std::max(hi, s.r[K]);
-    }
-    QLineSeries* series = line(id, series_color(k), 1.6);
-    series->replace(points);
-    chart->addSeries(series);
-    if (K < report.bounds.lower.size() && report.bounds.certified()) {
-      for (const bool upper : {false, true}) {
-        const double value = upper ? report.bounds.upper[K] : report.bounds.lower[K];
-        QLineSeries* bound = line(tr("%1 %2").arg(id, upper ? QStringLiteral("max") : QStringLiteral("min")),
-                                  series_color(k), 1.0, Qt::DashLine);
-        bound->append({{0.0, value}, {end, value}});
-        chart->addSeries(bound, false);
-        lo = std::min(lo, value);
-        hi = std::max(hi, value);
+      for (Eigen::Index k = 0; k < s.r.size(); ++k) {
+        lo = std::min(lo, s.r[k]);
+        hi = std::max(hi, s.r[k]);
       }
     }
+    if (report.bounds.certified()) {
+      for (Eigen::Index k = 0; k < report.bounds.lower.size(); ++k) {
+        lo = std::min(lo, report.bounds.lower[k]);
+        hi = std::max(hi, report.bounds.upper[k]);
+      }
+    }
+    set_time_range(chart->xAxis(), analysis_->duration());
+    set_range(chart->yAxis(), lo, hi);
+  });
+  const std::size_t parameters = analysis_ ? analysis_->report.parameter_ids.size() : 0;
+  for (std::size_t k = 0; k < parameters; ++k) {
+    queue([this, k] {
+      if (!analysis_) return;
+      AnalysisChart* chart = charts_[Parameters];
+      const auto& report = analysis_->report;
+      const auto K = static_cast<Eigen::Index>(k);
+      const QString id = QString::fromStdString(report.parameter_ids[k]);
+      QList<QPointF> points;
+      points.reserve(static_cast<qsizetype>(report.online.energy.samples.size()));
+      for (const auto& s : report.online.energy.samples) {
+        if (K >= s.r.size()) break;
+        points.append({s.time, s.r[K]});
+      }
+      // Attached while empty, then filled: the chart lays the long series out once.
+      QLineSeries* series = line(id, series_color(k), 1.6);
+      chart->addSeries(series);
+      series->replace(points);
+      if (K < report.bounds.lower.size() && report.bounds.certified()) {
+        for (const bool upper : {false, true}) {
+          const double value = upper ? report.bounds.upper[K] : report.bounds.lower[K];
+          QLineSeries* bound =
+              line(tr("%1 %2").arg(id, upper ? QStringLiteral("max") : QStringLiteral("min")),
+                   series_color(k), 1.0, Qt::DashLine);
+          bound->append({{0.0, value}, {analysis_->duration(), value}});
+          chart->addSeries(bound, false);
+        }
+      }
+    });
   }
-  set_time_range(chart->xAxis(), end);
-  set_range(chart->yAxis(), lo, hi);
 }
 
-void TrajectoryPlots::fillEnergy() {
-  AnalysisChart* chart = charts_[Energy];
-  chart->clearData();
-  if (!analysis_) return;
-  double hi = 0;
-  for (const PlaybackMode mode : kPlaybackModes) {
-    const auto& samples = analysis_->energyOf(mode).samples;
-    const auto& cumulative = analysis_->cumulative_energy[static_cast<std::size_t>(mode)];
-    QList<QPointF> points;
-    points.reserve(static_cast<qsizetype>(samples.size()));
-    for (std::size_t s = 0; s < samples.size() && s < cumulative.size(); ++s) {
-      if (!samples[s].feasible) break;
-      points.append({samples[s].time, cumulative[s] / 1e3});
-      hi = std::max(hi, cumulative[s] / 1e3);
-    }
-    QLineSeries* series = line(to_display_string(mode), mode_color(mode), 1.6);
-    series->replace(points);
-    chart->addSeries(series);
+namespace {
+
+QList<QPointF> cumulative_energy_points(const TrajectoryAnalysis& analysis, PlaybackMode mode) {
+  const auto& samples = analysis.energyOf(mode).samples;
+  const auto& cumulative = analysis.cumulative_energy[static_cast<std::size_t>(mode)];
+  QList<QPointF> points;
+  points.reserve(static_cast<qsizetype>(samples.size()));
+  for (std::size_t s = 0; s < samples.size() && s < cumulative.size(); ++s) {
+    if (!samples[s].feasible) break;
+    points.append({samples[s].time, cumulative[s] / 1e3});
   }
-  set_time_range(chart->xAxis(), analysis_->duration());
-  set_range(chart->yAxis(), 0.0, hi, 0.0);
+  return points;
+}
+
+QList<QPointF> power_points(const TrajectoryAnalysis& analysis, PlaybackMode mode) {
+  const auto& samples = analysis.energyOf(mode).samples;
+  const double dt = analysis.sampleTime();
+  QList<QPointF> points;
+  points.reserve(static_cast<qsizetype>(samples.size()));
+  for (std::size_t s = 1; s < samples.size(); ++s) {
+    if (!samples[s].feasible) break;
+    // The last period can be shorter than dt (the final sample sits at the end time).
+    const double period = samples[s].time - samples[s - 1].time;
+    points.append({samples[s].time, samples[s].energy / (period > 0 ? period : dt) / 1e3});
+  }
+  return points;
+}
+
+double highest(const QList<QPointF>& points) {
+  double hi = 0;
+  for (const QPointF& p : points) hi = std::max(hi, p.y());
+  return hi;
+}
+
+}  // namespace
+
+void TrajectoryPlots::fillEnergy() {
+  queue([this] {
+    AnalysisChart* chart = charts_[Energy];
+    chart->clearData();
+    if (!analysis_) return;
+    double hi = 0;
+    for (const PlaybackMode mode : kPlaybackModes)
+      hi = std::max(hi, highest(cumulative_energy_points(*analysis_, mode)));
+    set_time_range(chart->xAxis(), analysis_->duration());
+    set_range(chart->yAxis(), 0.0, hi, 0.0);
+  });
+  if (!analysis_) return;
+  for (const PlaybackMode mode : kPlaybackModes) {
+    queue([this, mode] {
+      if (!analysis_) return;
+      QLineSeries* series = line(to_display_string(mode), mode_color(mode), 1.6);
+      charts_[Energy]->addSeries(series);
+      series->replace(cumulative_energy_points(*analysis_, mode));
+    });
+  }
 }
 
 void TrajectoryPlots::fillPower() {
-  AnalysisChart* chart = charts_[Power];
-  chart->clearData();
+  queue([this] {
+    AnalysisChart* chart = charts_[Power];
+    chart->clearData();
+    if (!analysis_) return;
+    double hi = 0;
+    for (const PlaybackMode mode : kPlaybackModes) hi = std::max(hi, highest(power_points(*analysis_, mode)));
+    set_time_range(chart->xAxis(), analysis_->duration());
+    set_range(chart->yAxis(), 0.0, hi, 0.0);
+  });
   if (!analysis_) return;
-  const double dt = analysis_->sampleTime();
-  double hi = 0;
   for (const PlaybackMode mode : kPlaybackModes) {
-    const auto& samples = analysis_->energyOf(mode).samples;
-    QList<QPointF> points;
-    points.reserve(static_cast<qsizetype>(samples.size()));
-    for (std::size_t s = 1; s < samples.size(); ++s) {
-      if (!samples[s].feasible) break;
-      // The last period can be shorter than dt (the final sample sits at the end time).
-      const double period = samples[s].time - samples[s - 1].time;
-      const double power = samples[s].energy / (period > 0 ? period : dt) / 1e3;
-      points.append({samples[s].time, power});
-      hi = std::max(hi, power);
-    }
-    QLineSeries* series = line(to_display_string(mode), mode_color(mode), 1.0);
-    series->replace(points);
-    chart->addSeries(series);
+    queue([this, mode] {
+      if (!analysis_) return;
+      QLineSeries* series = line(to_display_string(mode), mode_color(mode), 1.0);
+      charts_[Power]->addSeries(series);
+      series->replace(power_points(*analysis_, mode));
+    });
   }
-  set_time_range(chart->xAxis(), analysis_->duration());
-  set_range(chart->yAxis(), 0.0, hi, 0.0);
 }
 
 void TrajectoryPlots::fillBoundarySums() {
+  // A few hundred points at most: one step.
+  queue([this] { fillBoundarySumsNow(); });
+}
+
+void TrajectoryPlots::fillBoundarySumsNow() {
   AnalysisChart* chart = charts_[BoundarySums];
   chart->clearData();
   if (!analysis_) return;
@@ -337,6 +445,7 @@ void TrajectoryPlots::fillBoundarySums() {
 }
 
 void TrajectoryPlots::exportCurrent(const QString& format) {
+  finishFilling();
   const auto plot = static_cast<Plot>(tabs_->currentIndex());
   AnalysisChart* chart = charts_[plot];
   const bool svg = format == QLatin1String("svg");

@@ -9,12 +9,15 @@
 
 #include <QWidget>
 
+#include <deque>
+#include <functional>
 #include <memory>
 #include <vector>
 
 class QLineSeries;
 class QPushButton;
 class QTabWidget;
+class QTimer;
 
 namespace cablecell::widgets {
 
@@ -29,6 +32,16 @@ class TrajectoryPlots : public QWidget {
   explicit TrajectoryPlots(QWidget* parent = nullptr);
 
   void setAnalysis(std::shared_ptr<const TrajectoryAnalysis> analysis);
+  // Deferred filling (the main window's): setAnalysis and setMode only queue the work, and the
+  // event loop runs it one series at a time, the tab shown first, so that no turn of the loop
+  // takes long (a 4181-point series costs ~10-25 ms in Qt Charts). Off by default: the plots are
+  // complete when setAnalysis returns.
+  void setDeferredFilling(bool deferred) { deferred_ = deferred; }
+  // Whether queued work is left; finishFilling() does it now (export, tests).
+  [[nodiscard]] bool filling() const { return !steps_.empty(); }
+  void finishFilling();
+  // The most any one step took since the last setAnalysis (ms), for docs/performance.md.
+  [[nodiscard]] double longestStepMilliseconds() const { return longest_step_ms_; }
   [[nodiscard]] AnalysisChart* chart(Plot plot) const { return charts_[plot]; }
   [[nodiscard]] QTabWidget* tabs() const { return tabs_; }
   [[nodiscard]] PlaybackMode mode() const { return mode_; }
@@ -46,13 +59,22 @@ class TrajectoryPlots : public QWidget {
   void exportFailed(const QString& reason);
 
  private:
+  // Each fill queues its steps: clearing and axes first, then one step per series.
   void fillTensions();
+  void fillTensionsNow();
   void showTensionsOfMode();
   void fillParameters();
   void fillEnergy();
   void fillPower();
   void fillBoundarySums();
+  void fillBoundarySumsNow();
+  void queue(std::function<void()> step) { steps_.push_back(std::move(step)); }
+  void runSteps();
 
+  bool deferred_ = false;
+  std::deque<std::function<void()>> steps_;
+  QTimer* step_timer_ = nullptr;
+  double longest_step_ms_ = 0;
   std::shared_ptr<const TrajectoryAnalysis> analysis_;
   PlaybackMode mode_ = PlaybackMode::Online;
   QTabWidget* tabs_ = nullptr;

@@ -160,6 +160,8 @@ void MainWindow::createDocks() {
   results_ = new ResultsPanel(this);
   timeline_ = new TimelinePanel(this);
   plots_ = new TrajectoryPlots(this);
+  // A finished analysis fills the plots series by series across event-loop turns (no stall).
+  plots_->setDeferredFilling(true);
   jobs_ = new JobsPanel(this);
   jobs_->setRunner(runner_);
   log_ = new QListWidget(this);
