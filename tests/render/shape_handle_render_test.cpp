@@ -11,6 +11,7 @@
 #include "widgets/view/shape_handle.hpp"
 #include "widgets/view/vtk_opengl_widget.hpp"
 
+#include <vtkCamera.h>
 #include <vtkInteractorObserver.h>
 #include <vtkRenderer.h>
 
@@ -20,6 +21,7 @@
 
 #include <functional>
 #include <iostream>
+#include <utility>
 
 namespace cablecell::widgets {
 namespace {
@@ -139,6 +141,46 @@ TEST_F(ShapeHandleRender, DraggingAFaceHandleResizesTheObstacleAsOneUndoStep) {
   EXPECT_EQ(box_of(document_).size, Vec3(2, 1, 2));
   EXPECT_EQ(box_of(document_).center, Vec3(2, -6, 1));
   EXPECT_TRUE(view_.handleShown()) << "the selection and its handle survive the undo";
+}
+
+TEST_F(ShapeHandleRender, ShiftAndTheOtherButtonsKeepTheirCameraMeaningOverTheHandle) {
+  open(cell_with_box());
+  view_.setSelection({ElementKind::Obstacle, "box-1"});
+  ASSERT_TRUE(view_.handleShown());
+  ASSERT_FALSE(view_.grabImage().isNull());
+  // The centre ball: a plain drag would move the box; Shift + drag pans, the middle button too.
+  const auto centre = view_.widgetPosition(Vec3(2, -6, 1));
+  ASSERT_TRUE(centre);
+  const QPointF away = *centre + QPointF(60, 20);
+  double camera_before[3];
+  view_.scene().renderer()->GetActiveCamera()->GetPosition(camera_before);
+  QWidget* gl = view_.glWidget();
+  for (const auto& [button, modifiers] :
+       {std::pair{Qt::LeftButton, Qt::ShiftModifier}, std::pair{Qt::MiddleButton, Qt::NoModifier},
+        std::pair{Qt::RightButton, Qt::NoModifier}}) {
+    QMouseEvent press(QEvent::MouseButtonPress, *centre, gl->mapToGlobal(*centre), button, button, modifiers);
+    QApplication::sendEvent(gl, &press);
+    QMouseEvent move(QEvent::MouseMove, away, gl->mapToGlobal(away), Qt::NoButton, button, modifiers);
+    QApplication::sendEvent(gl, &move);
+    QMouseEvent release(QEvent::MouseButtonRelease, away, gl->mapToGlobal(away), button, Qt::NoButton,
+                        modifiers);
+    QApplication::sendEvent(gl, &release);
+  }
+  EXPECT_EQ(box_of(document_).center, Vec3(2, -6, 1));
+  EXPECT_EQ(box_of(document_).size, Vec3(2, 1, 2));
+  EXPECT_EQ(document_.undoStack()->count(), 0);
+  double camera_after[3];
+  view_.scene().renderer()->GetActiveCamera()->GetPosition(camera_after);
+  EXPECT_NE(Vec3(camera_after[0], camera_after[1], camera_after[2]),
+            Vec3(camera_before[0], camera_before[1], camera_before[2]))
+      << "the camera panned and zoomed";
+  // And a plain drag of the same ball moves the box, whole.
+  const auto centre_now = view_.widgetPosition(Vec3(2, -6, 1));
+  ASSERT_TRUE(centre_now);
+  drag(*centre_now, *centre_now + QPointF(40, 0));
+  EXPECT_NE(box_of(document_).center, Vec3(2, -6, 1));
+  EXPECT_TRUE(box_of(document_).size.isApprox(Vec3(2, 1, 2), 1e-9));
+  EXPECT_EQ(document_.undoStack()->count(), 1);
 }
 
 TEST_F(ShapeHandleRender, ARefusedWorkspaceHeightIsNotAppliedAndItsReasonIsSignalled) {

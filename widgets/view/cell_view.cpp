@@ -140,7 +140,12 @@ bool CellView::eventFilter(QObject* watched, QEvent* event) {
     case QEvent::MouseButtonPress: {
       auto* mouse = static_cast<QMouseEvent*>(event);
       // Modifiers keep their camera meaning (Shift pans), so only a plain left press drags.
-      if (mouse->button() == Qt::LeftButton) handle_pressed_ = handleUnder(mouse->position());
+      // The handle takes a plain left press on one of its balls and nothing else: its own
+      // bindings (Shift or Ctrl + left and the middle button translate, the right one scales)
+      // would take the camera's pan and zoom over the whole box.
+      handle_pressed_ = mouse->button() == Qt::LeftButton && mouse->modifiers() == Qt::NoModifier &&
+                        handleUnder(mouse->position());
+      if (handle_widget_) handle_widget_->SetProcessEvents(handle_pressed_ ? 1 : 0);
       if (mouse->button() != Qt::LeftButton || mouse->modifiers() != Qt::NoModifier) break;
       // The handle's faces and centre come before what lies behind them.
       if (handle_pressed_) break;
@@ -204,7 +209,12 @@ bool CellView::handleUnder(const QPointF& widget_position) const {
   const int height = static_cast<int>(std::lround(gl_->height() * ratio));
   const int x = static_cast<int>(std::lround(widget_position.x() * ratio));
   const int y = height - 1 - static_cast<int>(std::lround(widget_position.y() * ratio));
-  return handle_representation_->ComputeInteractionState(x, y) != vtkBoxRepresentation::Outside;
+  // Only the balls the widget acts on: a face of the box (rotation, off) and the balls of a
+  // disabled motion leave the press to the camera, the bridge drag and picking.
+  const int state = handle_representation_->ComputeInteractionState(x, y);
+  if (state >= vtkBoxRepresentation::MoveF0 && state <= vtkBoxRepresentation::MoveF5)
+    return handle_target_ && handle_target_->resizable;
+  return state == vtkBoxRepresentation::Translating && handle_target_ && handle_target_->movable;
 }
 
 void CellView::updateHandle() {
