@@ -108,6 +108,7 @@ FeasibilityReport FeasibilityEvaluator::evaluate(const ParameterVector& r, const
     const CableLoading loading = cable_loading(geometry_, chords, options.cable_model);
     TensionSolver solver;
     const bool full_rank = solver.factor(wrench_matrix(chords));
+    PolygonHint hint;  // the pose's acceleration cases mostly share a few polygons
     for (std::size_t k = 0; k < motion_count; ++k) {
       const Vec6 f = required(cases_.motions[k]) - loading.weight_wrench;
       FailingCase failure;
@@ -120,7 +121,7 @@ FeasibilityReport FeasibilityEvaluator::evaluate(const ParameterVector& r, const
         if (solver.feasible(f, loading.chord_min, loading.chord_max)) continue;
         failure.kind = FailureKind::Tension;
       } else {
-        const TensionSummary d = solver.summarise(f, loading.chord_min, loading.chord_max);
+        const TensionSummary d = solver.summarise(f, loading.chord_min, loading.chord_max, hint);
         out.tension_margin = std::min(out.tension_margin, d.margin);
         if (d.feasible()) continue;
         failure.kind = FailureKind::Tension;

@@ -167,29 +167,36 @@ struct Extent {
 
 // Offsets of the lines (normal · λ <= offset) for strip bounds widened by `relax` newtons.
 // Returns false when a constant cable misses its limits by more than `relax`.
+// The largest |λ| in the parallelogram of the two most independent strips widened by `relax`.
+double parallelogram_radius(const LineSet& set, const double* lower, const double* upper, double relax) {
+  if (set.box_a < 0) return std::numeric_limits<double>::infinity();
+  const auto& inv = set.box_inverse;
+  double r2 = 0;
+  for (const double oa : {lower[set.box_a] - relax, upper[set.box_a] + relax}) {
+    for (const double ob : {lower[set.box_b] - relax, upper[set.box_b] + relax}) {
+      const double x = inv[0] * oa + inv[1] * ob, y = inv[2] * oa + inv[3] * ob;
+      r2 = std::max(r2, x * x + y * y);
+    }
+  }
+  return std::sqrt(r2);
+}
+
+// `with_radius` false leaves extent.radius infinite: a hinted solve needs only the box.
 bool line_offsets(const LineSet& set, const double* lower, const double* upper, int m, double relax,
-                  double* offset, Extent& extent) {
+                  double* offset, Extent& extent, bool with_radius = true) {
   if (set.constant != 0) {
     for (int i = 0; i < m; ++i) {
       if ((set.constant & bit(i)) && (lower[i] > relax || upper[i] < -relax)) return false;
     }
   }
   double reach = 0;
-  extent.radius = std::numeric_limits<double>::infinity();
   if (set.box_a >= 0) {
     for (const int i : {set.box_a, set.box_b}) {
       reach = std::max({reach, std::abs(lower[i] - relax), std::abs(upper[i] + relax)});
     }
-    const auto& inv = set.box_inverse;
-    double r2 = 0;
-    for (const double oa : {lower[set.box_a] - relax, upper[set.box_a] + relax}) {
-      for (const double ob : {lower[set.box_b] - relax, upper[set.box_b] + relax}) {
-        const double x = inv[0] * oa + inv[1] * ob, y = inv[2] * oa + inv[3] * ob;
-        r2 = std::max(r2, x * x + y * y);
-      }
-    }
-    extent.radius = std::sqrt(r2);
   }
+  extent.radius =
+      with_radius ? parallelogram_radius(set, lower, upper, relax) : std::numeric_limits<double>::infinity();
   extent.box = 2.0 * set.box_gain * reach + 1.0;
   std::array<double, 2 * kMaxCables + 1> slot;
   for (int i = 0; i < m; ++i) {
@@ -272,6 +279,93 @@ bool walk(const LineSet& set, const double* offset, const Extent& extent, WalkRe
   return true;
 }
 
+}  // namespace
+
+namespace detail {
+// PolygonHint's private state for the walk below.
+struct HintAccess {
+  using Cycle = PolygonHint::Cycle;
+  // The polygon of a cycle's edges for these offsets, when it is the feasible polygon: each
+  // consecutive pair of edges turns left by less than π (so the polygon is bounded), each edge has
+  // non-negative length, and every bound line holds at the vertex farthest along its normal (the
+  // vertex whose edges bracket it in angle), all within the walk's tolerance. Then the polygon is
+  // the intersection of all the half-planes, which is what the walk computes.
+  static bool polygon(const Cycle& cycle, const LineSet& set, const double* offset, double eps,
+                      WalkResult& out) {
+    const int c = cycle.count;
+    auto line = [&](int k) -> const BoundLine& { return set.lines[static_cast<std::size_t>(k)]; };
+    auto edge = [&](int j) { return static_cast<int>(cycle.edge[static_cast<std::size_t>(j)]); };
+    for (int j = 0; j < c; ++j) {
+      const int a = edge(j), b = edge(j + 1 < c ? j + 1 : 0);
+      if (!(cross2(line(a).normal, line(b).normal) >= kParallel)) return false;
+      out.edge[static_cast<std::size_t>(j)] = a;
+      out.vertex[static_cast<std::size_t>(j)] = meet(line(a), offset[a], line(b), offset[b]);
+    }
+    bool ok = true;
+    for (int j = 0; j < c; ++j) {
+      const Vec2& n = line(edge(j)).normal;
+      const Vec2 step = out.vertex[static_cast<std::size_t>(j)] -
+                        out.vertex[static_cast<std::size_t>(j > 0 ? j - 1 : c - 1)];
+      ok &= n.x() * step.y() - n.y() * step.x() >= -eps;  // along the edge, counter-clockwise
+    }
+    if (!ok) return false;
+    for (int k = 0; k < set.count; ++k) {
+      const Vec2& v = out.vertex[static_cast<std::size_t>(cycle.extreme[static_cast<std::size_t>(k)])];
+      ok &= line(k).normal.dot(v) <= offset[k] + eps;
+    }
+    out.count = c;
+    return ok;
+  }
+  // Tries the remembered cycles, most recent first; a hit moves to the front.
+  static bool polygon(PolygonHint& hint, const LineSet& set, const double* offset, double eps,
+                      WalkResult& out) {
+    if (hint.line_count_ != set.count) hint.cycles_ = 0;
+    for (int q = 0; q < hint.cycles_; ++q) {
+      if (polygon(hint.cycle_[static_cast<std::size_t>(q)], set, offset, eps, out)) {
+        std::rotate(hint.cycle_.begin(), hint.cycle_.begin() + q, hint.cycle_.begin() + q + 1);
+        ++hint.hits_;
+        return true;
+      }
+    }
+    ++hint.misses_;
+    return false;
+  }
+  static void keep(PolygonHint& hint, const LineSet& set, const WalkResult& w) {
+    hint.line_count_ = set.count;
+    hint.cycles_ = std::min(hint.cycles_ + 1, PolygonHint::kCycles);
+    std::rotate(hint.cycle_.begin(), hint.cycle_.begin() + (hint.cycles_ - 1),
+                hint.cycle_.begin() + hint.cycles_);
+    Cycle& cycle = hint.cycle_[0];
+    cycle.count = static_cast<std::int8_t>(w.count);
+    for (int j = 0; j < w.count; ++j) {
+      cycle.edge[static_cast<std::size_t>(j)] = static_cast<std::int8_t>(w.edge[static_cast<std::size_t>(j)]);
+    }
+    // Lines before the first edge or after the last are bracketed by the closing vertex.
+    int next = 0, vertex = w.count - 1;
+    for (int k = 0; k < set.count; ++k) {
+      while (next < w.count && w.edge[static_cast<std::size_t>(next)] <= k) vertex = next++;
+      cycle.extreme[static_cast<std::size_t>(k)] = static_cast<std::int8_t>(vertex);
+    }
+  }
+};
+}  // namespace detail
+
+namespace {
+
+// The walk's polygon, from the hint when its edges still form it. Offsets from line_offsets()
+// with or without the radius; the radius is computed here when the walk is needed.
+bool hinted_walk(const LineSet& set, const double* lower, const double* upper, const double* offset,
+                 Extent& extent, PolygonHint* hint, WalkResult& w) {
+  if (hint != nullptr) {
+    const double eps = 1e-12 * extent.box;  // walk()'s tolerance
+    if (detail::HintAccess::polygon(*hint, set, offset, eps, w)) return true;
+    extent.radius = parallelogram_radius(set, lower, upper, 0.0);
+  }
+  const bool found = walk(set, offset, extent, w);
+  if (hint != nullptr && found) detail::HintAccess::keep(*hint, set, w);
+  return found;
+}
+
 // Vertex k is where edge k meets edge k + 1.
 void walk_polygon(const LineSet& set, const WalkResult& w, detail::Polygon& polygon) {
   polygon.vertex_count = w.count;
@@ -315,7 +409,8 @@ struct PlaneView {
 // M > 0 fixes the cable count at compile time (the solver's 8-cable path); 0 reads it from τ_p.
 template <int M>
 TensionDistribution polygon_solve(const LineSet& set, const CableVector& particular, PlaneView basis,
-                                  const CableVector& tmin, const CableVector& tmax) {
+                                  const CableVector& tmin, const CableVector& tmax,
+                                  PolygonHint* hint = nullptr) {
   const int m = M > 0 ? M : static_cast<int>(particular.size());
   const double tol = kTensionTolerance * limit_scale(tmin, tmax);
   std::array<double, kMaxCables> lower, upper;
@@ -334,8 +429,8 @@ TensionDistribution polygon_solve(const LineSet& set, const CableVector& particu
       result.tension[i] = particular[i] + (basis(i, 0) * lambda.x() + basis(i, 1) * lambda.y());
   };
 
-  if (line_offsets(set, lower.data(), upper.data(), m, 0.0, offset.data(), extent) &&
-      walk(set, offset.data(), extent, w)) {
+  if (line_offsets(set, lower.data(), upper.data(), m, 0.0, offset.data(), extent, hint == nullptr) &&
+      hinted_walk(set, lower.data(), upper.data(), offset.data(), extent, hint, w)) {
     walk_polygon(set, w, polygon);
     double area = 0;
     const Vec2 c = detail::area_centroid(polygon.vertices.data(), polygon.vertex_count, area);
@@ -872,6 +967,16 @@ bool TensionSolver::factor(const WrenchMatrix& w) {
 
 TensionDistribution TensionSolver::solve(const Vec6& wrench, const CableVector& tension_min,
                                          const CableVector& tension_max) const {
+  return solve_with(wrench, tension_min, tension_max, nullptr);
+}
+
+TensionDistribution TensionSolver::solve(const Vec6& wrench, const CableVector& tension_min,
+                                         const CableVector& tension_max, PolygonHint& hint) const {
+  return solve_with(wrench, tension_min, tension_max, &hint);
+}
+
+TensionDistribution TensionSolver::solve_with(const Vec6& wrench, const CableVector& tension_min,
+                                              const CableVector& tension_max, PolygonHint* hint) const {
   check_inputs(cable_count_, wrench, tension_min, tension_max);
   if (!full_rank_) {
     TensionDistribution result;
@@ -884,7 +989,8 @@ TensionDistribution TensionSolver::solve(const Vec6& wrench, const CableVector& 
   if (null_dimension_ == 2) {
     // m = 8: the only cable count with a 2-D null space.
     particular_solution<8>(pseudo_inverse_.data(), 8, wrench, particular.data());
-    return polygon_solve<8>(lines_, particular, PlaneView{null_basis_.data(), 8}, tension_min, tension_max);
+    return polygon_solve<8>(lines_, particular, PlaneView{null_basis_.data(), 8}, tension_min, tension_max,
+                            hint);
   }
   particular_solution<0>(pseudo_inverse_.data(), cable_count_, wrench, particular.data());
   return detail::nearest_distribution(particular, null_basis_, tension_min, tension_max);
@@ -892,8 +998,18 @@ TensionDistribution TensionSolver::solve(const Vec6& wrench, const CableVector& 
 
 TensionSummary TensionSolver::summarise(const Vec6& wrench, const CableVector& tension_min,
                                         const CableVector& tension_max) const {
+  return summarise_with(wrench, tension_min, tension_max, nullptr);
+}
+
+TensionSummary TensionSolver::summarise(const Vec6& wrench, const CableVector& tension_min,
+                                        const CableVector& tension_max, PolygonHint& hint) const {
+  return summarise_with(wrench, tension_min, tension_max, &hint);
+}
+
+TensionSummary TensionSolver::summarise_with(const Vec6& wrench, const CableVector& tension_min,
+                                             const CableVector& tension_max, PolygonHint* hint) const {
   auto from_solve = [&] {
-    const TensionDistribution d = solve(wrench, tension_min, tension_max);
+    const TensionDistribution d = solve_with(wrench, tension_min, tension_max, hint);
     return TensionSummary{d.status, d.conflict_mask, d.margin};
   };
   if (null_dimension_ != 2 || !full_rank_) return from_solve();
@@ -911,8 +1027,8 @@ TensionSummary TensionSolver::summarise(const Vec6& wrench, const CableVector& t
   std::array<double, kMaxLines> offset;
   Extent extent;
   WalkResult w;
-  if (!line_offsets(lines_, lower.data(), upper.data(), m, 0.0, offset.data(), extent) ||
-      !walk(lines_, offset.data(), extent, w))
+  if (!line_offsets(lines_, lower.data(), upper.data(), m, 0.0, offset.data(), extent, hint == nullptr) ||
+      !hinted_walk(lines_, lower.data(), upper.data(), offset.data(), extent, hint, w))
     return from_solve();
   double area = 0;
   const Vec2 c = detail::area_centroid(w.vertex.data(), w.count, area);

@@ -159,6 +159,57 @@ void BM_SolvePerWrench(benchmark::State& state) {
 }
 BENCHMARK(BM_SolvePerWrench)->Arg(1)->Arg(2)->Arg(0)->ArgName("feasible1_infeasible2_all0");
 
+// Per wrench with W factored, warm-started: the 64 acceleration cases of each pose in order with
+// one PolygonHint per pose (how the feasibility report solves them). All 9216 cases.
+template <bool Summary>
+void BM_SolvePerWrenchHinted(benchmark::State& state) {
+  const Fixture& f = fixture();
+  std::vector<TensionSolver> solvers(f.w.size());
+  for (std::size_t k = 0; k < f.w.size(); ++k) solvers[k].factor(f.w[k]);
+  std::size_t k = 0;
+  PolygonHint hint;
+  std::uint64_t hits = 0, solves = 0;
+  for (auto _ : state) {
+    const Case& c = f.cases[k];
+    if (k % 64 == 0) {
+      hits += hint.hits();
+      solves += hint.hits() + hint.misses();
+      hint = PolygonHint();
+    }
+    const TensionSolver& solver = solvers[static_cast<std::size_t>(c.pose)];
+    if constexpr (Summary) {
+      benchmark::DoNotOptimize(solver.summarise(c.wrench, f.tmin, f.tmax, hint));
+    } else {
+      benchmark::DoNotOptimize(solver.solve(c.wrench, f.tmin, f.tmax, hint));
+    }
+    k = (k + 1) % f.cases.size();
+  }
+  state.counters["hit_rate"] = solves > 0 ? static_cast<double>(hits) / static_cast<double>(solves) : 0.0;
+}
+BENCHMARK(BM_SolvePerWrenchHinted<false>)->Name("BM_SolvePerWrenchHinted");
+BENCHMARK(BM_SolvePerWrenchHinted<true>)->Name("BM_SummarisePerWrenchHinted");
+
+// The same sequence without a hint, for comparison.
+template <bool Summary>
+void BM_SolvePerWrenchSequence(benchmark::State& state) {
+  const Fixture& f = fixture();
+  std::vector<TensionSolver> solvers(f.w.size());
+  for (std::size_t k = 0; k < f.w.size(); ++k) solvers[k].factor(f.w[k]);
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Case& c = f.cases[k];
+    const TensionSolver& solver = solvers[static_cast<std::size_t>(c.pose)];
+    if constexpr (Summary) {
+      benchmark::DoNotOptimize(solver.summarise(c.wrench, f.tmin, f.tmax));
+    } else {
+      benchmark::DoNotOptimize(solver.solve(c.wrench, f.tmin, f.tmax));
+    }
+    k = (k + 1) % f.cases.size();
+  }
+}
+BENCHMARK(BM_SolvePerWrenchSequence<false>)->Name("BM_SolvePerWrenchSequence");
+BENCHMARK(BM_SolvePerWrenchSequence<true>)->Name("BM_SummarisePerWrenchSequence");
+
 // Yes/no only.
 void BM_FeasiblePerWrench(benchmark::State& state) {
   const Fixture& f = fixture();

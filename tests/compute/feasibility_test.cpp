@@ -105,11 +105,13 @@ TEST(Feasibility, PaperCellWithBasesPushedTogetherFailsAndTheReportIsThreadCount
 }
 
 // The report's shortcuts (the pose's part of the required wrench hoisted, summarise() instead
-// of solve()) give the same bits as the plain calls on every case, feasible or not.
+// of solve(), the walk warm-started from the pose's previous polygons) give the same bits as the
+// plain calls on every case, feasible or not.
 TEST(Feasibility, ReportShortcutsMatchRequiredWrenchAndSolveBitForBit) {
   testing::CellAnalysis s(testing::paper_cell());
   const auto& cases = s.evaluator.cases();
   int infeasible = 0, compared = 0;
+  std::uint64_t hits = 0;
   for (const double v : {3.0, 7.5, 9.0}) {
     const ParameterVector r = testing::parameters({v, v, v, v});
     for (const Pose& pose : cases.poses) {
@@ -119,6 +121,7 @@ TEST(Feasibility, ReportShortcutsMatchRequiredWrenchAndSolveBitForBit) {
       const detail::PoseWrench pose_wrench(s.geometry.platform(), rotation);
       TensionSolver solver;
       solver.factor(wrench_matrix(chords));
+      PolygonHint summary_hint, solve_hint;
       for (const Motion& motion : cases.motions) {
         const Vec6 expected = required_wrench(s.geometry.platform(), rotation, motion);
         const Vec6 hoisted = pose_wrench(motion);
@@ -129,12 +132,25 @@ TEST(Feasibility, ReportShortcutsMatchRequiredWrenchAndSolveBitForBit) {
         ASSERT_EQ(summary.status, d.status);
         ASSERT_EQ(summary.conflict_mask, d.conflict_mask);
         ASSERT_EQ(summary.margin, d.margin);
+        const TensionSummary warm = solver.summarise(f, loading.chord_min, loading.chord_max, summary_hint);
+        ASSERT_EQ(warm.status, d.status);
+        ASSERT_EQ(warm.conflict_mask, d.conflict_mask);
+        ASSERT_EQ(warm.margin, d.margin);
+        const TensionDistribution e = solver.solve(f, loading.chord_min, loading.chord_max, solve_hint);
+        ASSERT_EQ(e.status, d.status);
+        ASSERT_EQ(e.margin, d.margin);
+        ASSERT_EQ(e.binding_mask, d.binding_mask);
+        ASSERT_EQ(e.vertex_count, d.vertex_count);
+        for (int i = 0; i < 8; ++i) ASSERT_EQ(e.tension[i], d.tension[i]) << i;
         infeasible += d.feasible() ? 0 : 1;
         ++compared;
       }
+      if (v == 3.0) hits += summary_hint.hits();  // every case feasible there
     }
   }
   EXPECT_EQ(compared, 3 * 9216);
+  // The warm start decides most feasible cases: the walk runs only for polygons not seen lately.
+  EXPECT_GT(hits, 9 * 9216 / 10) << hits;
   EXPECT_GT(infeasible, 0);  // the fall-backs to solve() were exercised too
 }
 

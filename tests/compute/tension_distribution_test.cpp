@@ -297,6 +297,54 @@ TEST(TensionSolver, ResidualAndLimitsOnRandomFeasibleCases) {
   EXPECT_GT(infeasible, 150);
 }
 
+// A warm start never changes the answer: at random cells, wrenches that keep, change or empty the
+// polygon, random limits (sharp corners, slivers) and a hint left over from another cell.
+TEST(TensionSolver, PolygonHintGivesTheColdAnswer) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), v(0.0, 1.0);
+  PolygonHint foreign;
+  int compared = 0, feasible = 0, exact = 0;
+  std::uint64_t hits = 0;
+  for (int cell = 0; cell < 300; ++cell) {
+    RandomCase base = random_case(rng, 8, 1.0);
+    TensionSolver solver;
+    for (int draw = 0; draw < 100; ++draw) {  // a cell where the unperturbed wrench is feasible
+      ASSERT_TRUE(solver.factor(base.w));
+      if (solver.feasible(base.wrench, base.tmin, base.tmax)) break;
+      base = random_case(rng, 8, 1.0);
+    }
+    PolygonHint hint = cell % 2 == 0 ? foreign : PolygonHint();
+    CableVector tmin = base.tmin, tmax = base.tmax;
+    if (cell % 3 == 1) {
+      for (int i = 0; i < 8; ++i) tmin[i] = 100 + 4000 * v(rng), tmax[i] = tmin[i] + 2000 + 20000 * v(rng);
+    }
+    for (int step = 0; step < 40; ++step) {
+      // Small steps mostly keep the polygon's edges; every 8th step jumps.
+      const double size = step % 8 == 7 ? 0.5 : 0.01;
+      Vec6 f = base.wrench;
+      for (int i = 0; i < 6; ++i) f[i] += size * std::abs(base.wrench[2]) * u(rng);
+      const TensionDistribution cold = solver.solve(f, tmin, tmax);
+      const TensionDistribution warm = solver.solve(f, tmin, tmax, hint);
+      const TensionSummary summary = solver.summarise(f, tmin, tmax, hint);
+      ASSERT_EQ(warm.status, cold.status) << "cell " << cell << " step " << step;
+      ASSERT_EQ(summary.status, cold.status);
+      ASSERT_EQ(summary.conflict_mask, cold.conflict_mask);
+      EXPECT_NEAR(warm.margin, cold.margin, 1e-9 * 31000);
+      EXPECT_NEAR(summary.margin, cold.margin, 1e-9 * 31000);
+      for (int i = 0; i < 8; ++i) EXPECT_NEAR(warm.tension[i], cold.tension[i], 1e-9 * 31000) << i;
+      exact += warm.tension == cold.tension ? 1 : 0;
+      feasible += cold.feasible() ? 1 : 0;
+      ++compared;
+    }
+    hits += hint.hits();
+    foreign = hint;
+  }
+  EXPECT_GT(feasible, compared / 2);
+  EXPECT_LT(feasible, compared);
+  EXPECT_GT(hits, static_cast<std::uint64_t>(feasible));  // both warm calls per case mostly hit
+  EXPECT_GT(exact, compared * 99 / 100) << exact << " of " << compared;  // unless a line grazes a vertex
+}
+
 TEST(TensionSolver, MinimumNormParticularSolutionAndOrthonormalBasis) {
   std::mt19937 rng(11);
   for (const int m : {6, 7, 8, 10}) {

@@ -57,7 +57,10 @@ struct TensionSummary {
   [[nodiscard]] bool feasible() const { return status == TensionStatus::Feasible; }
 };
 
+class PolygonHint;
+
 namespace detail {
+struct HintAccess;
 // One bound line of the polygon walk: normal · λ <= offset, the normal of unit length.
 // Plain members, no initialisers: a solver is built per pose and only `count` lines are used.
 struct BoundLine {
@@ -80,6 +83,35 @@ struct BoundLines {
 };
 }  // namespace detail
 
+// Warm start for the m = n + 2 walk at one pose: the edge cycles of the last few polygons found,
+// most recent first. The next wrench's polygon usually has one of them (on the paper cell's
+// acceleration cases: the previous one 61 % of the time, one of the last four 92 %), and proving
+// that takes one dot product per bound line instead of a walk. The answer never depends on the
+// hint: edges that do not form the polygon are rejected and the walk runs. Holds no pointers; any
+// hint may be passed to any solver (one per thread).
+class PolygonHint {
+ public:
+  static constexpr int kCycles = 4;
+  void clear() { cycles_ = 0; }
+  [[nodiscard]] bool empty() const { return cycles_ == 0; }
+  // How many solves a remembered cycle decided (hits) and how many needed the walk (misses).
+  [[nodiscard]] std::uint32_t hits() const { return hits_; }
+  [[nodiscard]] std::uint32_t misses() const { return misses_; }
+
+ private:
+  friend struct detail::HintAccess;
+  struct Cycle {
+    std::array<std::int8_t, 2 * kMaxCables + 4> edge;     // line indices, increasing
+    std::array<std::int8_t, 2 * kMaxCables + 4> extreme;  // per line: the vertex farthest along it
+    std::int8_t count;                                    // edges (>= 3)
+  };
+  std::array<Cycle, kCycles> cycle_{};
+  int cycles_ = 0;      // remembered cycles, most recent first
+  int line_count_ = 0;  // bound lines of the pose they came from
+  std::uint32_t hits_ = 0;
+  std::uint32_t misses_ = 0;
+};
+
 // W factored once per pose, then solved for many wrenches (the 64 acceleration cases of a pose).
 class TensionSolver {
  public:
@@ -89,10 +121,16 @@ class TensionSolver {
   // std::invalid_argument when the wrench or the limits are not finite or have the wrong size.
   [[nodiscard]] TensionDistribution solve(const Vec6& wrench, const CableVector& tension_min,
                                           const CableVector& tension_max) const;
+  // The same answer, bit for bit, warm-started from `hint` (the previous wrench at this pose),
+  // which is updated for the next call.
+  [[nodiscard]] TensionDistribution solve(const Vec6& wrench, const CableVector& tension_min,
+                                          const CableVector& tension_max, PolygonHint& hint) const;
   // solve()'s status, margin and conflict mask, bit for bit, without filling the tensions and
   // the polygon (the full feasibility report solves 9216 cases per configuration).
   [[nodiscard]] TensionSummary summarise(const Vec6& wrench, const CableVector& tension_min,
                                          const CableVector& tension_max) const;
+  [[nodiscard]] TensionSummary summarise(const Vec6& wrench, const CableVector& tension_min,
+                                         const CableVector& tension_max, PolygonHint& hint) const;
   // Only whether a feasible τ exists (faster: no centroid). Same answer as solve().feasible().
   [[nodiscard]] bool feasible(const Vec6& wrench, const CableVector& tension_min,
                               const CableVector& tension_max) const;
@@ -109,6 +147,11 @@ class TensionSolver {
   }
 
  private:
+  TensionDistribution solve_with(const Vec6& wrench, const CableVector& tension_min,
+                                 const CableVector& tension_max, PolygonHint* hint) const;
+  TensionSummary summarise_with(const Vec6& wrench, const CableVector& tension_min,
+                                const CableVector& tension_max, PolygonHint* hint) const;
+
   Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxCables, 6> pseudo_inverse_;  // W⁺ (m x 6)
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCables, kMaxCables> null_basis_;
   // m = n + 2: the bound lines in angular order, fixed per pose so that each wrench costs one
