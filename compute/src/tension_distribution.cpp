@@ -218,8 +218,9 @@ struct WalkResult {
 };
 
 inline Vec2 meet(const BoundLine& a, double ca, const BoundLine& b, double cb) {
-  const double det = cross2(a.normal, b.normal);
-  return Vec2((ca * b.normal.y() - cb * a.normal.y()) / det, (a.normal.x() * cb - b.normal.x() * ca) / det);
+  const double inverse = 1.0 / cross2(a.normal, b.normal);
+  return Vec2((ca * b.normal.y() - cb * a.normal.y()) * inverse,
+              (a.normal.x() * cb - b.normal.x() * ca) * inverse);
 }
 
 // The edge walk: lines in angular order, each new line trims the chain of edges from both ends
@@ -289,7 +290,8 @@ struct HintAccess {
   // consecutive pair of edges turns left by less than π (so the polygon is bounded), each edge has
   // non-negative length, and every bound line holds at the vertex farthest along its normal (the
   // vertex whose edges bracket it in angle), all within the walk's tolerance. Then the polygon is
-  // the intersection of all the half-planes, which is what the walk computes.
+  // the intersection of all the half-planes, which is what the walk computes. The edges' own lines
+  // hold by construction and the box lines lie outside every strip, so neither is checked.
   static bool polygon(const Cycle& cycle, const LineSet& set, const double* offset, double eps,
                       WalkResult& out) {
     const int c = cycle.count;
@@ -309,8 +311,9 @@ struct HintAccess {
       ok &= n.x() * step.y() - n.y() * step.x() >= -eps;  // along the edge, counter-clockwise
     }
     if (!ok) return false;
-    for (int k = 0; k < set.count; ++k) {
-      const Vec2& v = out.vertex[static_cast<std::size_t>(cycle.extreme[static_cast<std::size_t>(k)])];
+    for (int q = 0; q < cycle.checks; ++q) {
+      const int k = cycle.check_line[static_cast<std::size_t>(q)];
+      const Vec2& v = out.vertex[static_cast<std::size_t>(cycle.check_vertex[static_cast<std::size_t>(q)])];
       ok &= line(k).normal.dot(v) <= offset[k] + eps;
     }
     out.count = c;
@@ -341,11 +344,15 @@ struct HintAccess {
       cycle.edge[static_cast<std::size_t>(j)] = static_cast<std::int8_t>(w.edge[static_cast<std::size_t>(j)]);
     }
     // Lines before the first edge or after the last are bracketed by the closing vertex.
-    int next = 0, vertex = w.count - 1;
+    int next = 0, vertex = w.count - 1, checks = 0;
     for (int k = 0; k < set.count; ++k) {
+      const bool is_edge = next < w.count && w.edge[static_cast<std::size_t>(next)] == k;
       while (next < w.count && w.edge[static_cast<std::size_t>(next)] <= k) vertex = next++;
-      cycle.extreme[static_cast<std::size_t>(k)] = static_cast<std::int8_t>(vertex);
+      if (is_edge || set.lines[static_cast<std::size_t>(k)].cable < 0) continue;
+      cycle.check_line[static_cast<std::size_t>(checks)] = static_cast<std::int8_t>(k);
+      cycle.check_vertex[static_cast<std::size_t>(checks++)] = static_cast<std::int8_t>(vertex);
     }
+    cycle.checks = static_cast<std::int8_t>(checks);
   }
 };
 }  // namespace detail

@@ -101,9 +101,12 @@ class PolygonHint {
  private:
   friend struct detail::HintAccess;
   struct Cycle {
-    std::array<std::int8_t, 2 * kMaxCables + 4> edge;     // line indices, increasing
-    std::array<std::int8_t, 2 * kMaxCables + 4> extreme;  // per line: the vertex farthest along it
-    std::int8_t count;                                    // edges (>= 3)
+    std::array<std::int8_t, 2 * kMaxCables + 4> edge;  // line indices, increasing
+    // The cable lines that are not edges, each with the vertex farthest along its normal.
+    std::array<std::int8_t, 2 * kMaxCables> check_line;
+    std::array<std::int8_t, 2 * kMaxCables> check_vertex;
+    std::int8_t count;   // edges (>= 3)
+    std::int8_t checks;  // entries of check_line
   };
   std::array<Cycle, kCycles> cycle_{};
   int cycles_ = 0;      // remembered cycles, most recent first
