@@ -260,6 +260,12 @@ const Contact* find_contact(const InterferenceResult& result, ContactKind kind, 
   });
   return it == result.contacts.end() ? nullptr : &*it;
 }
+// The pointer would dangle (AddressSanitizer found two such uses): keep the result in a variable.
+const Contact* find_contact(const InterferenceResult&& result, ContactKind kind, int first,
+                            int second) = delete;
+bool has_contact(const InterferenceResult& result, ContactKind kind, int first, int second) {
+  return find_contact(result, kind, first, second) != nullptr;
+}
 
 int count_kind(const InterferenceResult& result, ContactKind kind) {
   return static_cast<int>(std::count_if(result.contacts.begin(), result.contacts.end(),
@@ -401,7 +407,7 @@ TEST(Interference, CablesSharingAnExitPointOrAnAnchorAreExempt) {
   }
   cell.cables[1].exit_point = cell.cables[0].exit_point;  // now they really share it
   const InterferenceChecker sharing(cell, CellGeometry(cell));
-  EXPECT_EQ(find_contact(sharing.check(chords, pose), ContactKind::CableCable, 0, 1), nullptr);
+  EXPECT_FALSE(has_contact(sharing.check(chords, pose), ContactKind::CableCable, 0, 1));
   auto cell2 = testing::paper_cell();
   cell2.cables[1].anchor = cell2.cables[0].anchor;
   const CellGeometry geometry2(cell2);
@@ -495,12 +501,11 @@ TEST(Interference, PlatformAgainstACylinderObstacle) {
 
   cell.analysis.obstacle_clearance = 0;
   const InterferenceChecker tight(cell, geometry);
-  EXPECT_EQ(find_contact(tight.check(cable_chords(geometry, uniform_r(4), pose), pose),
-                         ContactKind::PlatformObstacle, -1, 0),
-            nullptr);
+  EXPECT_FALSE(has_contact(tight.check(cable_chords(geometry, uniform_r(4), pose), pose),
+                           ContactKind::PlatformObstacle, -1, 0));
   const Pose into = pose_of(0.7, -1, 1);
-  const Contact* o = find_contact(tight.check(cable_chords(geometry, uniform_r(4), into), into),
-                                  ContactKind::PlatformObstacle, -1, 0);
+  const InterferenceResult inside = tight.check(cable_chords(geometry, uniform_r(4), into), into);
+  const Contact* o = find_contact(inside, ContactKind::PlatformObstacle, -1, 0);
   ASSERT_NE(o, nullptr);
   EXPECT_LT(o->clearance, 0.0);
   EXPECT_NEAR(o->clearance, -0.2, 1e-3);
@@ -532,7 +537,8 @@ TEST(Interference, CableThroughAnObstacleMesh) {
   cell.building.obstacles = {aligned};
   cell.analysis.obstacle_clearance = 0.1;
   const InterferenceChecker near(cell, CellGeometry(cell));
-  const Contact* n = find_contact(near.check(chords, pose), ContactKind::CableObstacle, 2, 0);
+  const InterferenceResult near_result = near.check(chords, pose);
+  const Contact* n = find_contact(near_result, ContactKind::CableObstacle, 2, 0);
   ASSERT_NE(n, nullptr);
   EXPECT_NEAR(n->clearance, 0.05 - 0.1 - kCableRadius, 1e-6);
 }
@@ -629,13 +635,13 @@ TEST(Interference, AnchorOnTheSurfaceExemptsAShortPiece) {
   // Leaving the face at 10°: free of the platform.
   chords =
       with_exit_point(chords, geometry, pose, 0, b1 + 5.0 * Vec3(0, std::sin(deg(10)), std::cos(deg(10))));
-  EXPECT_EQ(find_contact(checker.check(chords, pose), ContactKind::CablePlatform, 0, -1), nullptr);
+  EXPECT_FALSE(has_contact(checker.check(chords, pose), ContactKind::CablePlatform, 0, -1));
   // Leaving at 2°: it rubs along the face.
   chords = with_exit_point(chords, geometry, pose, 0, b1 + 5.0 * Vec3(0, std::sin(deg(2)), std::cos(deg(2))));
-  EXPECT_NE(find_contact(checker.check(chords, pose), ContactKind::CablePlatform, 0, -1), nullptr);
+  EXPECT_TRUE(has_contact(checker.check(chords, pose), ContactKind::CablePlatform, 0, -1));
   // Going into the cube and out through the far side.
   chords = with_exit_point(chords, geometry, pose, 0, b1 + Vec3(0, -5, 3));
-  EXPECT_NE(find_contact(checker.check(chords, pose), ContactKind::CablePlatform, 0, -1), nullptr);
+  EXPECT_TRUE(has_contact(checker.check(chords, pose), ContactKind::CablePlatform, 0, -1));
 }
 
 TEST(Interference, MissingMeshThrowsNamingTheFile) {

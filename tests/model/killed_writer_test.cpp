@@ -96,19 +96,21 @@ TEST_F(KilledWriter, PreviousFileIsAlwaysIntactAndParseable) {
   int replaced = 0;
   for (int trial = 0; trial < kTrials; ++trial) {
     const bool whole_save = trial % 2 == 0;
-    // The child says when it starts writing, so that the delay does not include the fork.
+    // The child says when its first write is done, so that the delay includes neither the fork
+    // nor the child's first touches of the parent's pages (copy-on-write faults; under
+    // AddressSanitizer they took longer than a whole write, and no kill landed mid-write).
     int ready[2];
     ASSERT_EQ(::pipe(ready), 0);
     const pid_t child = ::fork();
     ASSERT_GE(child, 0) << "fork failed";
     if (child == 0) {
       ::close(ready[0]);
-      if (::write(ready[1], "w", 1) != 1) ::_exit(4);
       // The writer: alternate between the two cells until killed.
       for (int k = 1;; ++k) {
         const bool ok = whole_save ? save_cell(k % 2 == 1 ? second : first, file)
                                    : write_file_atomically(file, texts[k % 2]);
         if (!ok) ::_exit(3);
+        if (k == 1 && ::write(ready[1], "w", 1) != 1) ::_exit(4);
       }
     }
     ::close(ready[1]);
@@ -129,16 +131,16 @@ TEST_F(KilledWriter, PreviousFileIsAlwaysIntactAndParseable) {
     const bool is_first = *loaded.value == first_read;
     const bool is_second = *loaded.value == second_read;
     EXPECT_TRUE(is_first || is_second) << "trial " << trial << ": name " << loaded.value->name;
-    if (is_second) ++replaced;
+    if (is_first) ++replaced;  // the second write (back to the first cell) completed before the kill
     mid_write_kills += remove_leftovers(file);
-    // Start every trial from the first cell so that "replaced" counts completed saves.
+    // Start every trial from the first cell (the child's first write replaces it).
     ASSERT_TRUE(write_file_atomically(file, texts[0], &error)) << error;
   }
   // The test only means something if kills did land in the middle of a save, and if some
   // saves did complete before the kill.
   EXPECT_GE(mid_write_kills, 5) << "kills that left a temporary file behind (save " << save_us
                                 << " µs, write " << write_us << " µs)";
-  EXPECT_GE(replaced, 1) << "trials where the writer completed a save";
+  EXPECT_GE(replaced, 1) << "trials where the writer completed a save after its first";
 }
 
 }  // namespace
