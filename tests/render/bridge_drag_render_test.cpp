@@ -13,6 +13,7 @@
 #include <QTest>
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 
 namespace cablecell::widgets {
@@ -109,8 +110,8 @@ TEST_F(BridgeDragRender, DraggingABaseMovesItsParameterAndItsPixels) {
             << " ms, worst " << worst_ms << " ms over " << kSteps << " moves\n";
   RecordProperty("drag_update_mean_ms", std::to_string(total_ms / kSteps));
 
-  // The drag ends two metres inwards (the linear screen mapping is exact at the press point, a
-  // few percent off two metres away in perspective).
+  // The drag ends about two metres inwards: the point grabbed on the box's surface (not its
+  // centre, whose image the mouse followed) stays under the cursor.
   EXPECT_NEAR(document_.cell().parameters[0].initial, 5.0, 0.2);
   EXPECT_EQ(document_.undoStack()->count(), 1);
   EXPECT_NE(view_.scene().cableColors(), colors_before);
@@ -126,6 +127,42 @@ TEST_F(BridgeDragRender, DraggingABaseMovesItsParameterAndItsPixels) {
   EXPECT_DOUBLE_EQ(document_.cell().parameters[0].initial, 3.0);
   const QImage undone = view_.grabImage();
   EXPECT_LT(change_around(before, undone, *press), 60) << "undo puts the base back";
+}
+
+TEST_F(BridgeDragRender, TheGrabbedPointStaysUnderTheCursorAlongALongDrag) {
+  open(testing::paper_cell());
+  const Vec3 centre = base_centre(0);
+  const auto press = view_.widgetPosition(centre);
+  const auto far = view_.widgetPosition(centre + 4.5 * Vec3::UnitX());
+  ASSERT_TRUE(press && far);
+  // What the linearisation at the press would have given, for the report below.
+  const Vec3 reference = base_reference_point(document_.cell(), 0, document_.parameterValues());
+  const QPointF screen_per_metre =
+      *view_.widgetPosition(reference + Vec3::UnitX()) - *view_.widgetPosition(reference);
+
+  send(QEvent::MouseButtonPress, *press, Qt::LeftButton, Qt::LeftButton);
+  ASSERT_TRUE(view_.bridgeDrag().has_value());
+  ASSERT_TRUE(view_.bridgeDrag()->grabPoint().has_value());
+  const Vec3 grab = *view_.bridgeDrag()->grabPoint();
+  const double start = document_.cell().parameters[0].initial;
+  double worst_px = 0;
+  constexpr int kSteps = 15;
+  for (int step = 1; step <= kSteps; ++step) {
+    const QPointF at = *press + (*far - *press) * (static_cast<double>(step) / kSteps);
+    send(QEvent::MouseMove, at, Qt::NoButton, Qt::LeftButton);
+    // Base 1's drive is s = r1: the grabbed point travelled r1 - start along x.
+    const auto shown =
+        view_.widgetPosition(grab + (document_.cell().parameters[0].initial - start) * Vec3::UnitX());
+    ASSERT_TRUE(shown.has_value());
+    worst_px = std::max(worst_px, std::hypot(shown->x() - at.x(), shown->y() - at.y()));
+  }
+  send(QEvent::MouseButtonRelease, *far, Qt::LeftButton, Qt::NoButton);
+  const double linearised = start + parameter_change(*far - *press, screen_per_metre, 1.0);
+  std::cout << "4.5 m drag: r1 " << document_.cell().parameters[0].initial
+            << " m (the linearisation at the press: " << linearised << " m); grabbed point at most "
+            << worst_px << " px from the cursor\n";
+  EXPECT_LT(worst_px, 0.5);
+  EXPECT_EQ(document_.undoStack()->count(), 1);
 }
 
 TEST_F(BridgeDragRender, AClickOnABaseWithoutMotionSelectsIt) {

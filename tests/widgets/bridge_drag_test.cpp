@@ -169,6 +169,50 @@ TEST_F(BridgeDragEdit, TwoDragsAreTwoStepsAndADragBackToTheStartIsNoEdit) {
   EXPECT_FALSE(document_.undoStack()->canUndo()) << "a drag back to the start leaves no step";
 }
 
+TEST(ClosestCoordinateOnLine, WhereTheMouseRayPassesClosestToTheAxisLine) {
+  using model::Vec3;
+  // The x axis through (1, 2, 3); a ray straight down through x = 4, one metre off the line in y.
+  const Vec3 point(1, 2, 3);
+  EXPECT_DOUBLE_EQ(*closest_coordinate_on_line(point, Vec3::UnitX(), {Vec3(4, 3, 10), Vec3(0, 0, -2)}), 3.0);
+  // A slanted ray, seen from the side: it crosses the line at x = -1.5.
+  const auto slanted =
+      closest_coordinate_on_line(point, Vec3::UnitX(), {Vec3(-1.5, 2 - 5, 3 + 5), Vec3(0, 1, -1)});
+  ASSERT_TRUE(slanted.has_value());
+  EXPECT_NEAR(*slanted, -2.5, 1e-12);
+  // A ray along the line has no closest point.
+  EXPECT_FALSE(closest_coordinate_on_line(point, Vec3::UnitX(), {Vec3(0, 0, 0), Vec3(3, 0, 0)}).has_value());
+}
+
+TEST_F(BridgeDragEdit, WithAGrabPointTheMouseRayIsProjectedOnItsLine) {
+  using model::Vec3;
+  auto drag = BridgeDrag::start(document_, target_, {100, 100}, {20, 0});
+  ASSERT_TRUE(drag.has_value());
+  // Without a grab point a ray changes nothing.
+  EXPECT_DOUBLE_EQ(drag->moveTo(ViewRay{Vec3(0, 0, 20), Vec3(0, 0, -1)}), 3.0);
+  // Base 1 grabbed 0.3 m above its reference point at r1 = 3 (x = -8); a ray from a camera in
+  // front and above through x = -6.25 on that line: r1 = 4.75, however far the camera is.
+  const Vec3 grab = target_.reference + Vec3(0, 0, 0.3);
+  drag->setGrabPoint(grab);
+  const Vec3 on_line = grab + 1.75 * Vec3::UnitX();
+  const Vec3 camera(-2, -40, 25);
+  EXPECT_NEAR(drag->moveTo(ViewRay{camera, on_line - camera}), 4.75, 1e-12);
+  EXPECT_NEAR(r1(), 4.75, 1e-12);
+  // Clamped to the limits like any move; one undo step.
+  EXPECT_DOUBLE_EQ(drag->moveTo(ViewRay{camera, (grab + 30.0 * Vec3::UnitX()) - camera}), 8.0);
+  // A ray parallel to the bridge keeps the value in force.
+  EXPECT_DOUBLE_EQ(drag->moveTo(ViewRay{camera, Vec3::UnitX()}), 8.0);
+  EXPECT_EQ(document_.undoStack()->count(), 1);
+
+  // Base 2 runs the other way (s = 22 - r2): the same motion in x lowers r2.
+  const auto base2 =
+      bridge_drag_target(document_.cell(), {ElementKind::Base, "base-2"}, document_.parameterValues());
+  ASSERT_TRUE(base2.has_value());
+  auto other = BridgeDrag::start(document_, *base2, {0, 0}, {-20, 0});
+  ASSERT_TRUE(other.has_value());
+  other->setGrabPoint(base2->reference);
+  EXPECT_NEAR(other->moveTo(ViewRay{camera, (base2->reference - 2.0 * Vec3::UnitX()) - camera}), 5.0, 1e-12);
+}
+
 TEST_F(BridgeDragEdit, AnAxisSeenEndOnRefusesTheDrag) {
   EXPECT_FALSE(BridgeDrag::start(document_, target_, {0, 0}, {1.0, 1.0}).has_value());
   EXPECT_TRUE(BridgeDrag::start(document_, target_, {0, 0}, {3.0, 0.0}).has_value());

@@ -121,10 +121,34 @@ BridgeDrag::BridgeDrag(CellDocument& document, const BridgeDragTarget& target, c
       value_(start_value),
       drag_id_(drag_id) {}
 
+std::optional<double> closest_coordinate_on_line(const model::Vec3& point, const model::Vec3& axis,
+                                                 const ViewRay& ray) {
+  // The two lines' closest points (axis unit): t = (b e - c d) / (c - b²) with b = a·u,
+  // c = u·u, d = a·w, e = u·w, w = point - origin.
+  const model::Vec3 w = point - ray.origin;
+  const double b = axis.dot(ray.direction), c = ray.direction.dot(ray.direction);
+  const double d = axis.dot(w), e = ray.direction.dot(w);
+  const double denominator = c - b * b;
+  // Parallel within ~0.1°: the coordinate would jump to infinity.
+  if (!(denominator > 1e-6 * c) || !std::isfinite(denominator)) return std::nullopt;
+  const double t = (b * e - c * d) / denominator;
+  return std::isfinite(t) ? std::optional<double>(t) : std::nullopt;
+}
+
+double BridgeDrag::moveTo(const ViewRay& ray, QString* error) {
+  if (!grab_) return value_;
+  const auto travel = closest_coordinate_on_line(*grab_, target_.axis, ray);
+  if (!travel) return value_;
+  return setValue(start_value_ + (target_.direction == 0 ? 0.0 : *travel / target_.direction), error);
+}
+
 double BridgeDrag::moveTo(const QPointF& position, QString* error) {
-  const double wanted =
-      std::clamp(start_value_ + parameter_change(position - press_, screen_per_metre_, target_.direction),
-                 target_.lower, target_.upper);
+  return setValue(start_value_ + parameter_change(position - press_, screen_per_metre_, target_.direction),
+                  error);
+}
+
+double BridgeDrag::setValue(double requested, QString* error) {
+  const double wanted = std::clamp(requested, target_.lower, target_.upper);
   if (wanted == value_) return value_;
   const auto& parameter = document_->cell().parameters[target_.parameter];
   if (document_->setProperty({ElementKind::Parameter, parameter.id}, QStringLiteral("initial"), wanted, error,

@@ -41,6 +41,17 @@ std::optional<BridgeDragTarget> bridge_drag_target(const model::Cell& cell, cons
 // the element's image by the displacement's component along the axis image.
 double parameter_change(const QPointF& displacement, const QPointF& screen_per_metre, double direction);
 
+// The line of sight under the mouse: from the camera through the widget position, in world.
+struct ViewRay {
+  model::Vec3 origin;
+  model::Vec3 direction;  // not necessarily unit
+};
+
+// Where `ray` passes closest to the line through `point` along `axis` (unit): the coordinate
+// along that line, in metres from `point`. Nothing when the ray runs parallel to the line.
+std::optional<double> closest_coordinate_on_line(const model::Vec3& point, const model::Vec3& axis,
+                                                 const ViewRay& ray);
+
 class BridgeDrag {
  public:
   // Below this many pixels per metre the axis is seen end on and a drag would jump: refused.
@@ -54,6 +65,15 @@ class BridgeDrag {
   // (the previous one when the document refused the value; `error` then says why).
   double moveTo(const QPointF& position, QString* error = nullptr);
 
+  // Exact in perspective: the grabbed world point (what the press hit) travels along the axis
+  // to where the mouse ray passes closest to its line, so it stays under the cursor wherever
+  // the linearisation at the press would drift. Once set, moveTo(ray) is used by the view.
+  void setGrabPoint(const model::Vec3& grab) { grab_ = grab; }
+  [[nodiscard]] const std::optional<model::Vec3>& grabPoint() const { return grab_; }
+  // As moveTo(position), for the mouse ray; without a grab point, or for a ray parallel to the
+  // axis, nothing changes.
+  double moveTo(const ViewRay& ray, QString* error = nullptr);
+
   [[nodiscard]] const BridgeDragTarget& target() const { return target_; }
   [[nodiscard]] double startValue() const { return start_value_; }
   [[nodiscard]] double value() const { return value_; }
@@ -64,6 +84,7 @@ class BridgeDrag {
  private:
   BridgeDrag(CellDocument& document, const BridgeDragTarget& target, const QPointF& press,
              const QPointF& screen_per_metre, double start_value, int drag_id);
+  double setValue(double wanted, QString* error);
 
   CellDocument* document_;  // outlives the drag (the view holds both)
   BridgeDragTarget target_;
@@ -72,6 +93,7 @@ class BridgeDrag {
   double start_value_;
   double value_;
   int drag_id_;
+  std::optional<model::Vec3> grab_;
 };
 
 }  // namespace cablecell::widgets

@@ -130,6 +130,8 @@ bool CellView::startBridgeDrag(const QPointF& widget_position) {
   if (!at || !ahead) return false;
   drag_ = BridgeDrag::start(*document_, *target, widget_position, *ahead - *at);
   if (!drag_) return false;
+  // The point the press hit stays under the cursor (the mouse ray re-projected on its line).
+  if (const auto& grab = scene_->lastPickPoint()) drag_->setGrabPoint(*grab);
   drag_pressed_ = pressed;
   return true;
 }
@@ -156,7 +158,12 @@ bool CellView::eventFilter(QObject* watched, QEvent* event) {
       auto* mouse = static_cast<QMouseEvent*>(event);
       QElapsedTimer timer;
       timer.start();
-      drag_->moveTo(mouse->position());
+      const auto ray = viewRay(mouse->position());
+      if (drag_->grabPoint() && ray) {
+        drag_->moveTo(*ray);
+      } else {
+        drag_->moveTo(mouse->position());
+      }
       last_drag_update_ms_ = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
       return true;
     }
@@ -333,6 +340,15 @@ ElementRef CellView::pickAt(const QPoint& widget_position) {
   const int x = static_cast<int>(std::lround(widget_position.x() * ratio));
   const int y = height - 1 - static_cast<int>(std::lround(widget_position.y() * ratio));
   return scene_->pick(x, y);
+}
+
+std::optional<ViewRay> CellView::viewRay(const QPointF& widget_position) const {
+  if (!gl_) return std::nullopt;
+  const double ratio = gl_->devicePixelRatioF();
+  const double height = gl_->height() * ratio;
+  const auto ray = scene_->viewRay(widget_position.x() * ratio, height - 1 - widget_position.y() * ratio);
+  if (!ray) return std::nullopt;
+  return ViewRay{(*ray)[0], (*ray)[1]};
 }
 
 std::optional<QPointF> CellView::widgetPosition(const model::Vec3& world) const {

@@ -76,6 +76,8 @@ class CellView : public QWidget {
   ElementRef pickAt(const QPoint& widget_position);
   // World point to widget position (logical pixels), for tests.
   std::optional<QPointF> widgetPosition(const model::Vec3& world) const;
+  // The line of sight under a widget position (logical pixels); nothing without OpenGL.
+  std::optional<ViewRay> viewRay(const QPointF& widget_position) const;
 
   // Shows `state` until clearDisplayOverride(); edits of the cell keep it until then.
   void setDisplayOverride(const DisplayOverride& state);

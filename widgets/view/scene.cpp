@@ -10,6 +10,7 @@
 #include <vtkCoordinate.h>
 #include <vtkCubeSource.h>
 #include <vtkCylinderSource.h>
+#include <vtkInteractorObserver.h>
 #include <vtkLineSource.h>
 #include <vtkLookupTable.h>
 #include <vtkMatrix4x4.h>
@@ -797,8 +798,21 @@ void CellScene::updateHighlight() {
 ElementRef CellScene::pick(int display_x, int display_y) {
   vtkNew<vtkCellPicker> picker;
   picker->SetTolerance(0.004);
+  last_pick_point_.reset();
   if (!picker->Pick(display_x, display_y, 0.0, renderer_)) return {};
+  const double* p = picker->GetPickPosition();
+  last_pick_point_ = Vec3(p[0], p[1], p[2]);
   return elementOf(picker->GetViewProp());
+}
+
+std::optional<std::array<Vec3, 2>> CellScene::viewRay(double display_x, double display_y) const {
+  if (!renderer_->GetRenderWindow()) return std::nullopt;
+  double near_point[4], far_point[4];
+  vtkInteractorObserver::ComputeDisplayToWorld(renderer_, display_x, display_y, 0.0, near_point);
+  vtkInteractorObserver::ComputeDisplayToWorld(renderer_, display_x, display_y, 1.0, far_point);
+  const Vec3 a(near_point[0], near_point[1], near_point[2]), b(far_point[0], far_point[1], far_point[2]);
+  if (!a.allFinite() || !b.allFinite() || (b - a).norm() == 0) return std::nullopt;
+  return std::array<Vec3, 2>{a, b - a};
 }
 
 ElementRef CellScene::elementOf(vtkProp* prop) const {

@@ -99,6 +99,11 @@ class CellScene {
 
   // The element under a display position (VTK pixels, origin bottom left); None for nothing.
   ElementRef pick(int display_x, int display_y);
+  // The world point the last pick hit (nothing when it hit nothing).
+  [[nodiscard]] const std::optional<model::Vec3>& lastPickPoint() const { return last_pick_point_; }
+  // The line of sight through a display position (VTK pixels, origin bottom left): origin on
+  // the near plane, direction towards the far plane. Nothing without a render window.
+  [[nodiscard]] std::optional<std::array<model::Vec3, 2>> viewRay(double display_x, double display_y) const;
   [[nodiscard]] ElementRef elementOf(vtkProp* prop) const;
 
   void setCameraView(CameraView view);
@@ -164,6 +169,7 @@ class CellScene {
   std::unique_ptr<compute::InterferenceChecker> interference_;
   std::vector<compute::Contact> contacts_;
   bool camera_placed_ = false;
+  std::optional<model::Vec3> last_pick_point_;
 };
 
 }  // namespace cablecell::widgets
