@@ -92,6 +92,25 @@ TEST(HandleRepresentation, ItsCornersGiveBackTheBoxItWasPlacedOn) {
   EXPECT_TRUE(back.size.isApprox(box.size, 1e-9)) << back.size.transpose();
 }
 
+TEST(HandleRepresentation, AFlatWorkspaceAxisIsShownThickAndStaysFlat) {
+  model::Cell cell = testing::paper_cell();
+  cell.performance.z = {1.5, 1.5, 1};  // one sample: min == max
+  const auto target = *handle_target(cell, {ElementKind::Performance, {}});
+  EXPECT_EQ(target.box.size.z(), 0.0);
+  vtkNew<vtkBoxRepresentation> representation;
+  place_representation(*representation, target.box);
+  const HandleBox shown = box_from_corners(representation_corners(*representation), target.box.axes);
+  ASSERT_TRUE(shown.center.allFinite() && shown.size.allFinite());
+  EXPECT_NEAR(shown.size.z(), kMinimumHandleSize, 1e-12);
+  // Read back as it is shown, the axis only moves: min == max again, at the box's centre.
+  HandleBox raised = shown;
+  raised.center.z() += 0.5;
+  const model::Cell after = apply_handle_box(cell, target, raised);
+  EXPECT_DOUBLE_EQ(after.performance.z.min, 2.0);
+  EXPECT_DOUBLE_EQ(after.performance.z.max, 2.0);
+  EXPECT_EQ(after.performance.x, cell.performance.x);
+}
+
 TEST(ApplyHandleBox, AFaceDragResizesABoxObstacleAndTheOppositeFaceStays) {
   const model::Cell cell = cell_with_obstacles();
   const auto target = *handle_target(cell, {ElementKind::Obstacle, "box-1"});

@@ -335,8 +335,11 @@ model::Cell apply_handle_box(const model::Cell& cell, const HandleTarget& target
 void place_representation(vtkBoxRepresentation& representation, const HandleBox& box) {
   // PlaceWidget pads by the place factor (0.5 by default): 1 puts the handle on the box itself.
   representation.SetPlaceFactor(1.0);
-  double bounds[6] = {-0.5 * box.size.x(), 0.5 * box.size.x(),  -0.5 * box.size.y(),
-                      0.5 * box.size.y(),  -0.5 * box.size.z(), 0.5 * box.size.z()};
+  // A flat box (a performance axis with one sample) would give the representation faces without
+  // a normal: it is shown with the minimum thickness, which apply_handle_box flattens again.
+  const Vec3 size = box.size.cwiseMax(Vec3::Constant(kMinimumHandleSize));
+  double bounds[6] = {-0.5 * size.x(), 0.5 * size.x(),  -0.5 * size.y(),
+                      0.5 * size.y(),  -0.5 * size.z(), 0.5 * size.z()};
   representation.PlaceWidget(bounds);
   vtkNew<vtkMatrix4x4> matrix;
   for (int r = 0; r < 3; ++r) {

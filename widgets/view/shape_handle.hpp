@@ -73,8 +73,9 @@ std::array<model::Vec3, 2> building_contents(const model::Cell& cell);
 model::Cell apply_handle_box(const model::Cell& cell, const HandleTarget& target, const HandleBox& wanted,
                              HandleBox* applied = nullptr, QString* clamp_note = nullptr);
 
-// The representation placed on `box` (place factor 1, the box's axes by its transform), and its
-// corners read back. VTK without a render window: testable offscreen.
+// The representation placed on `box` (place factor 1, the box's axes by its transform; an edge
+// under kMinimumHandleSize shown at that size), and its corners read back. VTK without a render
+// window: testable offscreen.
 void place_representation(vtkBoxRepresentation& representation, const HandleBox& box);
 std::array<model::Vec3, 8> representation_corners(vtkBoxRepresentation& representation);
 
