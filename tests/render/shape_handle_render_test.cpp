@@ -19,6 +19,7 @@
 #include <QSignalSpy>
 #include <QTest>
 
+#include <algorithm>
 #include <functional>
 #include <iostream>
 #include <utility>
@@ -52,9 +53,14 @@ class ShapeHandleRender : public ::testing::Test {
   // Press at `from`, move in `steps` to `to`, release: a drag as the user makes it.
   void drag(const QPointF& from, const QPointF& to, int steps = 12) {
     send(QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
-    for (int step = 1; step <= steps; ++step)
+    move_ms_total_ = move_ms_worst_ = 0;
+    for (int step = 1; step <= steps; ++step) {
       send(QEvent::MouseMove, from + (to - from) * (static_cast<double>(step) / steps), Qt::NoButton,
            Qt::LeftButton);
+      move_ms_total_ += view_.lastHandleUpdateMilliseconds();
+      move_ms_worst_ = std::max(move_ms_worst_, view_.lastHandleUpdateMilliseconds());
+    }
+    moves_ = steps;
     send(QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton);
   }
 
@@ -94,6 +100,8 @@ class ShapeHandleRender : public ::testing::Test {
 
   CellDocument document_;
   CellView view_;
+  double move_ms_total_ = 0, move_ms_worst_ = 0;  // handle updates of the last drag()
+  int moves_ = 1;
 };
 
 model::Cell cell_with_box() {
@@ -119,8 +127,8 @@ TEST_F(ShapeHandleRender, DraggingAFaceHandleResizesTheObstacleAsOneUndoStep) {
   ASSERT_TRUE(press && to);
   drag(*press, *to);
   EXPECT_FALSE(view_.handleDrag().has_value());
-  std::cout << "handle move (edit + scene rebuild), paper cell: " << view_.lastHandleUpdateMilliseconds()
-            << " ms\n";
+  std::cout << "handle move (edit + scene rebuild), paper cell and one box: mean " << move_ms_total_ / moves_
+            << " ms, worst " << move_ms_worst_ << " ms over " << moves_ << " moves\n";
 
   // vtkBoxRepresentation moves a face by the mouse motion taken in the view plane at the
   // handle's depth, along the face normal: in this oblique view that is less than the metre
