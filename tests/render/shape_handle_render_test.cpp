@@ -7,6 +7,8 @@
 #include "paper_cell.hpp"
 #include "widgets/analysis/trajectory_analysis.hpp"
 #include "widgets/document/cell_document.hpp"
+#include "widgets/main_window/main_window.hpp"
+#include "widgets/tree/cell_tree.hpp"
 #include "widgets/view/cell_view.hpp"
 #include "widgets/view/shape_handle.hpp"
 #include "widgets/view/vtk_opengl_widget.hpp"
@@ -15,6 +17,7 @@
 #include <vtkInteractorObserver.h>
 #include <vtkRenderer.h>
 
+#include <QListWidget>
 #include <QMouseEvent>
 #include <QSignalSpy>
 #include <QTest>
@@ -213,6 +216,47 @@ TEST_F(ShapeHandleRender, ARefusedWorkspaceHeightIsNotAppliedAndItsReasonIsSigna
   EXPECT_EQ(document_.undoStack()->count(), 1);
   document_.undoStack()->undo();
   EXPECT_DOUBLE_EQ(document_.cell().performance.z.max, 2.5);
+}
+
+TEST(ShapeHandleWindow, SelectingInTheTreeShowsTheHandleAndARefusalReachesTheLog) {
+  MainWindow window;
+  window.askSaveChanges = [] { return QMessageBox::Discard; };
+  window.document()->reset(testing::paper_cell(), {});
+  window.resize(1280, 900);
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  CellView* view = window.view();
+  ASSERT_TRUE(view->hasOpenGL());
+  window.tree()->selectElement({ElementKind::Performance, {}});
+  ASSERT_TRUE(view->handleShown());
+  ASSERT_FALSE(view->grabImage().isNull());
+  const Vec3 top(0, -1, 2.5);
+  const auto press = view->widgetPosition(top);
+  const auto to = view->widgetPosition(top + Vec3(0, 0, 6));
+  ASSERT_TRUE(press && to);
+  QWidget* gl = view->glWidget();
+  const auto send = [gl](QEvent::Type type, const QPointF& at, Qt::MouseButton button,
+                         Qt::MouseButtons buttons) {
+    QMouseEvent event(type, at, gl->mapToGlobal(at), button, buttons, Qt::NoModifier);
+    QApplication::sendEvent(gl, &event);
+  };
+  send(QEvent::MouseButtonPress, *press, Qt::LeftButton, Qt::LeftButton);
+  for (int step = 1; step <= 24; ++step)
+    send(QEvent::MouseMove, *press + (*to - *press) * (step / 24.0), Qt::NoButton, Qt::LeftButton);
+  send(QEvent::MouseButtonRelease, *to, Qt::LeftButton, Qt::NoButton);
+  EXPECT_GT(window.document()->cell().performance.z.max, 3.0);
+  EXPECT_LT(window.document()->cell().performance.z.max, 6.3);
+  EXPECT_EQ(window.document()->undoStack()->count(), 1);
+  // The tree kept the selection through the rebuilds of the drag, and the log names the rule.
+  EXPECT_EQ(window.tree()->selectedElement(), (ElementRef{ElementKind::Performance, {}}));
+  int refusals = 0;
+  for (int row = 0; row < window.logList()->count(); ++row) {
+    const QString line = window.logList()->item(row)->text();
+    if (line.contains(QStringLiteral("  Refused: ")) &&
+        line.contains(QStringLiteral("exit point must be above the highest platform position")))
+      ++refusals;
+  }
+  EXPECT_EQ(refusals, 1) << "once per drag";
 }
 
 TEST_F(ShapeHandleRender, TheROptMarkersAreDrawnOnTheBridgesBlueThenGreyWhenStale) {

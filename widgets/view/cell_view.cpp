@@ -253,7 +253,8 @@ void CellView::onHandleEvent(vtkObject*, unsigned long event, void*) {
       const HandleBox wanted =
           box_from_corners(representation_corners(*handle_representation_), handle_target_->box.axes);
       QString error;
-      if (!handle_drag_->moveTo(wanted, &error) && error != handle_refusal_) {
+      // Once per drag: the reason quotes the value, which changes with every refused move.
+      if (!handle_drag_->moveTo(wanted, &error) && handle_refusal_.isEmpty()) {
         handle_refusal_ = error;
         emit editRefused(error, handle_target_->element);
       }

@@ -131,7 +131,7 @@ class CellView : public QWidget {
   vtkSmartPointer<vtkBoxRepresentation> handle_representation_;
   std::optional<HandleTarget> handle_target_;
   std::optional<HandleDrag> handle_drag_;
-  QString handle_refusal_;       // the last refusal of this drag, logged once
+  QString handle_refusal_;       // the first refusal of this drag, the only one logged
   bool handle_pressed_ = false;  // the left press went to the handle: its click selects nothing
   double last_handle_update_ms_ = 0;
   bool override_active_ = false;
