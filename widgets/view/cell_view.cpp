@@ -80,6 +80,15 @@ void CellView::showFallback(const QString& reason) {
                         "tree still follow the cell.")
                          .arg(reason));
   stack_->setCurrentWidget(fallback_);
+  // The handle observes the GL widget's interactor, which goes with it.
+  if (handle_widget_) {
+    handle_widget_->RemoveAllObservers();
+    handle_widget_->EnabledOff();
+    handle_widget_->SetInteractor(nullptr);
+    handle_widget_ = nullptr;
+    handle_target_.reset();
+    handle_drag_.reset();
+  }
   if (gl_) {
     gl_->hide();
     gl_->deleteLater();
