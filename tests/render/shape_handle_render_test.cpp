@@ -241,9 +241,15 @@ TEST(ShapeHandleWindow, SelectingInTheTreeShowsTheHandleAndARefusalReachesTheLog
     QApplication::sendEvent(gl, &event);
   };
   send(QEvent::MouseButtonPress, *press, Qt::LeftButton, Qt::LeftButton);
-  for (int step = 1; step <= 24; ++step)
+  double total_ms = 0, worst_ms = 0;
+  for (int step = 1; step <= 24; ++step) {
     send(QEvent::MouseMove, *press + (*to - *press) * (step / 24.0), Qt::NoButton, Qt::LeftButton);
+    total_ms += view->lastHandleUpdateMilliseconds();
+    worst_ms = std::max(worst_ms, view->lastHandleUpdateMilliseconds());
+  }
   send(QEvent::MouseButtonRelease, *to, Qt::LeftButton, Qt::NoButton);
+  std::cout << "handle move in the main window (edit, view, tree, properties): mean " << total_ms / 24
+            << " ms, worst " << worst_ms << " ms over 24 moves\n";
   EXPECT_GT(window.document()->cell().performance.z.max, 3.0);
   EXPECT_LT(window.document()->cell().performance.z.max, 6.3);
   EXPECT_EQ(window.document()->undoStack()->count(), 1);
