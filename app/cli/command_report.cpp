@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <iomanip>
+#include <map>
 #include <ostream>
 #include <sstream>
 
@@ -134,13 +135,14 @@ int run_report(const Arguments& args, Context& ctx) {
   std::vector<std::filesystem::path> files;
   if (const auto out = args.value("--out"); out && report.status != compute::ReportStatus::BadInput) {
     std::string error;
-    files = compute::write_report_files(report, *out, &error);
+    const std::map<std::string, std::string> plots = compute::report_plots(report);
+    files = compute::write_report_files(report, plots, *out, &error);
     if (!error.empty()) {
       ctx.err << "cablecell report: --out: " << error << '\n';
       return kBadInput;
     }
     if (const SvgToPng& to_png = svg_to_png()) {
-      for (const auto& [name, svg] : compute::report_plots(report)) {
+      for (const auto& [name, svg] : plots) {
         const auto png = std::filesystem::path(*out) / std::filesystem::path(name).replace_extension(".png");
         if (!to_png(svg, png, &error)) {
           ctx.err << "cablecell report: --out: " << error << '\n';

@@ -16,6 +16,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
+#include <utility>
 
 namespace cablecell::compute {
 namespace {
@@ -412,6 +413,13 @@ std::map<std::string, std::string> report_plots(const PaperReport& r) {
 std::vector<std::filesystem::path> write_report_files(const PaperReport& report,
                                                       const std::filesystem::path& directory,
                                                       std::string* error) {
+  return write_report_files(report, report_plots(report), directory, error);
+}
+
+std::vector<std::filesystem::path> write_report_files(const PaperReport& report,
+                                                      std::map<std::string, std::string> plots,
+                                                      const std::filesystem::path& directory,
+                                                      std::string* error) {
   std::vector<std::filesystem::path> written;
   std::error_code ec;
   std::filesystem::create_directories(directory, ec);
@@ -419,7 +427,7 @@ std::vector<std::filesystem::path> write_report_files(const PaperReport& report,
     if (error != nullptr) *error = directory.string() + ": cannot create the folder: " + ec.message();
     return written;
   }
-  std::map<std::string, std::string> files = report_plots(report);
+  std::map<std::string, std::string> files = std::move(plots);
   files["samples.csv"] = report_csv(report);
   files["report.json"] = report_json(report).dump(2) + "\n";
   for (const auto& [name, text] : files) {

@@ -80,8 +80,8 @@ struct PaperReport {
   BoundsResult bounds;
   OfflineResult offline;
   SampledTrajectory trajectory;
-  TrajectoryEnergy at_r_min;    // E_OffM
-  TrajectoryEnergy at_r_opt;    // E_Offline
+  TrajectoryEnergy at_r_min;  // E_OffM
+  TrajectoryEnergy at_r_opt;  // E_Offline
   // At the search's extreme lower configuration (paper eq. 8's r_min, before certification),
   // which the paper's E_OffM may mean when its box is not certified; empty when not computed.
   TrajectoryEnergy at_search_r_min;
@@ -116,6 +116,12 @@ std::map<std::string, std::string> report_plots(const PaperReport& report);
 // Writes report.json, samples.csv and the plots into `directory` (created if missing), each
 // file atomically. Returns the paths written; on failure `error` says which file and why.
 std::vector<std::filesystem::path> write_report_files(const PaperReport& report,
+                                                      const std::filesystem::path& directory,
+                                                      std::string* error = nullptr);
+// The same with the plots already made by report_plots(report) (a caller that also converts
+// them does not build them twice).
+std::vector<std::filesystem::path> write_report_files(const PaperReport& report,
+                                                      std::map<std::string, std::string> plots,
                                                       const std::filesystem::path& directory,
                                                       std::string* error = nullptr);
 
