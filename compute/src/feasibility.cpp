@@ -121,7 +121,7 @@ FeasibilityReport FeasibilityEvaluator::evaluate(const ParameterVector& r, const
         if (solver.feasible(f, loading.chord_min, loading.chord_max)) continue;
         failure.kind = FailureKind::Tension;
       } else {
-        const TensionSummary d = solver.summarise(f, loading.chord_min, loading.chord_max, hint);
+        const TensionSummary d = solver.summarise(f, loading.chord_min, loading.chord_max, &hint);
         out.tension_margin = std::min(out.tension_margin, d.margin);
         if (d.feasible()) continue;
         failure.kind = FailureKind::Tension;

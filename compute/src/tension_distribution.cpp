@@ -973,17 +973,7 @@ bool TensionSolver::factor(const WrenchMatrix& w) {
 }
 
 TensionDistribution TensionSolver::solve(const Vec6& wrench, const CableVector& tension_min,
-                                         const CableVector& tension_max) const {
-  return solve_with(wrench, tension_min, tension_max, nullptr);
-}
-
-TensionDistribution TensionSolver::solve(const Vec6& wrench, const CableVector& tension_min,
-                                         const CableVector& tension_max, PolygonHint& hint) const {
-  return solve_with(wrench, tension_min, tension_max, &hint);
-}
-
-TensionDistribution TensionSolver::solve_with(const Vec6& wrench, const CableVector& tension_min,
-                                              const CableVector& tension_max, PolygonHint* hint) const {
+                                         const CableVector& tension_max, PolygonHint* hint) const {
   check_inputs(cable_count_, wrench, tension_min, tension_max);
   if (!full_rank_) {
     TensionDistribution result;
@@ -1004,19 +994,9 @@ TensionDistribution TensionSolver::solve_with(const Vec6& wrench, const CableVec
 }
 
 TensionSummary TensionSolver::summarise(const Vec6& wrench, const CableVector& tension_min,
-                                        const CableVector& tension_max) const {
-  return summarise_with(wrench, tension_min, tension_max, nullptr);
-}
-
-TensionSummary TensionSolver::summarise(const Vec6& wrench, const CableVector& tension_min,
-                                        const CableVector& tension_max, PolygonHint& hint) const {
-  return summarise_with(wrench, tension_min, tension_max, &hint);
-}
-
-TensionSummary TensionSolver::summarise_with(const Vec6& wrench, const CableVector& tension_min,
-                                             const CableVector& tension_max, PolygonHint* hint) const {
+                                        const CableVector& tension_max, PolygonHint* hint) const {
   auto from_solve = [&] {
-    const TensionDistribution d = solve_with(wrench, tension_min, tension_max, hint);
+    const TensionDistribution d = solve(wrench, tension_min, tension_max, hint);
     return TensionSummary{d.status, d.conflict_mask, d.margin};
   };
   if (null_dimension_ != 2 || !full_rank_) return from_solve();

@@ -11,6 +11,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -159,15 +160,16 @@ void BM_SolvePerWrench(benchmark::State& state) {
 }
 BENCHMARK(BM_SolvePerWrench)->Arg(1)->Arg(2)->Arg(0)->ArgName("feasible1_infeasible2_all0");
 
-// Per wrench with W factored, warm-started: the 64 acceleration cases of each pose in order with
-// one PolygonHint per pose (how the feasibility report solves them). All 9216 cases.
-template <bool Summary>
-void BM_SolvePerWrenchHinted(benchmark::State& state) {
+// Per wrench with W factored, the 64 acceleration cases of each pose in order (all 9216 cases),
+// cold or warm-started with one PolygonHint per pose (how the feasibility report solves them).
+template <bool Summary, bool Warm>
+void BM_PoseSequence(benchmark::State& state) {
   const Fixture& f = fixture();
   std::vector<TensionSolver> solvers(f.w.size());
   for (std::size_t k = 0; k < f.w.size(); ++k) solvers[k].factor(f.w[k]);
   std::size_t k = 0;
   PolygonHint hint;
+  PolygonHint* const use = Warm ? &hint : nullptr;
   std::uint64_t hits = 0, solves = 0;
   for (auto _ : state) {
     const Case& c = f.cases[k];
@@ -178,37 +180,20 @@ void BM_SolvePerWrenchHinted(benchmark::State& state) {
     }
     const TensionSolver& solver = solvers[static_cast<std::size_t>(c.pose)];
     if constexpr (Summary) {
-      benchmark::DoNotOptimize(solver.summarise(c.wrench, f.tmin, f.tmax, hint));
+      benchmark::DoNotOptimize(solver.summarise(c.wrench, f.tmin, f.tmax, use));
     } else {
-      benchmark::DoNotOptimize(solver.solve(c.wrench, f.tmin, f.tmax, hint));
+      benchmark::DoNotOptimize(solver.solve(c.wrench, f.tmin, f.tmax, use));
     }
     k = (k + 1) % f.cases.size();
   }
-  state.counters["hit_rate"] = solves > 0 ? static_cast<double>(hits) / static_cast<double>(solves) : 0.0;
+  if (Warm)
+    state.counters["hit_rate"] =
+        static_cast<double>(hits) / static_cast<double>(std::max<std::uint64_t>(solves, 1));
 }
-BENCHMARK(BM_SolvePerWrenchHinted<false>)->Name("BM_SolvePerWrenchHinted");
-BENCHMARK(BM_SolvePerWrenchHinted<true>)->Name("BM_SummarisePerWrenchHinted");
-
-// The same sequence without a hint, for comparison.
-template <bool Summary>
-void BM_SolvePerWrenchSequence(benchmark::State& state) {
-  const Fixture& f = fixture();
-  std::vector<TensionSolver> solvers(f.w.size());
-  for (std::size_t k = 0; k < f.w.size(); ++k) solvers[k].factor(f.w[k]);
-  std::size_t k = 0;
-  for (auto _ : state) {
-    const Case& c = f.cases[k];
-    const TensionSolver& solver = solvers[static_cast<std::size_t>(c.pose)];
-    if constexpr (Summary) {
-      benchmark::DoNotOptimize(solver.summarise(c.wrench, f.tmin, f.tmax));
-    } else {
-      benchmark::DoNotOptimize(solver.solve(c.wrench, f.tmin, f.tmax));
-    }
-    k = (k + 1) % f.cases.size();
-  }
-}
-BENCHMARK(BM_SolvePerWrenchSequence<false>)->Name("BM_SolvePerWrenchSequence");
-BENCHMARK(BM_SolvePerWrenchSequence<true>)->Name("BM_SummarisePerWrenchSequence");
+BENCHMARK(BM_PoseSequence<false, true>)->Name("BM_SolvePerWrenchHinted");
+BENCHMARK(BM_PoseSequence<true, true>)->Name("BM_SummarisePerWrenchHinted");
+BENCHMARK(BM_PoseSequence<false, false>)->Name("BM_SolvePerWrenchSequence");
+BENCHMARK(BM_PoseSequence<true, false>)->Name("BM_SummarisePerWrenchSequence");
 
 // Yes/no only.
 void BM_FeasiblePerWrench(benchmark::State& state) {

@@ -132,11 +132,11 @@ TEST(Feasibility, ReportShortcutsMatchRequiredWrenchAndSolveBitForBit) {
         ASSERT_EQ(summary.status, d.status);
         ASSERT_EQ(summary.conflict_mask, d.conflict_mask);
         ASSERT_EQ(summary.margin, d.margin);
-        const TensionSummary warm = solver.summarise(f, loading.chord_min, loading.chord_max, summary_hint);
+        const TensionSummary warm = solver.summarise(f, loading.chord_min, loading.chord_max, &summary_hint);
         ASSERT_EQ(warm.status, d.status);
         ASSERT_EQ(warm.conflict_mask, d.conflict_mask);
         ASSERT_EQ(warm.margin, d.margin);
-        const TensionDistribution e = solver.solve(f, loading.chord_min, loading.chord_max, solve_hint);
+        const TensionDistribution e = solver.solve(f, loading.chord_min, loading.chord_max, &solve_hint);
         ASSERT_EQ(e.status, d.status);
         ASSERT_EQ(e.margin, d.margin);
         ASSERT_EQ(e.binding_mask, d.binding_mask);

@@ -324,8 +324,8 @@ TEST(TensionSolver, PolygonHintGivesTheColdAnswer) {
       Vec6 f = base.wrench;
       for (int i = 0; i < 6; ++i) f[i] += size * std::abs(base.wrench[2]) * u(rng);
       const TensionDistribution cold = solver.solve(f, tmin, tmax);
-      const TensionDistribution warm = solver.solve(f, tmin, tmax, hint);
-      const TensionSummary summary = solver.summarise(f, tmin, tmax, hint);
+      const TensionDistribution warm = solver.solve(f, tmin, tmax, &hint);
+      const TensionSummary summary = solver.summarise(f, tmin, tmax, &hint);
       ASSERT_EQ(warm.status, cold.status) << "cell " << cell << " step " << step;
       ASSERT_EQ(summary.status, cold.status);
       ASSERT_EQ(summary.conflict_mask, cold.conflict_mask);

@@ -122,18 +122,14 @@ class TensionSolver {
   // force column), non-finite entries, or rank W < 6 (then solve() reports RankDeficient).
   bool factor(const WrenchMatrix& w);
   // std::invalid_argument when the wrench or the limits are not finite or have the wrong size.
+  // With a `hint` (the previous wrenches at this pose) the walk is warm-started and the hint
+  // updated for the next call; the answer is the same.
   [[nodiscard]] TensionDistribution solve(const Vec6& wrench, const CableVector& tension_min,
-                                          const CableVector& tension_max) const;
-  // The same answer, bit for bit, warm-started from `hint` (the previous wrench at this pose),
-  // which is updated for the next call.
-  [[nodiscard]] TensionDistribution solve(const Vec6& wrench, const CableVector& tension_min,
-                                          const CableVector& tension_max, PolygonHint& hint) const;
+                                          const CableVector& tension_max, PolygonHint* hint = nullptr) const;
   // solve()'s status, margin and conflict mask, bit for bit, without filling the tensions and
   // the polygon (the full feasibility report solves 9216 cases per configuration).
   [[nodiscard]] TensionSummary summarise(const Vec6& wrench, const CableVector& tension_min,
-                                         const CableVector& tension_max) const;
-  [[nodiscard]] TensionSummary summarise(const Vec6& wrench, const CableVector& tension_min,
-                                         const CableVector& tension_max, PolygonHint& hint) const;
+                                         const CableVector& tension_max, PolygonHint* hint = nullptr) const;
   // Only whether a feasible τ exists (faster: no centroid). Same answer as solve().feasible().
   [[nodiscard]] bool feasible(const Vec6& wrench, const CableVector& tension_min,
                               const CableVector& tension_max) const;
@@ -150,11 +146,6 @@ class TensionSolver {
   }
 
  private:
-  TensionDistribution solve_with(const Vec6& wrench, const CableVector& tension_min,
-                                 const CableVector& tension_max, PolygonHint* hint) const;
-  TensionSummary summarise_with(const Vec6& wrench, const CableVector& tension_min,
-                                const CableVector& tension_max, PolygonHint* hint) const;
-
   Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxCables, 6> pseudo_inverse_;  // W⁺ (m x 6)
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCables, kMaxCables> null_basis_;
   // m = n + 2: the bound lines in angular order, fixed per pose so that each wrench costs one
