@@ -35,6 +35,8 @@ if(CABLECELL_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(CABLECELL_TSAN)
+  # compute/.../parallel_for.hpp: std::threads instead of oneTBB, whose Debian build TSan cannot see into.
+  add_compile_definitions(CABLECELL_STD_THREADS)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
 endif()

@@ -38,12 +38,15 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=1 \
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir "$asan_dir" -j"$jobs" --timeout 900 --output-on-failure
 
-stage "ThreadSanitizer build: parallel feasibility and bounds"
+# The TSan build runs the parallel loops on std::threads (compute/.../parallel_for.hpp): TSan
+# cannot see into Debian's uninstrumented libtbb and would report races in every TBB loop.
+# ParallelForDeathTest checks that a race in a loop body is still reported.
+stage "ThreadSanitizer build: parallel feasibility, bounds and offline optimum"
 cmake --preset tsan -B "$tsan_dir" >/dev/null
-cmake --build "$tsan_dir" -j"$jobs" --target compute_feasibility_test compute_bounds_test
+cmake --build "$tsan_dir" -j"$jobs" --target compute_feasibility_test compute_bounds_test compute_parallel_for_test
 stage "ThreadSanitizer tests"
 TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1" \
-  ctest --test-dir "$tsan_dir" -R 'compute\.(Feasibility|Bounds)' --timeout 900 --output-on-failure
+  ctest --test-dir "$tsan_dir" -R 'compute\.(Feasibility|Bounds|ParallelFor)' --timeout 900 --output-on-failure
 
 stage "libFuzzer build"
 cmake --preset fuzz -B "$fuzz_dir" >/dev/null

@@ -9,8 +9,9 @@ bash packaging/install-deps.sh
 jobs=$(nproc 2>/dev/null || echo 2)
 
 # Sanitizers and fuzzers first, so that ctest's summary of the main suite closes the output.
-# Opt-in for now (CABLECELL_SANITIZERS=1): not yet clean on every test (issue "Reliability").
-if [ "${CABLECELL_SANITIZERS:-0}" = 1 ]; then
+# On in CI (.ci/run sets CI), where they take about half of the hour; elsewhere on request
+# (CABLECELL_SANITIZERS=1), and CABLECELL_SANITIZERS=0 turns them off in CI too.
+if [ "${CABLECELL_SANITIZERS:-${CI:+1}}" = 1 ]; then
   bash packaging/run-sanitizers.sh
 fi
 

@@ -1,11 +1,9 @@
 #include "cablecell/compute/feasibility.hpp"
 
 #include "cablecell/compute/dynamics.hpp"
+#include "cablecell/compute/parallel_for.hpp"
 #include "cablecell/compute/rotation.hpp"
 #include "cablecell/compute/wrench_matrix.hpp"
-
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <atomic>
@@ -157,10 +155,7 @@ FeasibilityReport FeasibilityEvaluator::evaluate(const ParameterVector& r, const
     }
   };
 
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, pose_count),
-                    [&](const tbb::blocked_range<std::size_t>& range) {
-                      for (std::size_t p = range.begin(); p != range.end(); ++p) evaluate_pose(p);
-                    });
+  detail::parallel_for_index(pose_count, evaluate_pose);
 
   // Merge in pose order so the report does not depend on the thread count.
   FeasibilityReport report;

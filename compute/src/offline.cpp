@@ -1,9 +1,9 @@
 #include "cablecell/compute/offline.hpp"
 
 #include "cablecell/compute/feasibility.hpp"
+#include "cablecell/compute/parallel_for.hpp"
 
 #include <nlopt.hpp>
-#include <tbb/parallel_for.h>
 
 #include <chrono>
 #include <cmath>
@@ -80,13 +80,20 @@ class BoxMinimiser {
 
   static std::string result_name(nlopt::result r) {
     switch (r) {
-      case nlopt::SUCCESS: return "success";
-      case nlopt::STOPVAL_REACHED: return "stopval-reached";
-      case nlopt::FTOL_REACHED: return "ftol-reached";
-      case nlopt::XTOL_REACHED: return "xtol-reached";
-      case nlopt::MAXEVAL_REACHED: return "maxeval-reached";
-      case nlopt::MAXTIME_REACHED: return "maxtime-reached";
-      default: return "nlopt-" + std::to_string(static_cast<int>(r));
+      case nlopt::SUCCESS:
+        return "success";
+      case nlopt::STOPVAL_REACHED:
+        return "stopval-reached";
+      case nlopt::FTOL_REACHED:
+        return "ftol-reached";
+      case nlopt::XTOL_REACHED:
+        return "xtol-reached";
+      case nlopt::MAXEVAL_REACHED:
+        return "maxeval-reached";
+      case nlopt::MAXTIME_REACHED:
+        return "maxtime-reached";
+      default:
+        return "nlopt-" + std::to_string(static_cast<int>(r));
     }
   }
 
@@ -159,10 +166,11 @@ OfflineResult optimise_offline(const CellGeometry& geometry, const std::vector<P
   result.f_star.assign(n, 0.0);
   std::vector<int> evaluations(n, 0);
   ProgressCounter counter(progress, static_cast<long long>(n));
-  tbb::parallel_for(std::size_t{0}, n, [&](std::size_t k) {
+  detail::parallel_for_index(n, [&](std::size_t k) {
     if (stop.stop_requested()) return;
-    BoxMinimiser minimiser([&](const ParameterVector& r) { return sum_of_tensions(geometry, r, poses[k], options.cable_model); },
-                           lower, upper, stop);
+    BoxMinimiser minimiser(
+        [&](const ParameterVector& r) { return sum_of_tensions(geometry, r, poses[k], options.cable_model); },
+        lower, upper, stop);
     auto best = minimiser.run(nlopt::LD_LBFGS, middle, options.max_evaluations);
     // For suspended cells the optimum usually sits on r_max (paper eq. 20): try it too.
     const double at_upper = sum_of_tensions(geometry, upper, poses[k], options.cable_model);
@@ -182,7 +190,8 @@ OfflineResult optimise_offline(const CellGeometry& geometry, const std::vector<P
   }
   for (std::size_t k = 0; k < n; ++k) {
     if (!(result.f_star[k] < kInfeasiblePenalty)) {
-      result.message = "boundary pose " + std::to_string(k) + " is not wrench-feasible anywhere in [r_min, r_max]";
+      result.message =
+          "boundary pose " + std::to_string(k) + " is not wrench-feasible anywhere in [r_min, r_max]";
       return result;
     }
   }
