@@ -6,13 +6,13 @@
 # Build folders: $CABLECELL_SANITIZER_BUILD_DIR/{asan,tsan,fuzz} (default build/, as the presets).
 # CABLECELL_FUZZ_SECONDS sets the time of each fuzzer (default 60).
 #
-# Each stage prints its time ("-- STAGE: N s"). Measured so far, on the shared 2-core machine
-# with other builds running (load 6-9), so wall times are 3-5x the CPU times:
-#   ASan + UBSan build of model, compute, CLI and their tests: 10-15 min CPU, estimated from partial builds
-#   ASan + UBSan tests: bounds 25 s CPU (2.3 min wall), feasibility 2 s, killed writer 9 s,
-#     CLI bad input 9 s; the rest a few seconds each
-#   libFuzzer build ~4 min CPU; cell_loader_fuzzer 60 s (43 000 runs, no finding)
-#   TSan build and tests, cli_arguments_fuzzer: not yet run
+# Each stage prints its time ("-- STAGE: N s"). Measured 2026-12-13 on the shared 2-core machine
+# with other builds beside it (load 4-5), so wall times are about twice what a quiet CI machine
+# takes:
+#   ASan + UBSan build of model, compute, CLI and their tests: 1724 s from scratch (864 s after a
+#     header change); CPU time of build + tests 34 min
+#   ASan + UBSan tests: 410 s for 313 tests (the paper report and export CLI tests 30-90 s each)
+#   TSan build 280-364 s, tests 21 s; libFuzzer build 361 s, fuzzing 127 s (2 x 60 s)
 set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$top"

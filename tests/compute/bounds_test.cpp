@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 
 namespace cablecell::compute {
@@ -39,8 +40,8 @@ TEST(Bounds, RingCellUpperBoundFollowsTheTensionLimit) {
   ASSERT_EQ(b.status, BoundsStatus::Certified);
   EXPECT_FALSE(b.shrunk);
   EXPECT_NEAR(b.lower[0], spec.radius_min, 1e-12);  // the parameter's own limit
-  EXPECT_LE(b.upper[0], limit);                      // the bound is on the feasible side
-  EXPECT_GT(b.upper[0], limit - 2e-4);               // within the tolerance
+  EXPECT_LE(b.upper[0], limit);                     // the bound is on the feasible side
+  EXPECT_GT(b.upper[0], limit - 2e-4);              // within the tolerance
   EXPECT_GT(b.evaluations, 5);
 }
 
@@ -67,15 +68,19 @@ TEST(Bounds, CancellationReturnsPromptly) {
   EXPECT_LT(seconds, 1.0);
 }
 
+// Sinks are called from worker threads (ThreadSanitizer caught plain counters here): atomics, and
+// the highest fraction rather than the last, which threads may report out of order.
 class CountingProgress final : public ProgressSink {
  public:
   void progress(double fraction) override {
     ++calls;
-    last = fraction;
+    double seen = highest.load();
+    while (fraction > seen && !highest.compare_exchange_weak(seen, fraction)) {
+    }
   }
   void stage(std::string_view) override { ++stages; }
-  int calls = 0, stages = 0;
-  double last = 0;
+  std::atomic<int> calls{0}, stages{0};
+  std::atomic<double> highest{0.0};
 };
 
 TEST(Bounds, PaperCellBoxIsCertifiedAndTheOfflineOptimumLiesOnItsUpperBounds) {
@@ -84,8 +89,8 @@ TEST(Bounds, PaperCellBoxIsCertifiedAndTheOfflineOptimumLiesOnItsUpperBounds) {
   BoundsOptions options;  // hefty cables, dr = 0.1 m as in the paper
   const BoundsResult b = find_bounds(s.evaluator, options, progress);
   ASSERT_EQ(b.status, BoundsStatus::Certified) << (b.notes.empty() ? "" : b.notes.back());
-  EXPECT_GE(progress.stages, 4);
-  EXPECT_DOUBLE_EQ(progress.last, 1.0);
+  EXPECT_GE(progress.stages.load(), 4);
+  EXPECT_DOUBLE_EQ(progress.highest.load(), 1.0);
   for (int k = 0; k < 4; ++k) {
     EXPECT_GE(b.lower[k], 0.0);
     EXPECT_LE(b.upper[k], 8.0);
@@ -101,8 +106,8 @@ TEST(Bounds, PaperCellBoxIsCertifiedAndTheOfflineOptimumLiesOnItsUpperBounds) {
   }
   // The paper's observation for suspended cells (eq. 20): r_opt = r_max.
   OfflineOptions offline_options;
-  const OfflineResult offline = optimise_offline(s.geometry, boundary_poses(s.cell.performance), b.lower, b.upper,
-                                                 offline_options, progress);
+  const OfflineResult offline = optimise_offline(s.geometry, boundary_poses(s.cell.performance), b.lower,
+                                                 b.upper, offline_options, progress);
   ASSERT_TRUE(offline.ok) << offline.message;
   EXPECT_TRUE(offline.on_upper_bounds) << "distance " << offline.distance_to_upper;
   EXPECT_EQ(offline.poses.size(), 144u);
@@ -112,7 +117,8 @@ TEST(Bounds, PaperCellBoxIsCertifiedAndTheOfflineOptimumLiesOnItsUpperBounds) {
   EXPECT_LE(offline.criterion, offline.cross_check_criterion * (1 + 1e-9) + 1e-12);
   // The sum of tensions at r_min is larger than at r_opt (why offline reconfiguration pays).
   double at_min = 0;
-  for (const auto& pose : offline.poses) at_min += sum_of_tensions(s.geometry, b.lower, pose, model::CableModel::Hefty);
+  for (const auto& pose : offline.poses)
+    at_min += sum_of_tensions(s.geometry, b.lower, pose, model::CableModel::Hefty);
   EXPECT_GT(at_min, offline.f_sum_opt);
 }
 

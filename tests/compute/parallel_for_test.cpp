@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 namespace cablecell::compute {
@@ -41,8 +42,17 @@ TEST(ParallelForDeathTest, ThreadSanitizerReportsARaceInALoopBody) {
   EXPECT_EXIT(
       {
         tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+        // The first two bodies wait for each other (bounded), so that two threads are inside
+        // bodies at once whatever the start-up latency; then both write the counter.
+        std::atomic<int> arrived{0};
         long shared = 0;
-        detail::parallel_for_index(2000, [&](std::size_t) { shared = shared + 1; });
+        detail::parallel_for_index(2000, [&](std::size_t i) {
+          if (i < 2) {
+            ++arrived;
+            for (int spin = 0; spin < 1'000'000 && arrived.load() < 2; ++spin) std::this_thread::yield();
+          }
+          shared = shared + 1;
+        });
         std::exit(shared > 0 ? 0 : 1);
       },
       ::testing::ExitedWithCode(66), "ThreadSanitizer: data race");
