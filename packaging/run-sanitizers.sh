@@ -6,13 +6,12 @@
 # Build folders: $CABLECELL_SANITIZER_BUILD_DIR/{asan,tsan,fuzz} (default build/, as the presets).
 # CABLECELL_FUZZ_SECONDS sets the time of each fuzzer (default 60).
 #
-# Each stage prints its time ("-- STAGE: N s"). Measured 2026-12-13 on the shared 2-core machine
-# with other builds beside it (load 4-5), so wall times are about twice what a quiet CI machine
-# takes:
-#   ASan + UBSan build of model, compute, CLI and their tests: 1724 s from scratch (864 s after a
-#     header change); CPU time of build + tests 34 min
-#   ASan + UBSan tests: 410 s for 313 tests (the paper report and export CLI tests 30-90 s each)
-#   TSan build 280-364 s, tests 21 s; libFuzzer build 361 s, fuzzing 127 s (2 x 60 s)
+# Each stage prints its time ("-- STAGE: N s"). A fresh clone on this project's 2-core machine,
+# nothing else running (2026-12-13, `CI=true bash .ci/run`): 1301 s in all, about 22 minutes:
+#   ASan + UBSan build of model, compute, CLI and their tests   652 s
+#   ASan + UBSan tests (315)                                     218 s
+#   TSan build 124 s, TSan tests (12) 15 s
+#   libFuzzer build 167 s, fuzzing 125 s (2 x 60 s: 271 000 and 454 000 runs, no finding)
 set -euo pipefail
 top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$top"

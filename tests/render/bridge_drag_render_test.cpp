@@ -1,7 +1,7 @@
 // Dragging in the drawn view (Xvfb, Mesa): a press on a base and a drag along its bridge's image
 // move r of its parameter, as one undo step, and the base's pixels move with it; a movable
 // crane drags along its rails the same way; the time per drag update is reported.
-#include "render_app.hpp"
+#include "view_render_test.hpp"
 
 #include "paper_cell.hpp"
 #include "widgets/document/cell_document.hpp"
@@ -22,27 +22,8 @@ namespace {
 using model::Vec3;
 using testing::color_distance;
 
-class BridgeDragRender : public ::testing::Test {
+class BridgeDragRender : public testing::ViewRenderTest {
  protected:
-  void open(const model::Cell& cell) {
-    ASSERT_EQ(QGuiApplication::platformName(), "xcb");
-    QString reason;
-    ASSERT_TRUE(VtkOpenGLWidget::openGLAvailable(&reason)) << reason.toStdString();
-    document_.reset(cell, {});
-    view_.setDocument(&document_);
-    view_.resize(800, 600);
-    view_.show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view_));
-    ASSERT_TRUE(view_.hasOpenGL());
-    ASSERT_FALSE(view_.grabImage().isNull());  // renders once: camera and actors in place
-  }
-
-  void send(QEvent::Type type, const QPointF& at, Qt::MouseButton button, Qt::MouseButtons buttons) {
-    QWidget* gl = view_.glWidget();
-    QMouseEvent event(type, at, gl->mapToGlobal(at), button, buttons, Qt::NoModifier);
-    QApplication::sendEvent(gl, &event);
-  }
-
   // Centre of a base's box as the scene draws it (reference point + half its exit point span, lifted).
   Vec3 base_centre(std::size_t base) const {
     const auto& cell = document_.cell();
@@ -77,9 +58,6 @@ class BridgeDragRender : public ::testing::Test {
     }
     return total;
   }
-
-  CellDocument document_;
-  CellView view_;
 };
 
 TEST_F(BridgeDragRender, DraggingABaseMovesItsParameterAndItsPixels) {

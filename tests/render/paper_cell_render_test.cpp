@@ -6,6 +6,7 @@
 #include "cablecell/compute/bounds.hpp"
 #include "cablecell/compute/rotation.hpp"
 #include "paper_cell.hpp"
+#include "paper_window.hpp"
 #include "widgets/document/cell_document.hpp"
 #include "widgets/main_window/main_window.hpp"
 #include "widgets/tree/cell_tree.hpp"
@@ -164,11 +165,7 @@ TEST_F(PaperCellRender, MatchesTheBaseline) {
 
 TEST(PaperCellPicking, ClickingACableSelectsItInTheTree) {
   MainWindow window;
-  window.askSaveChanges = [] { return QMessageBox::Discard; };
-  window.document()->reset(testing::paper_cell(), {});
-  window.resize(1280, 900);
-  window.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  testing::show_paper_window(window);
   CellView* view = window.view();
   ASSERT_TRUE(view->hasOpenGL());
   view->grabImage();  // renders once so the camera and the actors are in place

@@ -2,9 +2,10 @@
 // interactor to vtkBoxWidget2, the obstacle's face follows as one undo step, the handle snaps to
 // the model on release, a value model::validate refuses is not applied and its reason is
 // signalled; the r_opt markers are drawn where the scene says, blue, grey once stale.
-#include "render_app.hpp"
+#include "view_render_test.hpp"
 
 #include "paper_cell.hpp"
+#include "paper_window.hpp"
 #include "widgets/analysis/trajectory_analysis.hpp"
 #include "widgets/document/cell_document.hpp"
 #include "widgets/main_window/main_window.hpp"
@@ -32,27 +33,8 @@ namespace {
 
 using model::Vec3;
 
-class ShapeHandleRender : public ::testing::Test {
+class ShapeHandleRender : public testing::ViewRenderTest {
  protected:
-  void open(const model::Cell& cell) {
-    ASSERT_EQ(QGuiApplication::platformName(), "xcb");
-    QString reason;
-    ASSERT_TRUE(VtkOpenGLWidget::openGLAvailable(&reason)) << reason.toStdString();
-    document_.reset(cell, {});
-    view_.setDocument(&document_);
-    view_.resize(800, 600);
-    view_.show();
-    ASSERT_TRUE(QTest::qWaitForWindowExposed(&view_));
-    ASSERT_TRUE(view_.hasOpenGL());
-    ASSERT_FALSE(view_.grabImage().isNull());  // renders once: camera and actors in place
-  }
-
-  void send(QEvent::Type type, const QPointF& at, Qt::MouseButton button, Qt::MouseButtons buttons) {
-    QWidget* gl = view_.glWidget();
-    QMouseEvent event(type, at, gl->mapToGlobal(at), button, buttons, Qt::NoModifier);
-    QApplication::sendEvent(gl, &event);
-  }
-
   // Press at `from`, move in `steps` to `to`, release: a drag as the user makes it.
   void drag(const QPointF& from, const QPointF& to, int steps = 12) {
     send(QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton);
@@ -101,8 +83,6 @@ class ShapeHandleRender : public ::testing::Test {
     return Vec3(b[0] - a[0], b[1] - a[1], b[2] - a[2]);
   }
 
-  CellDocument document_;
-  CellView view_;
   double move_ms_total_ = 0, move_ms_worst_ = 0;  // handle updates of the last drag()
   int moves_ = 1;
 };
@@ -220,11 +200,7 @@ TEST_F(ShapeHandleRender, ARefusedWorkspaceHeightIsNotAppliedAndItsReasonIsSigna
 
 TEST(ShapeHandleWindow, SelectingInTheTreeShowsTheHandleAndARefusalReachesTheLog) {
   MainWindow window;
-  window.askSaveChanges = [] { return QMessageBox::Discard; };
-  window.document()->reset(testing::paper_cell(), {});
-  window.resize(1280, 900);
-  window.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  testing::show_paper_window(window);
   CellView* view = window.view();
   ASSERT_TRUE(view->hasOpenGL());
   window.tree()->selectElement({ElementKind::Performance, {}});

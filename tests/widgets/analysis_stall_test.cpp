@@ -8,6 +8,7 @@
 
 #include "paper_analysis.hpp"
 #include "paper_cell.hpp"
+#include "paper_window.hpp"
 #include "widgets/analysis/trajectory_analysis.hpp"
 #include "widgets/charts/analysis_chart.hpp"
 #include "widgets/charts/trajectory_plots.hpp"
@@ -62,11 +63,7 @@ double longest_gap(const std::function<void()>& action, int milliseconds, double
 TEST(AnalysisStall, ApplyingThePaperAnalysisToTheMainWindow) {
   ASSERT_TRUE(paper_analysis()->report.complete());
   MainWindow window;
-  window.askSaveChanges = [] { return QMessageBox::Discard; };
-  window.document()->reset(testing::paper_cell(), {});
-  window.resize(1280, 900);
-  window.show();
-  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  testing::show_paper_window(window);
   QTest::qWait(100);
   CellDocument* document = window.document();
   TrajectoryPlots* plots = window.trajectoryPlots();
