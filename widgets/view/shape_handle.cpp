@@ -78,6 +78,17 @@ void note(QString* clamp_note, bool held, const QString& why) {
   if (held && clamp_note && clamp_note->isEmpty()) *clamp_note = why;
 }
 
+// Moves `center` so that a box of half extent `e` lies inside `room`, on each axis where it fits.
+void hold_centre_inside(Vec3& center, const Vec3& e, const std::array<Vec3, 2>& room, QString* clamp_note) {
+  for (int i = 0; i < 3; ++i) {
+    const double lo = room[0][i] + e[i], hi = room[1][i] - e[i];
+    if (lo > hi) continue;
+    const double c = std::clamp(center[i], lo, hi);
+    note(clamp_note, c != center[i], QObject::tr("held inside the building"));
+    center[i] = c;
+  }
+}
+
 // Oriented obstacles: edges at least the minimum, scaled down until the world bounds fit the
 // building, then the centre kept so that they lie inside.
 HandleBox clamp_oriented(const HandleBox& wanted, const HandleBox& start, const std::array<Vec3, 2>& room,
@@ -111,13 +122,7 @@ HandleBox clamp_oriented(const HandleBox& wanted, const HandleBox& start, const 
     out.size = (out.size * fit).cwiseMax(floor_size);
     e = out.halfExtent();
   }
-  for (int i = 0; i < 3; ++i) {
-    const double lo = room[0][i] + e[i], hi = room[1][i] - e[i];
-    if (lo > hi) continue;
-    const double c = std::clamp(out.center[i], lo, hi);
-    note(clamp_note, c != out.center[i], QObject::tr("held inside the building"));
-    out.center[i] = c;
-  }
+  hold_centre_inside(out.center, e, room, clamp_note);
   return out;
 }
 
@@ -314,14 +319,7 @@ model::Cell apply_handle_box(const model::Cell& cell, const HandleTarget& target
       break;
     }
     case HandleKind::MeshObstacle: {
-      const Vec3 e = 0.5 * box.size;
-      for (int i = 0; i < 3; ++i) {
-        const double lo = room[0][i] + e[i], hi = room[1][i] - e[i];
-        if (lo > hi) continue;
-        const double c = std::clamp(box.center[i], lo, hi);
-        note(clamp_note, c != box.center[i], QObject::tr("held inside the building"));
-        box.center[i] = c;
-      }
+      hold_centre_inside(box.center, 0.5 * box.size, room, clamp_note);
       auto& shape = std::get<model::MeshShape>(out.building.obstacles[target.obstacle].shape);
       const auto& before = std::get<model::MeshShape>(cell.building.obstacles[target.obstacle].shape);
       shape.translation = before.translation + (box.center - target.box.center);
