@@ -1,6 +1,7 @@
 #include "cablecell/compute/tension_distribution.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -88,7 +89,6 @@ inline double angle_key(const Vec2& u) {
 void build_lines(const Vec2* rows, int m, LineSet& set) {
   struct Item {
     Vec2 direction;
-    double scale;
     double key;
     int cable;
     bool upper;  // the line with outward normal `direction` bounds τ_i from above
@@ -102,13 +102,15 @@ void build_lines(const Vec2* rows, int m, LineSet& set) {
     const double length = rows[i].norm();
     if (!(length > kNegligibleRow)) {
       set.constant |= bit(i);
+      set.scale[static_cast<std::size_t>(i)] = 0;
       continue;
     }
     const double inverse = 1.0 / length;
+    set.scale[static_cast<std::size_t>(i)] = inverse;
     const Vec2 unit = rows[i] * inverse;
     const bool upper = upper_half(unit);
     const Vec2 direction = upper ? unit : Vec2(-unit);
-    items[static_cast<std::size_t>(n++)] = Item{direction, inverse, angle_key(direction), i, upper};
+    items[static_cast<std::size_t>(n++)] = Item{direction, angle_key(direction), i, upper};
   }
   for (int i = 0; i < m; ++i) {
     if (set.constant & bit(i)) continue;
@@ -127,8 +129,8 @@ void build_lines(const Vec2* rows, int m, LineSet& set) {
         std::max(std::abs(b.y()) + std::abs(a.y()), std::abs(b.x()) + std::abs(a.x())) / std::abs(det);
     set.box_inverse = {b.y() / det, -a.y() / det, -b.x() / det, a.x() / det};
   }
-  items[static_cast<std::size_t>(n++)] = Item{Vec2(1, 0), 1.0, 0.0, -1, true};
-  items[static_cast<std::size_t>(n++)] = Item{Vec2(0, 1), 1.0, 1.0, -1, true};
+  items[static_cast<std::size_t>(n++)] = Item{Vec2(1, 0), 0.0, -1, true};
+  items[static_cast<std::size_t>(n++)] = Item{Vec2(0, 1), 1.0, -1, true};
   // Stable sort by rank (ties in input order): no data-dependent branches, at most 18 items.
   std::array<int, kMaxCables + 2> order;
   for (int i = 0; i < n; ++i) {
@@ -149,8 +151,8 @@ void build_lines(const Vec2* rows, int m, LineSet& set) {
     const auto below = static_cast<std::int8_t>(it.cable + m);  // slot of δ - lower_i
     const std::int8_t first = it.cable < 0 ? box_slot : (it.upper ? above : below);
     const std::int8_t second = it.cable < 0 ? box_slot : (it.upper ? below : above);
-    set.lines[static_cast<std::size_t>(k)] = BoundLine{it.direction, it.scale, cable, first, it.upper};
-    set.lines[static_cast<std::size_t>(k + n)] = BoundLine{-it.direction, it.scale, cable, second, !it.upper};
+    set.lines[static_cast<std::size_t>(k)] = BoundLine{it.direction, cable, first, it.upper};
+    set.lines[static_cast<std::size_t>(k + n)] = BoundLine{-it.direction, cable, second, !it.upper};
   }
 }
 
@@ -181,9 +183,12 @@ double parallelogram_radius(const LineSet& set, const double* lower, const doubl
   return std::sqrt(r2);
 }
 
+// The offsets of the lines by slot, [upper_i + δ, δ - lower_i (i < m), box], each already in
+// λ-distance (times 1 / |n_i|, the scale of both lines of cable i): line k's offset is
+// slot[line.source]. Returns false when a constant cable misses its limits by more than `relax`.
 // `with_radius` false leaves extent.radius infinite: a hinted solve needs only the box.
-bool line_offsets(const LineSet& set, const double* lower, const double* upper, int m, double relax,
-                  double* offset, Extent& extent, bool with_radius = true) {
+bool fill_slots(const LineSet& set, const double* lower, const double* upper, int m, double relax, double* slot,
+                Extent& extent, bool with_radius = true) {
   if (set.constant != 0) {
     for (int i = 0; i < m; ++i) {
       if ((set.constant & bit(i)) && (lower[i] > relax || upper[i] < -relax)) return false;
@@ -198,16 +203,24 @@ bool line_offsets(const LineSet& set, const double* lower, const double* upper, 
   extent.radius =
       with_radius ? parallelogram_radius(set, lower, upper, relax) : std::numeric_limits<double>::infinity();
   extent.box = 2.0 * set.box_gain * reach + 1.0;
-  std::array<double, 2 * kMaxCables + 1> slot;
   for (int i = 0; i < m; ++i) {
-    slot[static_cast<std::size_t>(i)] = upper[i] + relax;
-    slot[static_cast<std::size_t>(i + m)] = relax - lower[i];
+    const double scale = set.scale[static_cast<std::size_t>(i)];
+    slot[i] = (upper[i] + relax) * scale;
+    slot[i + m] = (relax - lower[i]) * scale;
   }
-  slot[static_cast<std::size_t>(2 * m)] = extent.box;
-  for (int k = 0; k < set.count; ++k) {
-    const BoundLine& line = set.lines[static_cast<std::size_t>(k)];
-    offset[k] = slot[static_cast<std::size_t>(line.source)] * line.scale;
-  }
+  slot[2 * m] = extent.box;
+  return true;
+}
+
+void gather_offsets(const LineSet& set, const double* slot, double* offset) {
+  for (int k = 0; k < set.count; ++k) offset[k] = slot[set.lines[static_cast<std::size_t>(k)].source];
+}
+
+bool line_offsets(const LineSet& set, const double* lower, const double* upper, int m, double relax,
+                  double* offset, Extent& extent) {
+  std::array<double, 2 * kMaxCables + 1> slot;
+  if (!fill_slots(set, lower, upper, m, relax, slot.data(), extent)) return false;
+  gather_offsets(set, slot.data(), offset);
   return true;
 }
 
@@ -286,46 +299,49 @@ namespace detail {
 // PolygonHint's private state for the walk below.
 struct HintAccess {
   using Cycle = PolygonHint::Cycle;
-  // The polygon of a cycle's edges for these offsets, when it is the feasible polygon: each
-  // consecutive pair of edges turns left by less than π (so the polygon is bounded), each edge has
-  // non-negative length, and every bound line holds at the vertex farthest along its normal (the
-  // vertex whose edges bracket it in angle), all within the walk's tolerance. Then the polygon is
-  // the intersection of all the half-planes, which is what the walk computes. The edges' own lines
-  // hold by construction and the box lines lie outside every strip, so neither is checked.
-  static bool polygon(const Cycle& cycle, const LineSet& set, const double* offset, double eps,
-                      WalkResult& out) {
+  // The polygon of a cycle's edges for these offsets (by slot), when it is the feasible polygon:
+  // each edge has non-negative length and every cable line holds at the vertex farthest along
+  // its normal (the vertex whose edges bracket it in angle), within the walk's tolerance. The
+  // cycle came from a walk at this pose, so consecutive edges turn left by less than π and the
+  // polygon is bounded; the edges' own lines hold by construction and the box lines lie outside
+  // every strip. Then the polygon is the intersection of all the half-planes, which is what the
+  // walk computes. Vertices are computed as meet() does, so a hit is bit for bit the walk's answer.
+  static bool polygon(const Cycle& cycle, const double* slot, double eps, WalkResult& out) {
     const int c = cycle.count;
-    auto line = [&](int k) -> const BoundLine& { return set.lines[static_cast<std::size_t>(k)]; };
-    auto edge = [&](int j) { return static_cast<int>(cycle.edge[static_cast<std::size_t>(j)]); };
     for (int j = 0; j < c; ++j) {
-      const int a = edge(j), b = edge(j + 1 < c ? j + 1 : 0);
-      if (!(cross2(line(a).normal, line(b).normal) >= kParallel)) return false;
-      out.edge[static_cast<std::size_t>(j)] = a;
-      out.vertex[static_cast<std::size_t>(j)] = meet(line(a), offset[a], line(b), offset[b]);
+      const PolygonHint::Corner& k = cycle.corner[static_cast<std::size_t>(j)];
+      const double ca = slot[k.slot_a], cb = slot[k.slot_b];
+      out.edge[static_cast<std::size_t>(j)] = k.line;
+      out.vertex[static_cast<std::size_t>(j)] =
+          Vec2((ca * k.by - cb * k.ay) * k.inverse, (k.ax * cb - k.bx * ca) * k.inverse);
     }
+    // A wrong cycle usually fails the first tests: leave at once (the branches of a hit are taken
+    // the same way every time).
     bool ok = true;
+    Vec2 previous = out.vertex[static_cast<std::size_t>(c - 1)];
     for (int j = 0; j < c; ++j) {
-      const Vec2& n = line(edge(j)).normal;
-      const Vec2 step = out.vertex[static_cast<std::size_t>(j)] -
-                        out.vertex[static_cast<std::size_t>(j > 0 ? j - 1 : c - 1)];
-      ok &= n.x() * step.y() - n.y() * step.x() >= -eps;  // along the edge, counter-clockwise
+      const PolygonHint::Corner& k = cycle.corner[static_cast<std::size_t>(j)];
+      const Vec2& v = out.vertex[static_cast<std::size_t>(j)];
+      ok &= k.ax * (v.y() - previous.y()) - k.ay * (v.x() - previous.x()) >= -eps;  // along edge j
+      previous = v;
     }
     if (!ok) return false;
     for (int q = 0; q < cycle.checks; ++q) {
-      const int k = cycle.check_line[static_cast<std::size_t>(q)];
-      const Vec2& v = out.vertex[static_cast<std::size_t>(cycle.check_vertex[static_cast<std::size_t>(q)])];
-      ok &= line(k).normal.dot(v) <= offset[k] + eps;
+      const PolygonHint::Check& check = cycle.check[static_cast<std::size_t>(q)];
+      const Vec2& v = out.vertex[static_cast<std::size_t>(check.vertex)];
+      if (!(check.nx * v.x() + check.ny * v.y() <= slot[check.slot] + eps)) return false;
     }
     out.count = c;
-    return ok;
+    return true;
   }
   // Tries the remembered cycles, most recent first; a hit moves to the front.
-  static bool polygon(PolygonHint& hint, const LineSet& set, const double* offset, double eps,
-                      WalkResult& out) {
-    if (hint.line_count_ != set.count) hint.cycles_ = 0;
+  static bool polygon(PolygonHint& hint, std::uint64_t solver, const double* slot, double eps, WalkResult& out) {
+    if (hint.solver_ != solver) hint.cycles_ = 0;
     for (int q = 0; q < hint.cycles_; ++q) {
-      if (polygon(hint.cycle_[static_cast<std::size_t>(q)], set, offset, eps, out)) {
-        std::rotate(hint.cycle_.begin(), hint.cycle_.begin() + q, hint.cycle_.begin() + q + 1);
+      const int at = hint.order_[static_cast<std::size_t>(q)];
+      if (polygon(hint.cycle_[static_cast<std::size_t>(at)], slot, eps, out)) {
+        for (int r = q; r > 0; --r) hint.order_[static_cast<std::size_t>(r)] = hint.order_[static_cast<std::size_t>(r - 1)];
+        hint.order_[0] = static_cast<std::int8_t>(at);
         ++hint.hits_;
         return true;
       }
@@ -333,24 +349,40 @@ struct HintAccess {
     ++hint.misses_;
     return false;
   }
-  static void keep(PolygonHint& hint, const LineSet& set, const WalkResult& w) {
-    hint.line_count_ = set.count;
-    hint.cycles_ = std::min(hint.cycles_ + 1, PolygonHint::kCycles);
-    std::rotate(hint.cycle_.begin(), hint.cycle_.begin() + (hint.cycles_ - 1),
-                hint.cycle_.begin() + hint.cycles_);
-    Cycle& cycle = hint.cycle_[0];
-    cycle.count = static_cast<std::int8_t>(w.count);
+  // Remembers a walk's cycle as the most recent, in place of the least recent.
+  static void keep(PolygonHint& hint, std::uint64_t solver, const LineSet& set, const WalkResult& w) {
+    if (hint.solver_ != solver) hint.cycles_ = 0;
+    hint.solver_ = solver;
+    // Only the 8-cable walk (20 lines) is remembered, and only cycles of cable lines: a box edge's
+    // offset depends on the limits.
+    if (set.count > PolygonHint::kLines) return;
     for (int j = 0; j < w.count; ++j) {
-      cycle.edge[static_cast<std::size_t>(j)] = static_cast<std::int8_t>(w.edge[static_cast<std::size_t>(j)]);
+      if (set.lines[static_cast<std::size_t>(w.edge[static_cast<std::size_t>(j)])].cable < 0) return;
+    }
+    hint.cycles_ = std::min(hint.cycles_ + 1, PolygonHint::kCycles);
+    const std::int8_t at = hint.order_[static_cast<std::size_t>(hint.cycles_ - 1)];
+    for (int r = hint.cycles_ - 1; r > 0; --r) hint.order_[static_cast<std::size_t>(r)] = hint.order_[static_cast<std::size_t>(r - 1)];
+    hint.order_[0] = at;
+    Cycle& cycle = hint.cycle_[static_cast<std::size_t>(at)];
+    cycle.count = static_cast<std::int8_t>(w.count);
+    auto line = [&](int k) -> const BoundLine& { return set.lines[static_cast<std::size_t>(k)]; };
+    for (int j = 0; j < w.count; ++j) {
+      const int ia = w.edge[static_cast<std::size_t>(j)];
+      const int ib = w.edge[static_cast<std::size_t>(j + 1 < w.count ? j + 1 : 0)];
+      const BoundLine& a = line(ia);
+      const BoundLine& b = line(ib);
+      cycle.corner[static_cast<std::size_t>(j)] =
+          PolygonHint::Corner{a.normal.x(), a.normal.y(), b.normal.x(), b.normal.y(),
+                              1.0 / cross2(a.normal, b.normal), static_cast<std::int8_t>(ia), a.source, b.source};
     }
     // Lines before the first edge or after the last are bracketed by the closing vertex.
     int next = 0, vertex = w.count - 1, checks = 0;
     for (int k = 0; k < set.count; ++k) {
       const bool is_edge = next < w.count && w.edge[static_cast<std::size_t>(next)] == k;
       while (next < w.count && w.edge[static_cast<std::size_t>(next)] <= k) vertex = next++;
-      if (is_edge || set.lines[static_cast<std::size_t>(k)].cable < 0) continue;
-      cycle.check_line[static_cast<std::size_t>(checks)] = static_cast<std::int8_t>(k);
-      cycle.check_vertex[static_cast<std::size_t>(checks++)] = static_cast<std::int8_t>(vertex);
+      if (is_edge || line(k).cable < 0) continue;
+      cycle.check[static_cast<std::size_t>(checks++)] =
+          PolygonHint::Check{line(k).normal.x(), line(k).normal.y(), line(k).source, static_cast<std::int8_t>(vertex)};
     }
     cycle.checks = static_cast<std::int8_t>(checks);
   }
@@ -359,17 +391,19 @@ struct HintAccess {
 
 namespace {
 
-// The walk's polygon, from the hint when its edges still form it. Offsets from line_offsets()
-// with or without the radius; the radius is computed here when the walk is needed.
-bool hinted_walk(const LineSet& set, const double* lower, const double* upper, const double* offset,
-                 Extent& extent, PolygonHint* hint, WalkResult& w) {
+// The walk's polygon for the offsets by slot (fill_slots()), from the hint when one of its cycles
+// still forms it. The radius is computed here when the walk is needed and fill_slots() left it out.
+bool hinted_walk(const LineSet& set, std::uint64_t solver, const double* lower, const double* upper,
+                 const double* slot, Extent& extent, PolygonHint* hint, WalkResult& w) {
   if (hint != nullptr) {
     const double eps = 1e-12 * extent.box;  // walk()'s tolerance
-    if (detail::HintAccess::polygon(*hint, set, offset, eps, w)) return true;
+    if (detail::HintAccess::polygon(*hint, solver, slot, eps, w)) return true;
     extent.radius = parallelogram_radius(set, lower, upper, 0.0);
   }
-  const bool found = walk(set, offset, extent, w);
-  if (hint != nullptr && found) detail::HintAccess::keep(*hint, set, w);
+  std::array<double, kMaxLines> offset{};
+  gather_offsets(set, slot, offset.data());
+  const bool found = walk(set, offset.data(), extent, w);
+  if (hint != nullptr && found) detail::HintAccess::keep(*hint, solver, set, w);
   return found;
 }
 
@@ -397,13 +431,6 @@ double tension_margin(const CableVector& tau, const CableVector& tmin, const Cab
   return margin;
 }
 
-void set_polygon(TensionDistribution& result, const detail::Polygon& polygon, int count) {
-  result.vertex_count = std::min<int>(count, static_cast<int>(result.vertices.size()));
-  for (int k = 0; k < result.vertex_count; ++k) {
-    result.vertices[static_cast<std::size_t>(k)] = polygon.vertices[static_cast<std::size_t>(k)];
-  }
-}
-
 // The plane part of the null basis, column-major with leading dimension m: what both the
 // solver's orthonormal N and an arbitrary basis given to polygon_distribution provide.
 struct PlaneView {
@@ -417,7 +444,7 @@ struct PlaneView {
 template <int M>
 TensionDistribution polygon_solve(const LineSet& set, const CableVector& particular, PlaneView basis,
                                   const CableVector& tmin, const CableVector& tmax,
-                                  PolygonHint* hint = nullptr) {
+                                  PolygonHint* hint = nullptr, std::uint64_t solver = 0) {
   const int m = M > 0 ? M : static_cast<int>(particular.size());
   const double tol = kTensionTolerance * limit_scale(tmin, tmax);
   std::array<double, kMaxCables> lower, upper;
@@ -436,19 +463,23 @@ TensionDistribution polygon_solve(const LineSet& set, const CableVector& particu
       result.tension[i] = particular[i] + (basis(i, 0) * lambda.x() + basis(i, 1) * lambda.y());
   };
 
-  if (line_offsets(set, lower.data(), upper.data(), m, 0.0, offset.data(), extent, hint == nullptr) &&
-      hinted_walk(set, lower.data(), upper.data(), offset.data(), extent, hint, w)) {
-    walk_polygon(set, w, polygon);
+  std::array<double, 2 * kMaxCables + 1> slot;
+  if (fill_slots(set, lower.data(), upper.data(), m, 0.0, slot.data(), extent, hint == nullptr) &&
+      hinted_walk(set, solver, lower.data(), upper.data(), slot.data(), extent, hint, w)) {
     double area = 0;
-    const Vec2 c = detail::area_centroid(polygon.vertices.data(), polygon.vertex_count, area);
+    const Vec2 c = detail::area_centroid(w.vertex.data(), w.count, area);
     tension_at(c);
     std::uint32_t violated = 0;
     result.margin = tension_margin(result.tension, tmin, tmax, tol, violated);
     if (violated == 0) {
       result.status = TensionStatus::Feasible;
-      set_polygon(result, polygon, polygon.vertex_count);
+      result.vertex_count = std::min<int>(w.count, static_cast<int>(result.vertices.size()));
+      std::copy_n(w.vertex.begin(), result.vertex_count, result.vertices.begin());
       result.area = area;
-      result.binding_mask = polygon.binding_mask;
+      for (int k = 0; k < w.count; ++k) {
+        const int cable = set.lines[static_cast<std::size_t>(w.edge[static_cast<std::size_t>(k)])].cable;
+        if (cable >= 0) result.binding_mask |= bit(cable);
+      }
       return result;
     }
   }
@@ -938,19 +969,115 @@ bool factor_wrench_matrix(const WrenchMatrix& w, double* pinv, double* null,
   return true;
 }
 
-// τ_p = W⁺ f, W⁺ column-major with leading dimension m.
+// The 8-cable factor, the one the performance set and the trajectories call millions of times:
+// the same Gauss-Jordan with complete pivoting as factor_wrench_matrix, but on fixed 16-wide rows
+// [W_r | e_r | 0] with the pivots recorded instead of swapped, so every row update is one
+// straight vector loop and nothing moves in memory (half the generic code's instructions). The
+// tests compare N and W⁺ with Eigen's decompositions, as for the generic code.
+bool factor_eight_cables(const WrenchMatrix& w, double* pinv, double* null, std::array<Vec2, kMaxCables>& rows) {
+  constexpr int m = 8;
+  alignas(16) double a[6][16];
+  double largest = 0;
+  for (int r = 0; r < 6; ++r) {
+    for (int c = 0; c < m; ++c) {
+      a[r][c] = w(r, c);
+      largest = std::max(largest, std::abs(a[r][c]));
+    }
+    for (int c = m; c < 16; ++c) a[r][c] = c - m == r ? 1.0 : 0.0;
+  }
+  // Free rows and columns as 0/1 weights: the pivot search is a branch-free scan of all 48
+  // entries for the largest |a_rc| of the free block (its first in row-major order).
+  double row_free[6] = {1, 1, 1, 1, 1, 1};
+  double col_free[m] = {1, 1, 1, 1, 1, 1, 1, 1};
+  int pivot_row[6], pivot_col[6];
+  for (int k = 0; k < 6; ++k) {
+    double pivot = 0;
+    int at = 0;
+    for (int r = 0; r < 6; ++r) {
+      for (int c = 0; c < m; ++c) {
+        const double v = std::abs(a[r][c]) * (row_free[r] * col_free[c]);
+        const bool better = v > pivot;
+        pivot = better ? v : pivot;
+        at = better ? r * m + c : at;
+      }
+    }
+    if (!(pivot > kRankThreshold * largest)) return false;
+    const int p = at / m, q = at % m;
+    pivot_row[k] = p, pivot_col[k] = q;
+    row_free[p] = 0, col_free[q] = 0;
+    const double inverse = 1.0 / a[p][q];
+    for (int c = 0; c < 16; ++c) a[p][c] *= inverse;
+    for (int r = 0; r < 6; ++r) {
+      if (r == p) continue;
+      const double factor = a[r][q];
+      for (int c = 0; c < 16; ++c) a[r][c] -= factor * a[p][c];
+    }
+  }
+  int free_col[2], f = 0;
+  for (int c = 0; c < m; ++c) {
+    if (col_free[c] != 0) free_col[f++] = c;
+  }
+  // Right inverse G (row pivot_col[k] = row pivot_row[k] of E, the others 0) and the null basis
+  // P [-C; I], both column-major with leading dimension 8.
+  for (int i = 0; i < 6 * m; ++i) pinv[i] = 0.0;
+  for (int i = 0; i < 2 * m; ++i) null[i] = 0.0;
+  for (int k = 0; k < 6; ++k) {
+    const double* e = a[pivot_row[k]];
+    const int q = pivot_col[k];
+    for (int c = 0; c < 6; ++c) pinv[q + c * m] = e[m + c];
+    null[q] = -e[free_col[0]];
+    null[q + m] = -e[free_col[1]];
+  }
+  null[free_col[0]] = 1.0;
+  null[free_col[1] + m] = 1.0;
+  // Gram-Schmidt, twice for the second column: the walk's conditioning needs orthonormal rows.
+  double* n0 = null;
+  double* n1 = null + m;
+  double s0 = 0;
+  for (int i = 0; i < m; ++i) s0 += n0[i] * n0[i];
+  s0 = 1.0 / std::sqrt(s0);
+  for (int i = 0; i < m; ++i) n0[i] *= s0;
+  for (int pass = 0; pass < 2; ++pass) {
+    double d = 0;
+    for (int i = 0; i < m; ++i) d += n0[i] * n1[i];
+    for (int i = 0; i < m; ++i) n1[i] -= d * n0[i];
+  }
+  double s1 = 0;
+  for (int i = 0; i < m; ++i) s1 += n1[i] * n1[i];
+  s1 = 1.0 / std::sqrt(s1);
+  for (int i = 0; i < m; ++i) n1[i] *= s1;
+  // W⁺ = (I - N Nᵀ) G: the minimum-norm right inverse.
+  for (int c = 0; c < 6; ++c) {
+    double* g = pinv + c * m;
+    double p0 = 0, p1 = 0;
+    for (int i = 0; i < m; ++i) p0 += n0[i] * g[i], p1 += n1[i] * g[i];
+    for (int i = 0; i < m; ++i) g[i] -= n0[i] * p0 + n1[i] * p1;
+  }
+  for (int i = 0; i < m; ++i) rows[static_cast<std::size_t>(i)] = Vec2(n0[i], n1[i]);
+  return true;
+}
+
+// τ_p = W⁺ f, W⁺ column-major with leading dimension m. Through a fixed-size Eigen map for
+// m = 8 (the solver's hot path): Eigen's vector kernels, no aliasing checks.
 template <int M>
 void particular_solution(const double* pinv, int runtime_m, const Vec6& f, double* out) {
-  const int m = M > 0 ? M : runtime_m;
-  for (int i = 0; i < m; ++i) out[i] = pinv[i] * f[0];
-  for (int c = 1; c < 6; ++c) {
-    for (int i = 0; i < m; ++i) out[i] += pinv[i + c * m] * f[c];
+  if constexpr (M > 0) {
+    Eigen::Map<Eigen::Matrix<double, M, 1>>(out).noalias() = Eigen::Map<const Eigen::Matrix<double, M, 6>>(pinv) * f;
+  } else {
+    const int m = runtime_m;
+    for (int i = 0; i < m; ++i) out[i] = pinv[i] * f[0];
+    for (int c = 1; c < 6; ++c) {
+      for (int i = 0; i < m; ++i) out[i] += pinv[i + c * m] * f[c];
+    }
   }
 }
 
 }  // namespace
 
 bool TensionSolver::factor(const WrenchMatrix& w) {
+  // Relaxed: the value only has to differ from every other factor() call's.
+  static std::atomic<std::uint64_t> factorisations{0};
+  id_ = factorisations.fetch_add(1, std::memory_order_relaxed) + 1;
   const int m = static_cast<int>(w.cols());
   cable_count_ = m;
   null_dimension_ = m - 6;
@@ -964,7 +1091,7 @@ bool TensionSolver::factor(const WrenchMatrix& w) {
   pseudo_inverse_.resize(m, 6);
   null_basis_.resize(m, null_dimension_);
   std::array<Vec2, kMaxCables> rows;
-  const bool ok = m == 8 ? factor_wrench_matrix<8>(w, pseudo_inverse_.data(), null_basis_.data(), rows)
+  const bool ok = m == 8 ? factor_eight_cables(w, pseudo_inverse_.data(), null_basis_.data(), rows)
                          : factor_wrench_matrix<0>(w, pseudo_inverse_.data(), null_basis_.data(), rows);
   if (!ok) return false;
   if (null_dimension_ == 2) build_lines(rows.data(), m, lines_);
@@ -987,7 +1114,7 @@ TensionDistribution TensionSolver::solve(const Vec6& wrench, const CableVector& 
     // m = 8: the only cable count with a 2-D null space.
     particular_solution<8>(pseudo_inverse_.data(), 8, wrench, particular.data());
     return polygon_solve<8>(lines_, particular, PlaneView{null_basis_.data(), 8}, tension_min, tension_max,
-                            hint);
+                            hint, id_);
   }
   particular_solution<0>(pseudo_inverse_.data(), cable_count_, wrench, particular.data());
   return detail::nearest_distribution(particular, null_basis_, tension_min, tension_max);
@@ -1011,11 +1138,11 @@ TensionSummary TensionSolver::summarise(const Vec6& wrench, const CableVector& t
     lower[static_cast<std::size_t>(i)] = tension_min[i] - particular[static_cast<std::size_t>(i)];
     upper[static_cast<std::size_t>(i)] = tension_max[i] - particular[static_cast<std::size_t>(i)];
   }
-  std::array<double, kMaxLines> offset;
+  std::array<double, 2 * m + 1> slot;
   Extent extent;
   WalkResult w;
-  if (!line_offsets(lines_, lower.data(), upper.data(), m, 0.0, offset.data(), extent, hint == nullptr) ||
-      !hinted_walk(lines_, lower.data(), upper.data(), offset.data(), extent, hint, w))
+  if (!fill_slots(lines_, lower.data(), upper.data(), m, 0.0, slot.data(), extent, hint == nullptr) ||
+      !hinted_walk(lines_, id_, lower.data(), upper.data(), slot.data(), extent, hint, w))
     return from_solve();
   double area = 0;
   const Vec2 c = detail::area_centroid(w.vertex.data(), w.count, area);

@@ -65,7 +65,6 @@ struct HintAccess;
 // Plain members, no initialisers: a solver is built per pose and only `count` lines are used.
 struct BoundLine {
   Vec2 normal;
-  double scale;        // 1 / |n_i|: turns a tension offset into a λ-distance
   std::int8_t cable;   // -1 for the four lines of the bounding box
   std::int8_t source;  // offset from slot `source` of [upper + δ (m), δ - lower (m), box]
   bool upper;          // τ_i <= τ_max,i (else τ_i >= τ_min,i)
@@ -80,15 +79,18 @@ struct BoundLines {
   int box_a = -1, box_b = -1;
   double box_gain = 0;                  // || [n_a; n_b]⁻¹ ||_∞
   std::array<double, 4> box_inverse{};  // [n_a; n_b]⁻¹, row-major
+  std::array<double, kMaxCables> scale{};  // 1 / |n_i| of each cable (0 when constant)
 };
 }  // namespace detail
 
 // Warm start for the m = n + 2 walk at one pose: the edge cycles of the last few polygons found,
 // most recent first. The next wrench's polygon usually has one of them (on the paper cell's
 // acceleration cases: the previous one 61 % of the time, one of the last four 92 %), and proving
-// that takes one dot product per bound line instead of a walk. The answer never depends on the
-// hint: edges that do not form the polygon are rejected and the walk runs. Holds no pointers; any
-// hint may be passed to any solver (one per thread).
+// that takes one dot product per bound line instead of a walk. A cycle keeps what the proof needs
+// of the pose's lines (normals, the reciprocals of their crossings), so it only holds for the
+// factorisation it came from: given to another solver, or after factor(), the hint starts empty.
+// The answer never depends on the hint: edges that do not form the polygon are rejected and the
+// walk runs. Holds no pointers; any hint may be passed to any solver (one per thread).
 class PolygonHint {
  public:
   static constexpr int kCycles = 4;
@@ -100,17 +102,27 @@ class PolygonHint {
 
  private:
   friend struct detail::HintAccess;
+  static constexpr int kLines = 2 * 8 + 4;  // the walk's lines for 8 cables, the only m it serves
+  // Vertex k, where edge k (line a) meets edge k + 1 (line b), as the walk's meet() computes it.
+  struct Corner {
+    double ax, ay, bx, by, inverse;  // the normals, 1 / (a x b)
+    std::int8_t line, slot_a, slot_b;  // edge k's line; the offset slots of a and b
+  };
+  // A cable line that is not an edge, and the vertex farthest along its normal.
+  struct Check {
+    double nx, ny;
+    std::int8_t slot, vertex;
+  };
   struct Cycle {
-    std::array<std::int8_t, 2 * kMaxCables + 4> edge;  // line indices, increasing
-    // The cable lines that are not edges, each with the vertex farthest along its normal.
-    std::array<std::int8_t, 2 * kMaxCables> check_line;
-    std::array<std::int8_t, 2 * kMaxCables> check_vertex;
+    std::array<Corner, kLines> corner;
+    std::array<Check, 2 * 8> check;
     std::int8_t count;   // edges (>= 3)
-    std::int8_t checks;  // entries of check_line
+    std::int8_t checks;  // entries of check
   };
   std::array<Cycle, kCycles> cycle_{};
-  int cycles_ = 0;      // remembered cycles, most recent first
-  int line_count_ = 0;  // bound lines of the pose they came from
+  std::array<std::int8_t, kCycles> order_{0, 1, 2, 3};  // slots of cycle_, most recent first
+  int cycles_ = 0;
+  std::uint64_t solver_ = 0;  // TensionSolver::factor() call the cycles belong to
   std::uint32_t hits_ = 0;
   std::uint32_t misses_ = 0;
 };
@@ -154,6 +166,7 @@ class TensionSolver {
   int cable_count_ = 0;
   int null_dimension_ = 0;
   bool full_rank_ = false;
+  std::uint64_t id_ = 0;  // unique per factor() call: a PolygonHint's cycles hold for one only
 };
 
 // One call: factor and solve.
