@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -36,6 +38,15 @@ constexpr double kNegligibleRow = 1e-12;
 constexpr double kRankThreshold = 1e-10;
 // Two unit normals closer than this (|sin|) are parallel for the walk.
 constexpr double kParallel = 1e-13;
+
+// Two-lane generic vectors (GCC and Clang; SSE2 on x86-64, NEON on arm64) for the 8-cable
+// factor and the line sort: the auto-vectoriser left them scalar (aliasing, selects).
+using Lanes = double __attribute__((vector_size(16)));
+using LaneMask = std::int64_t __attribute__((vector_size(16)));
+
+inline Lanes lane_abs(Lanes x) {
+  return std::bit_cast<Lanes>(std::bit_cast<LaneMask>(x) & LaneMask{INT64_MAX, INT64_MAX});
+}
 
 inline double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 inline std::uint32_t bit(int i) { return std::uint32_t{1} << static_cast<unsigned>(i); }
@@ -131,16 +142,26 @@ void build_lines(const Vec2* rows, int m, LineSet& set) {
   }
   items[static_cast<std::size_t>(n++)] = Item{Vec2(1, 0), 0.0, -1, true};
   items[static_cast<std::size_t>(n++)] = Item{Vec2(0, 1), 1.0, -1, true};
-  // Stable sort by rank (ties in input order): no data-dependent branches, at most 18 items.
+  // Stable sort by rank (ties in input order): no data-dependent branches, at most 18 items,
+  // compared two at a time (+inf pads the last pair).
+  std::array<Lanes, (kMaxCables + 3) / 2> keys, indices;
+  for (int j = 0; 2 * j < n; ++j) {
+    const int i0 = 2 * j, i1 = 2 * j + 1;
+    keys[static_cast<std::size_t>(j)] = Lanes{items[static_cast<std::size_t>(i0)].key,
+                                              i1 < n ? items[static_cast<std::size_t>(i1)].key
+                                                     : std::numeric_limits<double>::infinity()};
+    indices[static_cast<std::size_t>(j)] = Lanes{static_cast<double>(i0), static_cast<double>(i1)};
+  }
   std::array<int, kMaxCables + 2> order;
   for (int i = 0; i < n; ++i) {
     const double key = items[static_cast<std::size_t>(i)].key;
-    int rank = 0;
-    for (int j = 0; j < n; ++j) {
-      const double other = items[static_cast<std::size_t>(j)].key;
-      rank += static_cast<int>((other < key) | ((other == key) & (j < i)));
+    const Lanes k = {key, key}, at = {static_cast<double>(i), static_cast<double>(i)};
+    LaneMask before = {0, 0};  // -1 per item ranked before item i
+    for (int j = 0; 2 * j < n; ++j) {
+      const Lanes other = keys[static_cast<std::size_t>(j)];
+      before += (other < k) | ((other == k) & (indices[static_cast<std::size_t>(j)] < at));
     }
-    order[static_cast<std::size_t>(rank)] = i;
+    order[static_cast<std::size_t>(-(before[0] + before[1]))] = i;
   }
   set.count = 2 * n;
   const auto box_slot = static_cast<std::int8_t>(2 * m);
@@ -969,91 +990,283 @@ bool factor_wrench_matrix(const WrenchMatrix& w, double* pinv, double* null,
   return true;
 }
 
+// Gauss-Jordan with complete pivoting over the first 8 columns (W) of six rows of P lane pairs;
+// the columns after W (E, or a wrench) are carried along. The pivots are recorded instead of
+// swapped, so nothing moves in memory; the W part comes out the same whatever is carried.
+// Returns false when rank W < 6; else pivot k is at (row[k], column[k]) and `free` holds the two
+// other columns.
+template <int P>
+struct EightCableElimination {
+  Lanes a[6][static_cast<std::size_t>(P)];  // entry (r, c) is a[r][c / 2][c % 2]
+  int row[6], column[6], free[2];
+
+  [[nodiscard]] double entry(int r, int c) const { return a[r][c / 2][c % 2]; }
+
+  bool run() {
+    constexpr int m = 8;
+    Lanes top = {0, 0};
+    for (int r = 0; r < 6; ++r) {
+      for (int j = 0; j < 4; ++j) top = top > lane_abs(a[r][j]) ? top : lane_abs(a[r][j]);
+    }
+    double largest = std::max(top[0], top[1]);
+    // Free rows and columns as 0/1 weights. The search takes the column maxima of the free rows
+    // (four lane pairs at once), the column by a tree, then the row by a mask: the largest |a_rc|
+    // of the free block (ties in a fixed order), with no branch.
+    double row_free[6] = {1, 1, 1, 1, 1, 1};
+    Lanes col_free[4] = {{1, 1}, {1, 1}, {1, 1}, {1, 1}};
+    for (int k = 0; k < 6; ++k) {
+      Lanes best[4];
+      for (int j = 0; j < 4; ++j) best[j] = lane_abs(a[0][j]) * row_free[0];
+      for (int r = 1; r < 6; ++r) {
+        for (int j = 0; j < 4; ++j) {
+          const Lanes v = lane_abs(a[r][j]) * row_free[r];
+          best[j] = v > best[j] ? v : best[j];
+        }
+      }
+      double value[m];
+      int at[m];
+      for (int c = 0; c < m; ++c) value[c] = best[c / 2][c % 2] * col_free[c / 2][c % 2], at[c] = c;
+      for (int half = m / 2; half > 0; half /= 2) {
+        for (int c = 0; c < half; ++c) {
+          const bool right = value[c + half] > value[c];
+          value[c] = right ? value[c + half] : value[c];
+          at[c] = right ? at[c + half] : at[c];
+        }
+      }
+      const double pivot = value[0];
+      if (!(pivot > kRankThreshold * largest)) return false;
+      const int q = at[0];
+      unsigned rows_at_pivot = 0;
+      for (int r = 0; r < 6; ++r) {
+        rows_at_pivot |= static_cast<unsigned>(std::abs(entry(r, q)) * row_free[r] == pivot) << r;
+      }
+      const int p = std::countr_zero(rows_at_pivot);
+      row[k] = p, column[k] = q;
+      row_free[p] = 0, col_free[q / 2][q % 2] = 0;
+      // Division-free: every other row becomes pivot · row - a_rq · pivot row, so no step waits
+      // for a division; the free rows all share the scale, which the rank test follows, and the
+      // pivot rows are divided by their pivots at the end.
+      const double pv = entry(p, q);
+      Lanes pivot_line[static_cast<std::size_t>(P)];
+      for (int j = 0; j < P; ++j) pivot_line[j] = a[p][j];
+      double factor[6], scale[6];
+      for (int r = 0; r < 6; ++r) factor[r] = entry(r, q), scale[r] = pv;
+      factor[p] = 0, scale[p] = 1;
+      for (int r = 0; r < 6; ++r) {
+        for (int j = 0; j < P; ++j) a[r][j] = a[r][j] * scale[r] - factor[r] * pivot_line[j];
+      }
+      largest *= std::abs(pv);
+    }
+    for (int k = 0; k < 6; ++k) {
+      const double inverse = 1.0 / entry(row[k], column[k]);
+      for (int j = 0; j < P; ++j) a[row[k]][j] *= inverse;
+    }
+    int f = 0;
+    for (int c = 0; c < m; ++c) {
+      if (col_free[c / 2][c % 2] != 0) free[f++] = c;
+    }
+    return true;
+  }
+
+  // The orthonormal null basis (columns n0, n1 of length 8) from P [-C; I]: Gram-Schmidt, twice for
+  // the second column (the walk's conditioning needs orthonormal rows).
+  void null_basis(double* n0, double* n1) const {
+    constexpr int m = 8;
+    for (int i = 0; i < m; ++i) n0[i] = 0.0, n1[i] = 0.0;
+    for (int k = 0; k < 6; ++k) {
+      n0[column[k]] = -entry(row[k], free[0]);
+      n1[column[k]] = -entry(row[k], free[1]);
+    }
+    n0[free[0]] = 1.0;
+    n1[free[1]] = 1.0;
+    double s0 = 0;
+    for (int i = 0; i < m; ++i) s0 += n0[i] * n0[i];
+    s0 = 1.0 / std::sqrt(s0);
+    for (int i = 0; i < m; ++i) n0[i] *= s0;
+    for (int pass = 0; pass < 2; ++pass) {
+      double d = 0;
+      for (int i = 0; i < m; ++i) d += n0[i] * n1[i];
+      for (int i = 0; i < m; ++i) n1[i] -= d * n0[i];
+    }
+    double s1 = 0;
+    for (int i = 0; i < m; ++i) s1 += n1[i] * n1[i];
+    s1 = 1.0 / std::sqrt(s1);
+    for (int i = 0; i < m; ++i) n1[i] *= s1;
+  }
+};
+
+// Loads W into the first four lane pairs of each row.
+template <int P>
+void load_wrench_matrix(const WrenchMatrix& w, EightCableElimination<P>& e) {
+  for (int r = 0; r < 6; ++r) {
+    for (int j = 0; j < 4; ++j) e.a[r][j] = Lanes{w(r, 2 * j), w(r, 2 * j + 1)};
+  }
+}
+
 // The 8-cable factor, the one the performance set and the trajectories call millions of times:
-// the same Gauss-Jordan with complete pivoting as factor_wrench_matrix, but on fixed 16-wide rows
-// [W_r | e_r | 0] with the pivots recorded instead of swapped, so every row update is one
-// straight vector loop and nothing moves in memory (half the generic code's instructions). The
-// tests compare N and W⁺ with Eigen's decompositions, as for the generic code.
+// the same Gauss-Jordan with complete pivoting as factor_wrench_matrix on rows [W_r | e_r], then
+// N and W⁺. The tests compare N and W⁺ with Eigen's decompositions, as for the generic code.
 bool factor_eight_cables(const WrenchMatrix& w, double* pinv, double* null, std::array<Vec2, kMaxCables>& rows) {
   constexpr int m = 8;
-  alignas(16) double a[6][16];
-  double largest = 0;
+  EightCableElimination<7> e;  // columns 0-7 hold W, 8-13 E
+  load_wrench_matrix(w, e);
   for (int r = 0; r < 6; ++r) {
-    for (int c = 0; c < m; ++c) {
-      a[r][c] = w(r, c);
-      largest = std::max(largest, std::abs(a[r][c]));
-    }
-    for (int c = m; c < 16; ++c) a[r][c] = c - m == r ? 1.0 : 0.0;
+    for (int j = 4; j < 7; ++j) e.a[r][j] = Lanes{2 * (j - 4) == r ? 1.0 : 0.0, 2 * (j - 4) + 1 == r ? 1.0 : 0.0};
   }
-  // Free rows and columns as 0/1 weights: the pivot search is a branch-free scan of all 48
-  // entries for the largest |a_rc| of the free block (its first in row-major order).
-  double row_free[6] = {1, 1, 1, 1, 1, 1};
-  double col_free[m] = {1, 1, 1, 1, 1, 1, 1, 1};
-  int pivot_row[6], pivot_col[6];
-  for (int k = 0; k < 6; ++k) {
-    double pivot = 0;
-    int at = 0;
-    for (int r = 0; r < 6; ++r) {
-      for (int c = 0; c < m; ++c) {
-        const double v = std::abs(a[r][c]) * (row_free[r] * col_free[c]);
-        const bool better = v > pivot;
-        pivot = better ? v : pivot;
-        at = better ? r * m + c : at;
-      }
-    }
-    if (!(pivot > kRankThreshold * largest)) return false;
-    const int p = at / m, q = at % m;
-    pivot_row[k] = p, pivot_col[k] = q;
-    row_free[p] = 0, col_free[q] = 0;
-    const double inverse = 1.0 / a[p][q];
-    for (int c = 0; c < 16; ++c) a[p][c] *= inverse;
-    for (int r = 0; r < 6; ++r) {
-      if (r == p) continue;
-      const double factor = a[r][q];
-      for (int c = 0; c < 16; ++c) a[r][c] -= factor * a[p][c];
-    }
-  }
-  int free_col[2], f = 0;
-  for (int c = 0; c < m; ++c) {
-    if (col_free[c] != 0) free_col[f++] = c;
-  }
-  // Right inverse G (row pivot_col[k] = row pivot_row[k] of E, the others 0) and the null basis
-  // P [-C; I], both column-major with leading dimension 8.
+  if (!e.run()) return false;
+  // Right inverse G (row column[k] = row row[k] of E, the others 0), column-major, leading
+  // dimension 8.
   for (int i = 0; i < 6 * m; ++i) pinv[i] = 0.0;
-  for (int i = 0; i < 2 * m; ++i) null[i] = 0.0;
   for (int k = 0; k < 6; ++k) {
-    const double* e = a[pivot_row[k]];
-    const int q = pivot_col[k];
-    for (int c = 0; c < 6; ++c) pinv[q + c * m] = e[m + c];
-    null[q] = -e[free_col[0]];
-    null[q + m] = -e[free_col[1]];
+    for (int c = 0; c < 6; ++c) pinv[e.column[k] + c * m] = e.entry(e.row[k], m + c);
   }
-  null[free_col[0]] = 1.0;
-  null[free_col[1] + m] = 1.0;
-  // Gram-Schmidt, twice for the second column: the walk's conditioning needs orthonormal rows.
   double* n0 = null;
   double* n1 = null + m;
-  double s0 = 0;
-  for (int i = 0; i < m; ++i) s0 += n0[i] * n0[i];
-  s0 = 1.0 / std::sqrt(s0);
-  for (int i = 0; i < m; ++i) n0[i] *= s0;
-  for (int pass = 0; pass < 2; ++pass) {
-    double d = 0;
-    for (int i = 0; i < m; ++i) d += n0[i] * n1[i];
-    for (int i = 0; i < m; ++i) n1[i] -= d * n0[i];
-  }
-  double s1 = 0;
-  for (int i = 0; i < m; ++i) s1 += n1[i] * n1[i];
-  s1 = 1.0 / std::sqrt(s1);
-  for (int i = 0; i < m; ++i) n1[i] *= s1;
+  e.null_basis(n0, n1);
   // W⁺ = (I - N Nᵀ) G: the minimum-norm right inverse.
+  Lanes u0[4], u1[4];
+  for (int j = 0; j < 4; ++j) u0[j] = Lanes{n0[2 * j], n0[2 * j + 1]}, u1[j] = Lanes{n1[2 * j], n1[2 * j + 1]};
   for (int c = 0; c < 6; ++c) {
     double* g = pinv + c * m;
-    double p0 = 0, p1 = 0;
-    for (int i = 0; i < m; ++i) p0 += n0[i] * g[i], p1 += n1[i] * g[i];
-    for (int i = 0; i < m; ++i) g[i] -= n0[i] * p0 + n1[i] * p1;
+    Lanes col[4];
+    Lanes d0 = {0, 0}, d1 = {0, 0};
+    for (int j = 0; j < 4; ++j) {
+      col[j] = Lanes{g[2 * j], g[2 * j + 1]};
+      d0 += u0[j] * col[j], d1 += u1[j] * col[j];
+    }
+    const double p0 = d0[0] + d0[1], p1 = d1[0] + d1[1];
+    for (int j = 0; j < 4; ++j) {
+      const Lanes projected = col[j] - (u0[j] * p0 + u1[j] * p1);
+      g[2 * j] = projected[0], g[2 * j + 1] = projected[1];
+    }
   }
   for (int i = 0; i < m; ++i) rows[static_cast<std::size_t>(i)] = Vec2(n0[i], n1[i]);
+  return true;
+}
+
+// One wrench at 8 cables with W not kept (distribute_tensions): Gauss-Jordan on [W | f] gives N
+// and a basic solution at once (no E, no W⁺), and the polygon comes from clipping the
+// parallelogram of the two most independent strips by the other six (sorting the lines for the
+// walk pays off only over many wrenches). Same N, τ_p, tolerance and centroid as the solver, so
+// the answer agrees with solve() to rounding. Returns false unless the polygon is plainly not
+// degenerate and its centroid meets the limits: the solver then decides, so the status is
+// always solve()'s.
+bool one_wrench_eight_cables(const WrenchMatrix& w, const Vec6& f, const CableVector& tmin, const CableVector& tmax,
+                             TensionDistribution& out) {
+  constexpr int m = 8;
+  if (!w.allFinite()) return false;
+  for (int i = 0; i < m; ++i) {
+    if (!(w.block<3, 1>(0, i).squaredNorm() > 0.25)) return false;
+  }
+  EightCableElimination<5> e;  // columns 0-7 hold W, 8 the wrench
+  load_wrench_matrix(w, e);
+  for (int r = 0; r < 6; ++r) e.a[r][4] = Lanes{f[r], 0.0};
+  if (!e.run()) return false;
+  double n0[m], n1[m], x[m] = {};
+  e.null_basis(n0, n1);
+  for (int k = 0; k < 6; ++k) x[e.column[k]] = e.entry(e.row[k], m);
+  // The minimum-norm solution, as the solver's W⁺ f: τ_p = x - N Nᵀ x.
+  double d0 = 0, d1 = 0;
+  for (int i = 0; i < m; ++i) d0 += n0[i] * x[i], d1 += n1[i] * x[i];
+  double particular[m], lower[m], upper[m];
+  Vec2 rows[m];
+  for (int i = 0; i < m; ++i) {
+    particular[i] = x[i] - (n0[i] * d0 + n1[i] * d1);
+    lower[i] = tmin[i] - particular[i];
+    upper[i] = tmax[i] - particular[i];
+    rows[i] = Vec2(n0[i], n1[i]);
+    if (!(rows[i].norm() > kNegligibleRow)) return false;  // a constant cable: the solver's case
+  }
+  // The pair build_lines() takes for the box: the largest |n_a x n_b|, first in loop order.
+  int box_a = 0, box_b = 1;
+  double widest = 0;
+  for (int i = 0; i < m; ++i) {
+    for (int j = i + 1; j < m; ++j) {
+      const double c = std::abs(cross2(rows[i], rows[j]));
+      const bool wider = c > widest;
+      widest = wider ? c : widest;
+      box_a = wider ? i : box_a;
+      box_b = wider ? j : box_b;
+    }
+  }
+  const Vec2 ra = rows[box_a], rb = rows[box_b];
+  const double det = cross2(ra, rb);
+  const double gain = std::max(std::abs(rb.y()) + std::abs(ra.y()), std::abs(rb.x()) + std::abs(ra.x())) / std::abs(det);
+  const double reach = std::max({std::abs(lower[box_a]), std::abs(upper[box_a]), std::abs(lower[box_b]), std::abs(upper[box_b])});
+  const double eps = 1e-12 * (2.0 * gain * reach + 1.0);  // the walk's tolerance
+  // The parallelogram lower_a <= n_a·λ <= upper_a, lower_b <= n_b·λ <= upper_b, counter-clockwise,
+  // edge k (vertex k to k + 1) on cable edge[k]'s line.
+  constexpr int kMost = 4 + 2 * 6;
+  std::array<Vec2, kMost + 1> buffer[2];
+  std::array<int, kMost + 1> edge_buffer[2];
+  Vec2* vertex = buffer[0].data();  // clipped in turn from one buffer into the other
+  int* edge = edge_buffer[0].data();
+  auto corner = [&](double oa, double ob) {
+    return Vec2((oa * rb.y() - ob * ra.y()) / det, (ra.x() * ob - rb.x() * oa) / det);
+  };
+  vertex[0] = corner(lower[box_a], lower[box_b]), edge[0] = box_b;
+  vertex[1] = corner(upper[box_a], lower[box_b]), edge[1] = box_a;
+  vertex[2] = corner(upper[box_a], upper[box_b]), edge[2] = box_b;
+  vertex[3] = corner(lower[box_a], upper[box_b]), edge[3] = box_a;
+  if (det < 0) {  // clockwise: reverse, each edge keeps its line
+    std::swap(vertex[1], vertex[3]);
+    edge[0] = edge[2] = box_a, edge[1] = edge[3] = box_b;
+  }
+  int count = 4;
+  int current = 0;
+  for (int i = 0; i < m; ++i) {
+    if (i == box_a || i == box_b) continue;
+    for (const bool above : {true, false}) {
+      const Vec2 normal = above ? rows[i] : Vec2(-rows[i]);
+      const double offset = above ? upper[i] : -lower[i];
+      Vec2* next = buffer[1 - current].data();
+      int* next_edge = edge_buffer[1 - current].data();
+      int kept = 0;
+      for (int j = 0; j < count; ++j) {
+        const Vec2& a = vertex[j];
+        const Vec2& b = vertex[j + 1 < count ? j + 1 : 0];
+        const double da = normal.dot(a) - offset, db = normal.dot(b) - offset;
+        const bool a_in = da <= eps, b_in = db <= eps;
+        if (a_in) next[kept] = a, next_edge[kept++] = edge[j];
+        if (a_in != b_in && kept < kMost) {
+          next[kept] = a + (da / (da - db)) * (b - a);
+          // Leaving: the new edge runs along this line; entering: the rest of edge j.
+          next_edge[kept++] = a_in ? i : edge[j];
+        }
+      }
+      if (kept < 3) return false;
+      count = kept;
+      current = 1 - current;
+      vertex = next, edge = next_edge;
+    }
+  }
+  double area = 0;
+  const Vec2 c = detail::area_centroid(vertex, count, area);
+  double l1_perimeter = 0;
+  for (int j = 0; j < count; ++j) {
+    const Vec2 d = vertex[j + 1 < count ? j + 1 : 0] - vertex[j];
+    l1_perimeter += std::abs(d.x()) + std::abs(d.y());
+  }
+  if (!(area > 1e-6 * l1_perimeter * l1_perimeter)) return false;  // a sliver: the solver's tolerance decides
+  const double tol = kTensionTolerance * limit_scale(tmin, tmax);
+  out.tension.resize(m);
+  double margin = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < m; ++i) {
+    const double tau = particular[i] + (n0[i] * c.x() + n1[i] * c.y());
+    out.tension[i] = tau;
+    const double slack = std::min(tau - tmin[i], tmax[i] - tau);
+    if (slack < -tol) return false;
+    margin = std::min(margin, slack);
+  }
+  out.status = TensionStatus::Feasible;
+  out.margin = margin;
+  out.area = area;
+  out.vertex_count = count;
+  out.binding_mask = 0;
+  for (int j = 0; j < count; ++j) {
+    out.vertices[static_cast<std::size_t>(j)] = vertex[j];
+    out.binding_mask |= bit(edge[j]);
+  }
   return true;
 }
 
@@ -1184,6 +1397,11 @@ bool TensionSolver::feasible(const Vec6& wrench, const CableVector& tension_min,
 
 TensionDistribution distribute_tensions(const WrenchMatrix& w, const Vec6& wrench,
                                         const CableVector& tension_min, const CableVector& tension_max) {
+  if (w.cols() == 8) {
+    check_inputs(8, wrench, tension_min, tension_max);
+    TensionDistribution result;
+    if (one_wrench_eight_cables(w, wrench, tension_min, tension_max, result)) return result;
+  }
   TensionSolver solver;
   solver.factor(w);
   return solver.solve(wrench, tension_min, tension_max);
