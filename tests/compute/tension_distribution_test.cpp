@@ -345,6 +345,70 @@ TEST(TensionSolver, PolygonHintGivesTheColdAnswer) {
   EXPECT_GT(exact, compared * 99 / 100) << exact << " of " << compared;  // unless a line grazes a vertex
 }
 
+// distribute_tensions() has its own 8-cable path for a single wrench (elimination of [W | f],
+// clipping instead of the sorted walk): it must give solve()'s answer, on random cells with random
+// limits (slivers, sharp corners) and on the paper cell's performance set.
+TEST(TensionSolver, SingleWrenchPathGivesTheSolverAnswer) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> v(0.0, 1.0);
+  int compared = 0, feasible = 0, same_edges = 0;
+  auto compare = [&](const WrenchMatrix& w, const Vec6& f, const CableVector& tmin, const CableVector& tmax) {
+    TensionSolver solver;
+    solver.factor(w);
+    const TensionDistribution expected = solver.solve(f, tmin, tmax);
+    const TensionDistribution got = distribute_tensions(w, f, tmin, tmax);
+    ASSERT_EQ(got.status, expected.status);
+    ASSERT_EQ(got.tension.size(), expected.tension.size());
+    for (int i = 0; i < 8; ++i) ASSERT_NEAR(got.tension[i], expected.tension[i], 1e-9 * tmax.maxCoeff()) << i;
+    EXPECT_NEAR(got.margin, expected.margin, 1e-9 * tmax.maxCoeff());
+    EXPECT_EQ(got.conflict_mask, expected.conflict_mask);
+    EXPECT_NEAR(got.area, expected.area, 1e-9 * std::max(1.0, expected.area));
+    ++compared;
+    if (!expected.feasible()) return;
+    ++feasible;
+    same_edges += got.binding_mask == expected.binding_mask && got.vertex_count == expected.vertex_count ? 1 : 0;
+    // The same polygon: every vertex of one is a vertex of the other.
+    for (int k = 0; k < got.vertex_count; ++k) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (int j = 0; j < expected.vertex_count; ++j) {
+        nearest = std::min(nearest, (got.vertices[static_cast<std::size_t>(k)] -
+                                     expected.vertices[static_cast<std::size_t>(j)]).norm());
+      }
+      EXPECT_LT(nearest, 1e-6) << "vertex " << k;
+    }
+  };
+  for (int trial = 0; trial < 3000; ++trial) {
+    RandomCase c = random_case(rng, 8, trial % 2 == 0 ? 1.0 : 4.0);
+    if (trial % 3 == 1) {
+      for (int i = 0; i < 8; ++i) c.tmin[i] = 100 + 4000 * v(rng), c.tmax[i] = c.tmin[i] + 2000 + 20000 * v(rng);
+    }
+    compare(c.w, c.wrench, c.tmin, c.tmax);
+  }
+  const CellGeometry geometry(testing::paper_cell());
+  const CablePoints exits = geometry.exit_points(ParameterVector::Constant(4, 4.0));
+  for (const double x : {-4.0, 0.0, 4.0}) {
+    for (const double tz : {0.0, 70.0}) {
+      Pose pose;
+      pose.position = Vec3(x, -1, 2.5);
+      pose.angles = Vec3(0, testing::deg(-5), testing::deg(tz));
+      const WrenchMatrix w = wrench_matrix(cable_chords(exits, geometry.anchors(), pose));
+      for (int k = 0; k < 64; ++k) {
+        Motion motion;
+        for (int a = 0; a < 3; ++a) {
+          motion.acceleration[a] = (k >> a) & 1 ? 0.7 : -0.7;
+          motion.angular_acceleration[a] = (k >> (a + 3)) & 1 ? 0.7 : -0.7;
+        }
+        const Vec6 f = required_wrench(geometry.platform(), rotation_matrix(pose.angles), motion);
+        compare(w, f, geometry.tension_min(), geometry.tension_max());
+      }
+    }
+  }
+  EXPECT_EQ(compared, 3000 + 6 * 64);
+  EXPECT_GT(feasible, 500) << feasible << " of " << compared;  // 609: the paper cell and the mild random cells
+  EXPECT_GT(compared - feasible, 500);
+  EXPECT_GT(same_edges, feasible * 999 / 1000) << same_edges << " of " << feasible;
+}
+
 TEST(TensionSolver, MinimumNormParticularSolutionAndOrthonormalBasis) {
   std::mt19937 rng(11);
   for (const int m : {6, 7, 8, 10}) {
