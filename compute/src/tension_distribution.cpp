@@ -1008,7 +1008,7 @@ struct EightCableElimination {
     for (int r = 0; r < 6; ++r) {
       for (int j = 0; j < 4; ++j) top = top > lane_abs(a[r][j]) ? top : lane_abs(a[r][j]);
     }
-    double largest = std::max(top[0], top[1]);
+    const double largest = std::max(top[0], top[1]);
     // Free rows and columns as 0/1 weights. The search takes the column maxima of the free rows
     // (four lane pairs at once), the column by a tree, then the row by a mask: the largest |a_rc|
     // of the free block (ties in a fixed order), with no branch.
@@ -1043,23 +1043,16 @@ struct EightCableElimination {
       const int p = std::countr_zero(rows_at_pivot);
       row[k] = p, column[k] = q;
       row_free[p] = 0, col_free[q / 2][q % 2] = 0;
-      // Division-free: every other row becomes pivot · row - a_rq · pivot row, so no step waits
-      // for a division; the free rows all share the scale, which the rank test follows, and the
-      // pivot rows are divided by their pivots at the end.
-      const double pv = entry(p, q);
+      const double inverse = 1.0 / entry(p, q);
       Lanes pivot_line[static_cast<std::size_t>(P)];
-      for (int j = 0; j < P; ++j) pivot_line[j] = a[p][j];
-      double factor[6], scale[6];
-      for (int r = 0; r < 6; ++r) factor[r] = entry(r, q), scale[r] = pv;
-      factor[p] = 0, scale[p] = 1;
+      for (int j = 0; j < P; ++j) pivot_line[j] = a[p][j] * inverse;
+      double factor[6];
+      for (int r = 0; r < 6; ++r) factor[r] = entry(r, q);
+      factor[p] = 0;
       for (int r = 0; r < 6; ++r) {
-        for (int j = 0; j < P; ++j) a[r][j] = a[r][j] * scale[r] - factor[r] * pivot_line[j];
+        for (int j = 0; j < P; ++j) a[r][j] -= factor[r] * pivot_line[j];
       }
-      largest *= std::abs(pv);
-    }
-    for (int k = 0; k < 6; ++k) {
-      const double inverse = 1.0 / entry(row[k], column[k]);
-      for (int j = 0; j < P; ++j) a[row[k]][j] *= inverse;
+      for (int j = 0; j < P; ++j) a[p][j] = pivot_line[j];
     }
     int f = 0;
     for (int c = 0; c < m; ++c) {
