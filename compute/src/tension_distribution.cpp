@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <atomic>
 #include <bit>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -147,9 +147,9 @@ void build_lines(const Vec2* rows, int m, LineSet& set) {
   std::array<Lanes, (kMaxCables + 3) / 2> keys, indices;
   for (int j = 0; 2 * j < n; ++j) {
     const int i0 = 2 * j, i1 = 2 * j + 1;
-    keys[static_cast<std::size_t>(j)] = Lanes{items[static_cast<std::size_t>(i0)].key,
-                                              i1 < n ? items[static_cast<std::size_t>(i1)].key
-                                                     : std::numeric_limits<double>::infinity()};
+    keys[static_cast<std::size_t>(j)] =
+        Lanes{items[static_cast<std::size_t>(i0)].key,
+              i1 < n ? items[static_cast<std::size_t>(i1)].key : std::numeric_limits<double>::infinity()};
     indices[static_cast<std::size_t>(j)] = Lanes{static_cast<double>(i0), static_cast<double>(i1)};
   }
   std::array<int, kMaxCables + 2> order;
@@ -208,8 +208,8 @@ double parallelogram_radius(const LineSet& set, const double* lower, const doubl
 // λ-distance (times 1 / |n_i|, the scale of both lines of cable i): line k's offset is
 // slot[line.source]. Returns false when a constant cable misses its limits by more than `relax`.
 // `with_radius` false leaves extent.radius infinite: a hinted solve needs only the box.
-bool fill_slots(const LineSet& set, const double* lower, const double* upper, int m, double relax, double* slot,
-                Extent& extent, bool with_radius = true) {
+bool fill_slots(const LineSet& set, const double* lower, const double* upper, int m, double relax,
+                double* slot, Extent& extent, bool with_radius = true) {
   if (set.constant != 0) {
     for (int i = 0; i < m; ++i) {
       if ((set.constant & bit(i)) && (lower[i] > relax || upper[i] < -relax)) return false;
@@ -356,12 +356,14 @@ struct HintAccess {
     return true;
   }
   // Tries the remembered cycles, most recent first; a hit moves to the front.
-  static bool polygon(PolygonHint& hint, std::uint64_t solver, const double* slot, double eps, WalkResult& out) {
+  static bool polygon(PolygonHint& hint, std::uint64_t solver, const double* slot, double eps,
+                      WalkResult& out) {
     if (hint.solver_ != solver) hint.cycles_ = 0;
     for (int q = 0; q < hint.cycles_; ++q) {
       const int at = hint.order_[static_cast<std::size_t>(q)];
       if (polygon(hint.cycle_[static_cast<std::size_t>(at)], slot, eps, out)) {
-        for (int r = q; r > 0; --r) hint.order_[static_cast<std::size_t>(r)] = hint.order_[static_cast<std::size_t>(r - 1)];
+        for (int r = q; r > 0; --r)
+          hint.order_[static_cast<std::size_t>(r)] = hint.order_[static_cast<std::size_t>(r - 1)];
         hint.order_[0] = static_cast<std::int8_t>(at);
         ++hint.hits_;
         return true;
@@ -382,7 +384,8 @@ struct HintAccess {
     }
     hint.cycles_ = std::min(hint.cycles_ + 1, PolygonHint::kCycles);
     const std::int8_t at = hint.order_[static_cast<std::size_t>(hint.cycles_ - 1)];
-    for (int r = hint.cycles_ - 1; r > 0; --r) hint.order_[static_cast<std::size_t>(r)] = hint.order_[static_cast<std::size_t>(r - 1)];
+    for (int r = hint.cycles_ - 1; r > 0; --r)
+      hint.order_[static_cast<std::size_t>(r)] = hint.order_[static_cast<std::size_t>(r - 1)];
     hint.order_[0] = at;
     Cycle& cycle = hint.cycle_[static_cast<std::size_t>(at)];
     cycle.count = static_cast<std::int8_t>(w.count);
@@ -392,9 +395,14 @@ struct HintAccess {
       const int ib = w.edge[static_cast<std::size_t>(j + 1 < w.count ? j + 1 : 0)];
       const BoundLine& a = line(ia);
       const BoundLine& b = line(ib);
-      cycle.corner[static_cast<std::size_t>(j)] =
-          PolygonHint::Corner{a.normal.x(), a.normal.y(), b.normal.x(), b.normal.y(),
-                              1.0 / cross2(a.normal, b.normal), static_cast<std::int8_t>(ia), a.source, b.source};
+      cycle.corner[static_cast<std::size_t>(j)] = PolygonHint::Corner{a.normal.x(),
+                                                                      a.normal.y(),
+                                                                      b.normal.x(),
+                                                                      b.normal.y(),
+                                                                      1.0 / cross2(a.normal, b.normal),
+                                                                      static_cast<std::int8_t>(ia),
+                                                                      a.source,
+                                                                      b.source};
     }
     // Lines before the first edge or after the last are bracketed by the closing vertex.
     int next = 0, vertex = w.count - 1, checks = 0;
@@ -402,8 +410,8 @@ struct HintAccess {
       const bool is_edge = next < w.count && w.edge[static_cast<std::size_t>(next)] == k;
       while (next < w.count && w.edge[static_cast<std::size_t>(next)] <= k) vertex = next++;
       if (is_edge || line(k).cable < 0) continue;
-      cycle.check[static_cast<std::size_t>(checks++)] =
-          PolygonHint::Check{line(k).normal.x(), line(k).normal.y(), line(k).source, static_cast<std::int8_t>(vertex)};
+      cycle.check[static_cast<std::size_t>(checks++)] = PolygonHint::Check{
+          line(k).normal.x(), line(k).normal.y(), line(k).source, static_cast<std::int8_t>(vertex)};
     }
     cycle.checks = static_cast<std::int8_t>(checks);
   }
@@ -891,12 +899,11 @@ namespace {
 // the null space is P [-C; I]. Then an orthonormal N (Gram-Schmidt) and W⁺ = (I - N Nᵀ) E.
 // Hand-written rather than Eigen's FullPivLU + CompleteOrthogonalDecomposition: on a 6 x 8 block
 // those cost several times the arithmetic (dynamic blocks, heap-free but generic); the tests
-// compare N and W⁺ with Eigen's. M > 0 fixes m at compile time (the 8-cable path).
-template <int M>
+// compare N and W⁺ with Eigen's. Any m; 8 cables take factor_eight_cables() below.
 bool factor_wrench_matrix(const WrenchMatrix& w, double* pinv, double* null,
                           std::array<Vec2, kMaxCables>& rows) {
-  constexpr int kCap = M > 0 ? M : kMaxCables;
-  const int m = M > 0 ? M : static_cast<int>(w.cols());
+  constexpr int kCap = kMaxCables;
+  const int m = static_cast<int>(w.cols());
   const int nk = m - 6;
   double a[6][static_cast<std::size_t>(kCap)];
   double e[6][6] = {};
@@ -1099,12 +1106,14 @@ void load_wrench_matrix(const WrenchMatrix& w, EightCableElimination<P>& e) {
 // The 8-cable factor, the one the performance set and the trajectories call millions of times:
 // the same Gauss-Jordan with complete pivoting as factor_wrench_matrix on rows [W_r | e_r], then
 // N and W⁺. The tests compare N and W⁺ with Eigen's decompositions, as for the generic code.
-bool factor_eight_cables(const WrenchMatrix& w, double* pinv, double* null, std::array<Vec2, kMaxCables>& rows) {
+bool factor_eight_cables(const WrenchMatrix& w, double* pinv, double* null,
+                         std::array<Vec2, kMaxCables>& rows) {
   constexpr int m = 8;
   EightCableElimination<7> e;  // columns 0-7 hold W, 8-13 E
   load_wrench_matrix(w, e);
   for (int r = 0; r < 6; ++r) {
-    for (int j = 4; j < 7; ++j) e.a[r][j] = Lanes{2 * (j - 4) == r ? 1.0 : 0.0, 2 * (j - 4) + 1 == r ? 1.0 : 0.0};
+    for (int j = 4; j < 7; ++j)
+      e.a[r][j] = Lanes{2 * (j - 4) == r ? 1.0 : 0.0, 2 * (j - 4) + 1 == r ? 1.0 : 0.0};
   }
   if (!e.run()) return false;
   // Right inverse G (row column[k] = row row[k] of E, the others 0), column-major, leading
@@ -1118,7 +1127,8 @@ bool factor_eight_cables(const WrenchMatrix& w, double* pinv, double* null, std:
   e.null_basis(n0, n1);
   // W⁺ = (I - N Nᵀ) G: the minimum-norm right inverse.
   Lanes u0[4], u1[4];
-  for (int j = 0; j < 4; ++j) u0[j] = Lanes{n0[2 * j], n0[2 * j + 1]}, u1[j] = Lanes{n1[2 * j], n1[2 * j + 1]};
+  for (int j = 0; j < 4; ++j)
+    u0[j] = Lanes{n0[2 * j], n0[2 * j + 1]}, u1[j] = Lanes{n1[2 * j], n1[2 * j + 1]};
   for (int c = 0; c < 6; ++c) {
     double* g = pinv + c * m;
     Lanes col[4];
@@ -1144,8 +1154,8 @@ bool factor_eight_cables(const WrenchMatrix& w, double* pinv, double* null, std:
 // the answer agrees with solve() to rounding. Returns false unless the polygon is plainly not
 // degenerate and its centroid meets the limits: the solver then decides, so the status is
 // always solve()'s.
-bool one_wrench_eight_cables(const WrenchMatrix& w, const Vec6& f, const CableVector& tmin, const CableVector& tmax,
-                             TensionDistribution& out) {
+bool one_wrench_eight_cables(const WrenchMatrix& w, const Vec6& f, const CableVector& tmin,
+                             const CableVector& tmax, TensionDistribution& out) {
   constexpr int m = 8;
   if (!w.allFinite()) return false;
   for (int i = 0; i < m; ++i) {
@@ -1184,8 +1194,10 @@ bool one_wrench_eight_cables(const WrenchMatrix& w, const Vec6& f, const CableVe
   }
   const Vec2 ra = rows[box_a], rb = rows[box_b];
   const double det = cross2(ra, rb);
-  const double gain = std::max(std::abs(rb.y()) + std::abs(ra.y()), std::abs(rb.x()) + std::abs(ra.x())) / std::abs(det);
-  const double reach = std::max({std::abs(lower[box_a]), std::abs(upper[box_a]), std::abs(lower[box_b]), std::abs(upper[box_b])});
+  const double gain =
+      std::max(std::abs(rb.y()) + std::abs(ra.y()), std::abs(rb.x()) + std::abs(ra.x())) / std::abs(det);
+  const double reach = std::max(
+      {std::abs(lower[box_a]), std::abs(upper[box_a]), std::abs(lower[box_b]), std::abs(upper[box_b])});
   const double eps = 1e-12 * (2.0 * gain * reach + 1.0);  // the walk's tolerance
   // The parallelogram lower_a <= n_a·λ <= upper_a, lower_b <= n_b·λ <= upper_b, counter-clockwise,
   // edge k (vertex k to k + 1) on cable edge[k]'s line.
@@ -1268,7 +1280,8 @@ bool one_wrench_eight_cables(const WrenchMatrix& w, const Vec6& f, const CableVe
 template <int M>
 void particular_solution(const double* pinv, int runtime_m, const Vec6& f, double* out) {
   if constexpr (M > 0) {
-    Eigen::Map<Eigen::Matrix<double, M, 1>>(out).noalias() = Eigen::Map<const Eigen::Matrix<double, M, 6>>(pinv) * f;
+    Eigen::Map<Eigen::Matrix<double, M, 1>>(out).noalias() =
+        Eigen::Map<const Eigen::Matrix<double, M, 6>>(pinv) * f;
   } else {
     const int m = runtime_m;
     for (int i = 0; i < m; ++i) out[i] = pinv[i] * f[0];
@@ -1298,7 +1311,7 @@ bool TensionSolver::factor(const WrenchMatrix& w) {
   null_basis_.resize(m, null_dimension_);
   std::array<Vec2, kMaxCables> rows;
   const bool ok = m == 8 ? factor_eight_cables(w, pseudo_inverse_.data(), null_basis_.data(), rows)
-                         : factor_wrench_matrix<0>(w, pseudo_inverse_.data(), null_basis_.data(), rows);
+                         : factor_wrench_matrix(w, pseudo_inverse_.data(), null_basis_.data(), rows);
   if (!ok) return false;
   if (null_dimension_ == 2) build_lines(rows.data(), m, lines_);
   full_rank_ = true;

@@ -366,13 +366,15 @@ TEST(TensionSolver, SingleWrenchPathGivesTheSolverAnswer) {
     ++compared;
     if (!expected.feasible()) return;
     ++feasible;
-    same_edges += got.binding_mask == expected.binding_mask && got.vertex_count == expected.vertex_count ? 1 : 0;
+    same_edges +=
+        got.binding_mask == expected.binding_mask && got.vertex_count == expected.vertex_count ? 1 : 0;
     // The same polygon: every vertex of one is a vertex of the other.
     for (int k = 0; k < got.vertex_count; ++k) {
       double nearest = std::numeric_limits<double>::infinity();
       for (int j = 0; j < expected.vertex_count; ++j) {
         nearest = std::min(nearest, (got.vertices[static_cast<std::size_t>(k)] -
-                                     expected.vertices[static_cast<std::size_t>(j)]).norm());
+                                     expected.vertices[static_cast<std::size_t>(j)])
+                                        .norm());
       }
       EXPECT_LT(nearest, 1e-6) << "vertex " << k;
     }
@@ -380,7 +382,8 @@ TEST(TensionSolver, SingleWrenchPathGivesTheSolverAnswer) {
   for (int trial = 0; trial < 3000; ++trial) {
     RandomCase c = random_case(rng, 8, trial % 2 == 0 ? 1.0 : 4.0);
     if (trial % 3 == 1) {
-      for (int i = 0; i < 8; ++i) c.tmin[i] = 100 + 4000 * v(rng), c.tmax[i] = c.tmin[i] + 2000 + 20000 * v(rng);
+      for (int i = 0; i < 8; ++i)
+        c.tmin[i] = 100 + 4000 * v(rng), c.tmax[i] = c.tmin[i] + 2000 + 20000 * v(rng);
     }
     compare(c.w, c.wrench, c.tmin, c.tmax);
   }
@@ -404,7 +407,8 @@ TEST(TensionSolver, SingleWrenchPathGivesTheSolverAnswer) {
     }
   }
   EXPECT_EQ(compared, 3000 + 6 * 64);
-  EXPECT_GT(feasible, 500) << feasible << " of " << compared;  // 609: the paper cell and the mild random cells
+  EXPECT_GT(feasible, 500) << feasible << " of "
+                           << compared;  // 609: the paper cell and the mild random cells
   EXPECT_GT(compared - feasible, 500);
   EXPECT_GT(same_edges, feasible * 999 / 1000) << same_edges << " of " << feasible;
 }

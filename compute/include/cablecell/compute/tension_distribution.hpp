@@ -77,8 +77,8 @@ struct BoundLines {
   std::uint32_t constant = 0;  // cables whose row of N vanishes: τ_i = τ_p,i whatever λ
   // The two most independent rows: their parallelogram bounds the polygon (sets the box).
   int box_a = -1, box_b = -1;
-  double box_gain = 0;                  // || [n_a; n_b]⁻¹ ||_∞
-  std::array<double, 4> box_inverse{};  // [n_a; n_b]⁻¹, row-major
+  double box_gain = 0;                     // || [n_a; n_b]⁻¹ ||_∞
+  std::array<double, 4> box_inverse{};     // [n_a; n_b]⁻¹, row-major
   std::array<double, kMaxCables> scale{};  // 1 / |n_i| of each cable (0 when constant)
 };
 }  // namespace detail
@@ -105,7 +105,7 @@ class PolygonHint {
   static constexpr int kLines = 2 * 8 + 4;  // the walk's lines for 8 cables, the only m it serves
   // Vertex k, where edge k (line a) meets edge k + 1 (line b), as the walk's meet() computes it.
   struct Corner {
-    double ax, ay, bx, by, inverse;  // the normals, 1 / (a x b)
+    double ax, ay, bx, by, inverse;    // the normals, 1 / (a x b)
     std::int8_t line, slot_a, slot_b;  // edge k's line; the offset slots of a and b
   };
   // A cable line that is not an edge, and the vertex farthest along its normal.
