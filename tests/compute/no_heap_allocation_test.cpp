@@ -1,0 +1,138 @@
+// The tension distribution's hot paths allocate nothing (issue: "No heap allocation on these
+// paths"): this executable replaces the global operator new and counts the calls made while a
+// path runs. One executable of its own, so the replacement touches no other test.
+#include "cablecell/compute/cable_models.hpp"
+#include "cablecell/compute/cell_geometry.hpp"
+#include "cablecell/compute/dynamics.hpp"
+#include "cablecell/compute/rotation.hpp"
+#include "cablecell/compute/tension_distribution.hpp"
+#include "cablecell/compute/wrench_matrix.hpp"
+#include "paper_cell.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <new>
+
+namespace {
+thread_local bool counting = false;
+thread_local long allocations = 0;
+
+void* allocate(std::size_t size) {
+  if (counting) ++allocations;
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+}  // namespace
+
+void* operator new(std::size_t size) { return allocate(size); }
+void* operator new[](std::size_t size) { return allocate(size); }
+void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
+  if (counting) ++allocations;
+  return std::malloc(size == 0 ? 1 : size);
+}
+void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
+  if (counting) ++allocations;
+  return std::malloc(size == 0 ? 1 : size);
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+using namespace cablecell;
+using namespace cablecell::compute;
+
+// Counts the allocations made by `body`.
+template <typename Body>
+long allocations_in(Body&& body) {
+  allocations = 0;
+  counting = true;
+  body();
+  counting = false;
+  return allocations;
+}
+
+TEST(NoHeapAllocation, CountingSeesAnAllocation) {
+  // The counter works: a vector that grows allocates.
+  const long n = allocations_in([] {
+    std::vector<double> v(100, 1.0);
+    EXPECT_EQ(v.size(), 100u);
+  });
+  EXPECT_GE(n, 1);
+}
+
+TEST(NoHeapAllocation, TensionDistributionPathsOnThePaperCell) {
+  const CellGeometry geometry(cablecell::testing::paper_cell());
+  const CablePoints exits = geometry.exit_points(ParameterVector::Constant(4, 4.0));
+  const CableVector tmin = geometry.tension_min(), tmax = geometry.tension_max();
+  int feasible = 0, infeasible = 0;
+  for (const double x : {-4.0, 0.0, 4.0}) {
+    for (const double z : {0.0, 2.5}) {
+      Pose pose;
+      pose.position = Vec3(x, -5, z);
+      pose.angles = Vec3(0, cablecell::testing::deg(-5), cablecell::testing::deg(70));
+      const CableChords chords = cable_chords(exits, geometry.anchors(), pose);
+      const Mat3 rotation = rotation_matrix(pose.angles);
+      TensionSolver solver;
+      PolygonHint hint;
+      for (int k = 0; k < 64; ++k) {
+        Motion motion;
+        for (int a = 0; a < 3; ++a) {
+          motion.acceleration[a] = (k >> a) & 1 ? 2.5 : -2.5;  // strong enough for a few infeasible cases
+          motion.angular_acceleration[a] = (k >> (a + 3)) & 1 ? 0.7 : -0.7;
+        }
+        const Vec6 f = required_wrench(geometry.platform(), rotation, motion);
+        bool is_feasible = false;
+        const long n = allocations_in([&] {
+          const WrenchMatrix w = wrench_matrix(chords);
+          const TensionDistribution one = distribute_tensions(w, f, tmin, tmax);
+          ASSERT_TRUE(solver.factor(w));
+          const TensionDistribution cold = solver.solve(f, tmin, tmax);
+          const TensionDistribution warm = solver.solve(f, tmin, tmax, &hint);
+          const TensionSummary summary = solver.summarise(f, tmin, tmax, &hint);
+          is_feasible = solver.feasible(f, tmin, tmax);
+          EXPECT_EQ(one.status, cold.status);
+          EXPECT_EQ(warm.status, cold.status);
+          EXPECT_EQ(summary.status, cold.status);
+        });
+        EXPECT_EQ(n, 0) << "pose x " << x << " z " << z << " case " << k;
+        (is_feasible ? feasible : infeasible) += 1;
+      }
+    }
+  }
+  // Both the plain path and the least-violation bisection were covered.
+  EXPECT_GT(feasible, 0);
+  EXPECT_GT(infeasible, 0);
+}
+
+// The cable models at one pose: the hefty loading that feeds the distribution, and the catenary
+// warm-started from the previous pose's solutions (the trajectory path).
+TEST(NoHeapAllocation, CableModelsAtAPose) {
+  const CellGeometry geometry(cablecell::testing::paper_cell());
+  const CablePoints exits = geometry.exit_points(ParameterVector::Constant(4, 4.0));
+  std::array<CatenarySolution, kMaxCables> solutions{};
+  Pose pose;
+  pose.position = Vec3(1.0, -1.5, 1.2);
+  const CableChords first = cable_chords(exits, geometry.anchors(), pose);
+  const CableVector tension =
+      distribute_tensions(wrench_matrix(first),
+                          required_wrench(geometry.platform(), Mat3::Identity(), Motion{}),
+                          geometry.tension_min(), geometry.tension_max())
+          .tension;
+  (void)cable_state(geometry, first, tension, CableModel::Catenary, &solutions);
+  pose.position.x() += 0.005;
+  const CableChords next = cable_chords(exits, geometry.anchors(), pose);
+  double catenary_tension = 0;
+  const long n = allocations_in([&] {
+    const CableLoading loading = cable_loading(geometry, next, CableModel::Hefty);
+    const CableState state = cable_state(geometry, next, tension, CableModel::Catenary, &solutions);
+    catenary_tension = state.tension_exit[0] + loading.chord_max[0];
+  });
+  EXPECT_EQ(n, 0);
+  EXPECT_GT(catenary_tension, 0);
+}
+
+}  // namespace
