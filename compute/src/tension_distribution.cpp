@@ -1009,6 +1009,70 @@ struct EightCableElimination {
 
   [[nodiscard]] double entry(int r, int c) const { return a[r][c / 2][c % 2]; }
 
+  // `load` fills the rows; the elimination tries partial pivoting first and reloads for the
+  // complete pivoting when that does not do.
+  template <typename Load>
+  bool eliminate(Load&& load) {
+    load(*this);
+    if (run_partial()) return true;
+    load(*this);
+    return run();
+  }
+
+  // Partial pivoting down the columns in order, a column skipped when its best free entry is
+  // below a tenth of the largest |W_ij| (it nearly depends on the columns before it): six values
+  // and a short tree per step instead of a search of the whole free block, so each pivot step
+  // waits less for the one before. False when a third column would be skipped.
+  bool run_partial() {
+    constexpr int m = 8;
+    Lanes top = {0, 0};
+    for (int r = 0; r < 6; ++r) {
+      for (int j = 0; j < 4; ++j) top = top > lane_abs(a[r][j]) ? top : lane_abs(a[r][j]);
+    }
+    const double threshold = 0.1 * std::max(top[0], top[1]);
+    double row_free[6] = {1, 1, 1, 1, 1, 1};
+    int k = 0, skipped = 0, c = 0;
+    for (; c < m && k < 6; ++c) {
+      double value[6];
+      int at[6];
+      for (int r = 0; r < 6; ++r) value[r] = std::abs(entry(r, c)) * row_free[r], at[r] = r;
+      for (int r = 0; r < 3; ++r) {  // 6 -> 3
+        const bool second = value[r + 3] > value[r];
+        value[r] = second ? value[r + 3] : value[r];
+        at[r] = second ? at[r + 3] : at[r];
+      }
+      const bool second = value[1] > value[0];  // 3 -> 1
+      double pivot = second ? value[1] : value[0];
+      int p = second ? at[1] : at[0];
+      p = value[2] > pivot ? at[2] : p;
+      pivot = std::max(pivot, value[2]);
+      if (!(pivot >= threshold)) {
+        if (skipped == 2) return false;
+        free[skipped++] = c;
+        continue;
+      }
+      row[k] = p, column[k] = c, ++k;
+      row_free[p] = 0;
+      pivot_step(p, c);
+    }
+    for (; c < m && skipped < 2; ++c) free[skipped++] = c;
+    return k == 6 && skipped == 2 && c == m;
+  }
+
+  // Row p divided by its pivot a_pc, then subtracted from the others to clear column c.
+  void pivot_step(int p, int c) {
+    const double inverse = 1.0 / entry(p, c);
+    Lanes pivot_line[static_cast<std::size_t>(P)];
+    for (int j = 0; j < P; ++j) pivot_line[j] = a[p][j] * inverse;
+    double factor[6];
+    for (int r = 0; r < 6; ++r) factor[r] = entry(r, c);
+    factor[p] = 0;
+    for (int r = 0; r < 6; ++r) {
+      for (int j = 0; j < P; ++j) a[r][j] -= factor[r] * pivot_line[j];
+    }
+    for (int j = 0; j < P; ++j) a[p][j] = pivot_line[j];
+  }
+
   bool run() {
     constexpr int m = 8;
     Lanes top = {0, 0};
@@ -1050,16 +1114,7 @@ struct EightCableElimination {
       const int p = std::countr_zero(rows_at_pivot);
       row[k] = p, column[k] = q;
       row_free[p] = 0, col_free[q / 2][q % 2] = 0;
-      const double inverse = 1.0 / entry(p, q);
-      Lanes pivot_line[static_cast<std::size_t>(P)];
-      for (int j = 0; j < P; ++j) pivot_line[j] = a[p][j] * inverse;
-      double factor[6];
-      for (int r = 0; r < 6; ++r) factor[r] = entry(r, q);
-      factor[p] = 0;
-      for (int r = 0; r < 6; ++r) {
-        for (int j = 0; j < P; ++j) a[r][j] -= factor[r] * pivot_line[j];
-      }
-      for (int j = 0; j < P; ++j) a[p][j] = pivot_line[j];
+      pivot_step(p, q);
     }
     int f = 0;
     for (int c = 0; c < m; ++c) {
@@ -1110,12 +1165,14 @@ bool factor_eight_cables(const WrenchMatrix& w, double* pinv, double* null,
                          std::array<Vec2, kMaxCables>& rows) {
   constexpr int m = 8;
   EightCableElimination<7> e;  // columns 0-7 hold W, 8-13 E
-  load_wrench_matrix(w, e);
-  for (int r = 0; r < 6; ++r) {
-    for (int j = 4; j < 7; ++j)
-      e.a[r][j] = Lanes{2 * (j - 4) == r ? 1.0 : 0.0, 2 * (j - 4) + 1 == r ? 1.0 : 0.0};
-  }
-  if (!e.run()) return false;
+  const bool full_rank = e.eliminate([&](EightCableElimination<7>& target) {
+    load_wrench_matrix(w, target);
+    for (int r = 0; r < 6; ++r) {
+      for (int j = 4; j < 7; ++j)
+        target.a[r][j] = Lanes{2 * (j - 4) == r ? 1.0 : 0.0, 2 * (j - 4) + 1 == r ? 1.0 : 0.0};
+    }
+  });
+  if (!full_rank) return false;
   // Right inverse G (row column[k] = row row[k] of E, the others 0), column-major, leading
   // dimension 8.
   for (int i = 0; i < 6 * m; ++i) pinv[i] = 0.0;
@@ -1162,9 +1219,11 @@ bool one_wrench_eight_cables(const WrenchMatrix& w, const Vec6& f, const CableVe
     if (!(w.block<3, 1>(0, i).squaredNorm() > 0.25)) return false;
   }
   EightCableElimination<5> e;  // columns 0-7 hold W, 8 the wrench
-  load_wrench_matrix(w, e);
-  for (int r = 0; r < 6; ++r) e.a[r][4] = Lanes{f[r], 0.0};
-  if (!e.run()) return false;
+  const bool full_rank = e.eliminate([&](EightCableElimination<5>& target) {
+    load_wrench_matrix(w, target);
+    for (int r = 0; r < 6; ++r) target.a[r][4] = Lanes{f[r], 0.0};
+  });
+  if (!full_rank) return false;
   double n0[m], n1[m], x[m] = {};
   e.null_basis(n0, n1);
   for (int k = 0; k < 6; ++k) x[e.column[k]] = e.entry(e.row[k], m);

@@ -430,6 +430,38 @@ TEST(TensionSolver, MinimumNormParticularSolutionAndOrthonormalBasis) {
   }
 }
 
+// The 8-cable elimination pivots down the columns in order and falls back to complete pivoting
+// when a third column nearly depends on the ones before it: a cell whose cables 2-4 are within
+// a degree of cable 1 takes that fallback, and must still give the exact null space and W⁺.
+TEST(TensionSolver, NearlyParallelCablesTakeTheCompletePivoting) {
+  std::mt19937 rng(5);
+  for (int trial = 0; trial < 20; ++trial) {
+    RandomCase c = random_case(rng, 8);
+    for (int i = 1; i <= 3; ++i) {
+      Vec6 column = c.w.col(0);
+      column.head<3>() += 0.01 * Vec3::Unit(i - 1);
+      column.head<3>().normalize();
+      column.tail<3>() += 0.01 * Vec3::Unit(3 - i);
+      c.w.col(i) = column;
+    }
+    TensionSolver solver;
+    ASSERT_TRUE(solver.factor(c.w)) << trial;
+    const auto& n = solver.null_basis();
+    EXPECT_LT((c.w * n).norm(), 1e-12);
+    EXPECT_LT((n.transpose() * n - Eigen::Matrix2d::Identity()).norm(), 1e-13);
+    const Eigen::MatrixXd reference = Eigen::MatrixXd(c.w).completeOrthogonalDecomposition().pseudoInverse();
+    EXPECT_LT((Eigen::MatrixXd(solver.pseudo_inverse()) - reference).norm(), 1e-9 * reference.norm())
+        << trial;
+    const TensionDistribution d = solver.solve(c.wrench, c.tmin, c.tmax);
+    const TensionDistribution one = distribute_tensions(c.w, c.wrench, c.tmin, c.tmax);
+    ASSERT_EQ(one.status, d.status);
+    if (d.feasible()) {
+      EXPECT_LT((c.w * d.tension - c.wrench).norm(), 1e-9 * c.wrench.norm());
+      EXPECT_LT((one.tension - d.tension).norm(), 1e-9 * 31000);
+    }
+  }
+}
+
 TEST(TensionSolver, InfeasibleCasesReportTheLeastViolation) {
   std::mt19937 rng(99);
   int checked = 0;
