@@ -1214,10 +1214,10 @@ bool factor_eight_cables(const WrenchMatrix& w, double* pinv, double* null,
 bool one_wrench_eight_cables(const WrenchMatrix& w, const Vec6& f, const CableVector& tmin,
                              const CableVector& tmax, TensionDistribution& out) {
   constexpr int m = 8;
-  if (!w.allFinite()) return false;
-  for (int i = 0; i < m; ++i) {
-    if (!(w.block<3, 1>(0, i).squaredNorm() > 0.25)) return false;
-  }
+  // x * 0 is 0 for finite x, NaN otherwise: one test for the 48 entries (allFinite() tests each).
+  const Eigen::Map<const Eigen::Matrix<double, 6, m>> wm(w.data());
+  if (!((wm.array() * 0.0).sum() == 0)) return false;
+  if (!(wm.topRows<3>().colwise().squaredNorm().minCoeff() > 0.25)) return false;
   EightCableElimination<5> e;  // columns 0-7 hold W, 8 the wrench
   const bool full_rank = e.eliminate([&](EightCableElimination<5>& target) {
     load_wrench_matrix(w, target);
@@ -1283,13 +1283,23 @@ bool one_wrench_eight_cables(const WrenchMatrix& w, const Vec6& f, const CableVe
     for (const bool above : {true, false}) {
       const Vec2 normal = above ? rows[i] : Vec2(-rows[i]);
       const double offset = above ? upper[i] : -lower[i];
+      // Most half-planes hold at every vertex: one dot product each, and nothing is copied.
+      std::array<double, kMost + 1> distance;
+      bool cuts = false;
+      for (int j = 0; j < count; ++j) {
+        distance[static_cast<std::size_t>(j)] = normal.dot(vertex[j]) - offset;
+        cuts |= distance[static_cast<std::size_t>(j)] > eps;
+      }
+      if (!cuts) continue;
       Vec2* next = buffer[1 - current].data();
       int* next_edge = edge_buffer[1 - current].data();
       int kept = 0;
       for (int j = 0; j < count; ++j) {
+        const int after = j + 1 < count ? j + 1 : 0;
         const Vec2& a = vertex[j];
-        const Vec2& b = vertex[j + 1 < count ? j + 1 : 0];
-        const double da = normal.dot(a) - offset, db = normal.dot(b) - offset;
+        const Vec2& b = vertex[after];
+        const double da = distance[static_cast<std::size_t>(j)],
+                     db = distance[static_cast<std::size_t>(after)];
         const bool a_in = da <= eps, b_in = db <= eps;
         if (a_in) next[kept] = a, next_edge[kept++] = edge[j];
         if (a_in != b_in && kept < kMost) {
