@@ -169,7 +169,9 @@ class TensionSolver {
   std::uint64_t id_ = 0;  // unique per factor() call: a PolygonHint's cycles hold for one only
 };
 
-// One call: factor and solve.
+// One call. For 8 cables a path of its own for a single wrench (one elimination of [W | f], the
+// polygon by clipping: nothing is kept for other wrenches); the answer is TensionSolver::solve()'s
+// to rounding, and whatever is degenerate, empty or rank deficient is left to the solver itself.
 TensionDistribution distribute_tensions(const WrenchMatrix& w, const Vec6& wrench,
                                         const CableVector& tension_min, const CableVector& tension_max);
 
