@@ -51,6 +51,44 @@ inline Lanes lane_abs(Lanes x) {
 inline double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 inline std::uint32_t bit(int i) { return std::uint32_t{1} << static_cast<unsigned>(i); }
 
+// The two most independent rows (the largest |n_a x n_b|, the first such pair in loop order),
+// skipping the cables in `constant`: their parallelogram bounds the polygon. a = -1 when every
+// pair is parallel.
+struct BoxPair {
+  int a = -1, b = -1;
+  double gain = 0;                  // || [n_a; n_b]⁻¹ ||_∞
+  std::array<double, 4> inverse{};  // [n_a; n_b]⁻¹, row-major
+};
+
+BoxPair most_independent_rows(const Vec2* rows, int m, std::uint32_t constant) {
+  BoxPair pair;
+  double widest = 0;
+  for (int i = 0; i < m; ++i) {
+    for (int j = i + 1; j < m; ++j) {
+      const bool skip =
+          ((constant >> static_cast<unsigned>(i)) | (constant >> static_cast<unsigned>(j))) & 1u;
+      const double c = skip ? 0.0 : std::abs(cross2(rows[i], rows[j]));
+      const bool wider = c > widest;
+      widest = wider ? c : widest;
+      pair.a = wider ? i : pair.a;
+      pair.b = wider ? j : pair.b;
+    }
+  }
+  if (pair.a >= 0) {
+    const Vec2& a = rows[pair.a];
+    const Vec2& b = rows[pair.b];
+    const double det = cross2(a, b);
+    // Inverse of [a; b] is [b.y -a.y; -b.x a.x] / det.
+    pair.gain =
+        std::max(std::abs(b.y()) + std::abs(a.y()), std::abs(b.x()) + std::abs(a.x())) / std::abs(det);
+    pair.inverse = {b.y() / det, -a.y() / det, -b.x() / det, a.x() / det};
+  }
+  return pair;
+}
+
+// Half-width of the square the walk starts from, which sets its tolerance (1e-12 of it).
+inline double walk_box(double gain, double reach) { return 2.0 * gain * reach + 1.0; }
+
 // Normals in [0, π) come first, in increasing angle; their opposites follow in the same order.
 inline bool upper_half(const Vec2& v) { return v.y() > 0 || (v.y() == 0 && v.x() > 0); }
 
@@ -75,6 +113,13 @@ double limit_scale(const CableVector& tmin, const CableVector& tmax) {
     if (!std::isfinite(tmax[i])) fail("tension_max[" + std::to_string(i) + "] = " + std::to_string(tmax[i]));
   }
   throw std::invalid_argument("tension distribution: inputs rejected");  // not reached
+}
+
+// W can be factored: finite, and every force column u_i a unit vector (a zero one is a
+// zero-length chord). x * 0 is 0 for finite x and NaN otherwise: one test for all the entries.
+bool usable_wrench_matrix(const WrenchMatrix& w) {
+  return w.cols() >= 6 && (w.array() * 0.0).sum() == 0 &&
+         w.topRows<3>().colwise().squaredNorm().minCoeff() > 0.25;
 }
 
 void check_inputs(int m, const Vec6& wrench, const CableVector& tmin, const CableVector& tmax) {
@@ -107,8 +152,6 @@ void build_lines(const Vec2* rows, int m, LineSet& set) {
   std::array<Item, kMaxCables + 2> items;
   int n = 0;
   set.constant = 0;
-  double best = 0;
-  set.box_a = set.box_b = -1;
   for (int i = 0; i < m; ++i) {
     const double length = rows[i].norm();
     if (!(length > kNegligibleRow)) {
@@ -123,23 +166,8 @@ void build_lines(const Vec2* rows, int m, LineSet& set) {
     const Vec2 direction = upper ? unit : Vec2(-unit);
     items[static_cast<std::size_t>(n++)] = Item{direction, angle_key(direction), i, upper};
   }
-  for (int i = 0; i < m; ++i) {
-    if (set.constant & bit(i)) continue;
-    for (int j = i + 1; j < m; ++j) {
-      if (set.constant & bit(j)) continue;
-      const double c = std::abs(cross2(rows[i], rows[j]));
-      if (c > best) best = c, set.box_a = i, set.box_b = j;
-    }
-  }
-  if (set.box_a >= 0) {
-    const Vec2& a = rows[set.box_a];
-    const Vec2& b = rows[set.box_b];
-    const double det = cross2(a, b);
-    // Inverse of [a; b] is [b.y -a.y; -b.x a.x] / det.
-    set.box_gain =
-        std::max(std::abs(b.y()) + std::abs(a.y()), std::abs(b.x()) + std::abs(a.x())) / std::abs(det);
-    set.box_inverse = {b.y() / det, -a.y() / det, -b.x() / det, a.x() / det};
-  }
+  const BoxPair box = most_independent_rows(rows, m, set.constant);
+  set.box_a = box.a, set.box_b = box.b, set.box_gain = box.gain, set.box_inverse = box.inverse;
   items[static_cast<std::size_t>(n++)] = Item{Vec2(1, 0), 0.0, -1, true};
   items[static_cast<std::size_t>(n++)] = Item{Vec2(0, 1), 1.0, -1, true};
   // Stable sort by rank (ties in input order): no data-dependent branches, at most 18 items,
@@ -223,7 +251,7 @@ bool fill_slots(const LineSet& set, const double* lower, const double* upper, in
   }
   extent.radius =
       with_radius ? parallelogram_radius(set, lower, upper, relax) : std::numeric_limits<double>::infinity();
-  extent.box = 2.0 * set.box_gain * reach + 1.0;
+  extent.box = walk_box(set.box_gain, reach);
   for (int i = 0; i < m; ++i) {
     const double scale = set.scale[static_cast<std::size_t>(i)];
     slot[i] = (upper[i] + relax) * scale;
@@ -997,17 +1025,26 @@ bool factor_wrench_matrix(const WrenchMatrix& w, double* pinv, double* null,
   return true;
 }
 
-// Gauss-Jordan with complete pivoting over the first 8 columns (W) of six rows of P lane pairs;
-// the columns after W (E, or a wrench) are carried along. The pivots are recorded instead of
-// swapped, so nothing moves in memory; the W part comes out the same whatever is carried.
-// Returns false when rank W < 6; else pivot k is at (row[k], column[k]) and `free` holds the two
-// other columns.
+// Gauss-Jordan over the first 8 columns (W) of six rows of P lane pairs, partial pivoting first
+// and complete pivoting when that does not do; the columns after W (E, or a wrench) are carried
+// along. The pivots are recorded instead of swapped, so nothing moves in memory; the W part comes
+// out the same whatever is carried. eliminate() returns false when rank W < 6; else pivot k is at
+// (row[k], column[k]) and `free` holds the two other columns.
 template <int P>
 struct EightCableElimination {
   Lanes a[6][static_cast<std::size_t>(P)];  // entry (r, c) is a[r][c / 2][c % 2]
   int row[6], column[6], free[2];
 
   [[nodiscard]] double entry(int r, int c) const { return a[r][c / 2][c % 2]; }
+
+  // max |W_ij| over the first 8 columns, as loaded.
+  [[nodiscard]] double largest_in_w() const {
+    Lanes top = {0, 0};
+    for (int r = 0; r < 6; ++r) {
+      for (int j = 0; j < 4; ++j) top = top > lane_abs(a[r][j]) ? top : lane_abs(a[r][j]);
+    }
+    return std::max(top[0], top[1]);
+  }
 
   // `load` fills the rows; the elimination tries partial pivoting first and reloads for the
   // complete pivoting when that does not do.
@@ -1016,7 +1053,7 @@ struct EightCableElimination {
     load(*this);
     if (run_partial()) return true;
     load(*this);
-    return run();
+    return run_complete();
   }
 
   // Partial pivoting down the columns in order, a column skipped when its best free entry is
@@ -1025,11 +1062,7 @@ struct EightCableElimination {
   // waits less for the one before. False when a third column would be skipped.
   bool run_partial() {
     constexpr int m = 8;
-    Lanes top = {0, 0};
-    for (int r = 0; r < 6; ++r) {
-      for (int j = 0; j < 4; ++j) top = top > lane_abs(a[r][j]) ? top : lane_abs(a[r][j]);
-    }
-    const double threshold = 0.1 * std::max(top[0], top[1]);
+    const double threshold = 0.1 * largest_in_w();
     double row_free[6] = {1, 1, 1, 1, 1, 1};
     int k = 0, skipped = 0, c = 0;
     for (; c < m && k < 6; ++c) {
@@ -1073,13 +1106,9 @@ struct EightCableElimination {
     for (int j = 0; j < P; ++j) a[p][j] = pivot_line[j];
   }
 
-  bool run() {
+  bool run_complete() {
     constexpr int m = 8;
-    Lanes top = {0, 0};
-    for (int r = 0; r < 6; ++r) {
-      for (int j = 0; j < 4; ++j) top = top > lane_abs(a[r][j]) ? top : lane_abs(a[r][j]);
-    }
-    const double largest = std::max(top[0], top[1]);
+    const double largest = largest_in_w();
     // Free rows and columns as 0/1 weights. The search takes the column maxima of the free rows
     // (four lane pairs at once), the column by a tree, then the row by a mask: the largest |a_rc|
     // of the free block (ties in a fixed order), with no branch.
@@ -1214,10 +1243,7 @@ bool factor_eight_cables(const WrenchMatrix& w, double* pinv, double* null,
 bool one_wrench_eight_cables(const WrenchMatrix& w, const Vec6& f, const CableVector& tmin,
                              const CableVector& tmax, TensionDistribution& out) {
   constexpr int m = 8;
-  // x * 0 is 0 for finite x, NaN otherwise: one test for the 48 entries (allFinite() tests each).
-  const Eigen::Map<const Eigen::Matrix<double, 6, m>> wm(w.data());
-  if (!((wm.array() * 0.0).sum() == 0)) return false;
-  if (!(wm.topRows<3>().colwise().squaredNorm().minCoeff() > 0.25)) return false;
+  if (!usable_wrench_matrix(w)) return false;
   EightCableElimination<5> e;  // columns 0-7 hold W, 8 the wrench
   const bool full_rank = e.eliminate([&](EightCableElimination<5>& target) {
     load_wrench_matrix(w, target);
@@ -1239,25 +1265,15 @@ bool one_wrench_eight_cables(const WrenchMatrix& w, const Vec6& f, const CableVe
     rows[i] = Vec2(n0[i], n1[i]);
     if (!(rows[i].norm() > kNegligibleRow)) return false;  // a constant cable: the solver's case
   }
-  // The pair build_lines() takes for the box: the largest |n_a x n_b|, first in loop order.
-  int box_a = 0, box_b = 1;
-  double widest = 0;
-  for (int i = 0; i < m; ++i) {
-    for (int j = i + 1; j < m; ++j) {
-      const double c = std::abs(cross2(rows[i], rows[j]));
-      const bool wider = c > widest;
-      widest = wider ? c : widest;
-      box_a = wider ? i : box_a;
-      box_b = wider ? j : box_b;
-    }
-  }
+  // The pair build_lines() takes for the box, and the walk's tolerance.
+  const BoxPair box = most_independent_rows(rows, m, 0);
+  if (box.a < 0) return false;  // all rows parallel: the solver's case
+  const int box_a = box.a, box_b = box.b;
   const Vec2 ra = rows[box_a], rb = rows[box_b];
   const double det = cross2(ra, rb);
-  const double gain =
-      std::max(std::abs(rb.y()) + std::abs(ra.y()), std::abs(rb.x()) + std::abs(ra.x())) / std::abs(det);
   const double reach = std::max(
       {std::abs(lower[box_a]), std::abs(upper[box_a]), std::abs(lower[box_b]), std::abs(upper[box_b])});
-  const double eps = 1e-12 * (2.0 * gain * reach + 1.0);  // the walk's tolerance
+  const double eps = 1e-12 * walk_box(box.gain, reach);
   // The parallelogram lower_a <= n_a·λ <= upper_a, lower_b <= n_b·λ <= upper_b, counter-clockwise,
   // edge k (vertex k to k + 1) on cable edge[k]'s line.
   constexpr int kMost = 4 + 2 * 6;
@@ -1322,18 +1338,12 @@ bool one_wrench_eight_cables(const WrenchMatrix& w, const Vec6& f, const CableVe
     l1_perimeter += std::abs(d.x()) + std::abs(d.y());
   }
   if (!(area > 1e-6 * l1_perimeter * l1_perimeter)) return false;  // a sliver: the solver's tolerance decides
-  const double tol = kTensionTolerance * limit_scale(tmin, tmax);
   out.tension.resize(m);
-  double margin = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < m; ++i) {
-    const double tau = particular[i] + (n0[i] * c.x() + n1[i] * c.y());
-    out.tension[i] = tau;
-    const double slack = std::min(tau - tmin[i], tmax[i] - tau);
-    if (slack < -tol) return false;
-    margin = std::min(margin, slack);
-  }
+  for (int i = 0; i < m; ++i) out.tension[i] = particular[i] + (n0[i] * c.x() + n1[i] * c.y());
+  std::uint32_t violated = 0;
+  out.margin = tension_margin(out.tension, tmin, tmax, kTensionTolerance * limit_scale(tmin, tmax), violated);
+  if (violated != 0) return false;
   out.status = TensionStatus::Feasible;
-  out.margin = margin;
   out.area = area;
   out.vertex_count = count;
   out.binding_mask = 0;
@@ -1371,11 +1381,7 @@ bool TensionSolver::factor(const WrenchMatrix& w) {
   null_dimension_ = m - 6;
   full_rank_ = false;
   lines_.count = 0;
-  if (m < 6 || !w.allFinite()) return false;
-  for (int i = 0; i < m; ++i) {
-    // u_i is a unit vector; a zero force column is a zero-length chord.
-    if (!(w.block<3, 1>(0, i).squaredNorm() > 0.25)) return false;
-  }
+  if (!usable_wrench_matrix(w)) return false;
   pseudo_inverse_.resize(m, 6);
   null_basis_.resize(m, null_dimension_);
   std::array<Vec2, kMaxCables> rows;
