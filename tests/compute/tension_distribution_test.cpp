@@ -2,6 +2,7 @@
 
 #include "cablecell/compute/cell_geometry.hpp"
 #include "cablecell/compute/dynamics.hpp"
+#include "cablecell/compute/performance_set.hpp"
 #include "cablecell/compute/rotation.hpp"
 #include "cablecell/compute/wrench_matrix.hpp"
 #include "paper_cell.hpp"
@@ -387,20 +388,17 @@ TEST(TensionSolver, SingleWrenchPathGivesTheSolverAnswer) {
     }
     compare(c.w, c.wrench, c.tmin, c.tmax);
   }
-  const CellGeometry geometry(testing::paper_cell());
+  const model::Cell cell = testing::paper_cell();
+  const CellGeometry geometry(cell);
   const CablePoints exits = geometry.exit_points(ParameterVector::Constant(4, 4.0));
+  const std::vector<Motion> motions = discretise(cell.performance).motions;  // the 64 of the paper
   for (const double x : {-4.0, 0.0, 4.0}) {
     for (const double tz : {0.0, 70.0}) {
       Pose pose;
       pose.position = Vec3(x, -1, 2.5);
       pose.angles = Vec3(0, testing::deg(-5), testing::deg(tz));
       const WrenchMatrix w = wrench_matrix(cable_chords(exits, geometry.anchors(), pose));
-      for (int k = 0; k < 64; ++k) {
-        Motion motion;
-        for (int a = 0; a < 3; ++a) {
-          motion.acceleration[a] = (k >> a) & 1 ? 0.7 : -0.7;
-          motion.angular_acceleration[a] = (k >> (a + 3)) & 1 ? 0.7 : -0.7;
-        }
+      for (const Motion& motion : motions) {
         const Vec6 f = required_wrench(geometry.platform(), rotation_matrix(pose.angles), motion);
         compare(w, f, geometry.tension_min(), geometry.tension_max());
       }
