@@ -1,10 +1,14 @@
 #include "cablecell/compute/tension_distribution.hpp"
 
+#include <Eigen/LU>  // 3x3 inverse
+#include <Eigen/QR>
+
 #include <algorithm>
 #include <atomic>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -47,6 +51,16 @@ using LaneMask = std::int64_t __attribute__((vector_size(16)));
 inline Lanes lane_abs(Lanes x) {
   return std::bit_cast<Lanes>(std::bit_cast<LaneMask>(x) & LaneMask{INT64_MAX, INT64_MAX});
 }
+
+inline Lanes load_lanes(const double* p) {
+  Lanes v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline Lanes load_lanes(const Vec2& p) { return load_lanes(p.data()); }
+inline void store_lanes(Lanes v, double* p) { std::memcpy(p, &v, sizeof v); }
+inline void store_lanes(Lanes v, Vec2& p) { store_lanes(v, p.data()); }
+inline double lane_sum(Lanes v) { return v[0] + v[1]; }
 
 inline double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 inline std::uint32_t bit(int i) { return std::uint32_t{1} << static_cast<unsigned>(i); }
@@ -125,10 +139,12 @@ bool usable_wrench_matrix(const WrenchMatrix& w) {
 void check_inputs(int m, const Vec6& wrench, const CableVector& tmin, const CableVector& tmax) {
   if (tmin.size() == m && tmax.size() == m) {
     // x * 0 is 0 for every finite x and NaN for ±inf and NaN: one branch for all the entries.
-    double probe = 0;
-    for (int i = 0; i < 6; ++i) probe += wrench[i] * 0.0;
-    for (int i = 0; i < m; ++i) probe += tmin[i] * 0.0 + tmax[i] * 0.0;
-    if (probe == 0) return;
+    Lanes probe{0.0, 0.0};
+    for (int i = 0; i < 6; i += 2) probe += load_lanes(&wrench[i]) * 0.0;
+    int i = 0;
+    for (; i + 1 < m; i += 2) probe += load_lanes(&tmin[i]) * 0.0 + load_lanes(&tmax[i]) * 0.0;
+    for (; i < m; ++i) probe[0] += tmin[i] * 0.0 + tmax[i] * 0.0;
+    if (probe[0] + probe[1] == 0) return;
   }
   reject_inputs(m, wrench, tmin, tmax);
 }
@@ -277,6 +293,7 @@ struct WalkResult {
   std::array<int, kMaxLines> edge;     // line index of each edge, counter-clockwise
   std::array<Vec2, kMaxLines> vertex;  // vertex k: where edge k meets edge k + 1
   int count = 0;
+  std::uint32_t binding_mask = 0;  // cables whose lines are edges (set by hinted_walk())
 };
 
 inline Vec2 meet(const BoundLine& a, double ca, const BoundLine& b, double cb) {
@@ -357,30 +374,27 @@ struct HintAccess {
   // walk computes. Vertices are computed as meet() does, so a hit is bit for bit the walk's answer.
   static bool polygon(const Cycle& cycle, const double* slot, double eps, WalkResult& out) {
     const int c = cycle.count;
+    // Vertex by vertex, each edge and check as soon as its vertices are known: a wrong cycle
+    // usually fails early, and a right one takes the same branches every time.
+    const PolygonHint::Check* check = cycle.check.data();
+    const PolygonHint::Check* const checks_end = check + cycle.checks;
+    Lanes previous{};
     for (int j = 0; j < c; ++j) {
       const PolygonHint::Corner& k = cycle.corner[static_cast<std::size_t>(j)];
       const double ca = slot[k.slot_a], cb = slot[k.slot_b];
-      out.edge[static_cast<std::size_t>(j)] = k.line;
-      out.vertex[static_cast<std::size_t>(j)] =
-          Vec2((ca * k.by - cb * k.ay) * k.inverse, (k.ax * cb - k.bx * ca) * k.inverse);
-    }
-    // A wrong cycle usually fails the first tests: leave at once (the branches of a hit are taken
-    // the same way every time).
-    bool ok = true;
-    Vec2 previous = out.vertex[static_cast<std::size_t>(c - 1)];
-    for (int j = 0; j < c; ++j) {
-      const PolygonHint::Corner& k = cycle.corner[static_cast<std::size_t>(j)];
-      const Vec2& v = out.vertex[static_cast<std::size_t>(j)];
-      ok &= k.ax * (v.y() - previous.y()) - k.ay * (v.x() - previous.x()) >= -eps;  // along edge j
+      const Lanes v = (Lanes{ca, ca} * load_lanes(k.from_a) + Lanes{cb, cb} * load_lanes(k.from_b)) *
+                      Lanes{k.inverse, k.inverse};
+      store_lanes(v, out.vertex[static_cast<std::size_t>(j)]);
+      if (j > 0 && !(lane_sum(load_lanes(k.from_b) * (v - previous)) >= -eps)) return false;  // along edge j
+      for (; check != checks_end && check->vertex == j; ++check) {
+        if (!(lane_sum(load_lanes(check->normal) * v) <= slot[check->slot] + eps)) return false;
+      }
       previous = v;
     }
-    if (!ok) return false;
-    for (int q = 0; q < cycle.checks; ++q) {
-      const PolygonHint::Check& check = cycle.check[static_cast<std::size_t>(q)];
-      const Vec2& v = out.vertex[static_cast<std::size_t>(check.vertex)];
-      if (!(check.nx * v.x() + check.ny * v.y() <= slot[check.slot] + eps)) return false;
-    }
+    const Lanes first = load_lanes(out.vertex[0]);
+    if (!(lane_sum(load_lanes(cycle.corner[0].from_b) * (first - previous)) >= -eps)) return false;  // edge 0
     out.count = c;
+    out.binding_mask = cycle.binding_mask;
     return true;
   }
   // Tries the remembered cycles, most recent first; a hit moves to the front.
@@ -417,30 +431,38 @@ struct HintAccess {
     hint.order_[0] = at;
     Cycle& cycle = hint.cycle_[static_cast<std::size_t>(at)];
     cycle.count = static_cast<std::int8_t>(w.count);
+    cycle.binding_mask = 0;
     auto line = [&](int k) -> const BoundLine& { return set.lines[static_cast<std::size_t>(k)]; };
     for (int j = 0; j < w.count; ++j) {
-      const int ia = w.edge[static_cast<std::size_t>(j)];
-      const int ib = w.edge[static_cast<std::size_t>(j + 1 < w.count ? j + 1 : 0)];
-      const BoundLine& a = line(ia);
-      const BoundLine& b = line(ib);
-      cycle.corner[static_cast<std::size_t>(j)] = PolygonHint::Corner{a.normal.x(),
-                                                                      a.normal.y(),
-                                                                      b.normal.x(),
-                                                                      b.normal.y(),
+      const BoundLine& a = line(w.edge[static_cast<std::size_t>(j)]);
+      const BoundLine& b = line(w.edge[static_cast<std::size_t>(j + 1 < w.count ? j + 1 : 0)]);
+      cycle.binding_mask |= bit(a.cable);
+      cycle.corner[static_cast<std::size_t>(j)] = PolygonHint::Corner{{b.normal.y(), -b.normal.x()},
+                                                                      {-a.normal.y(), a.normal.x()},
                                                                       1.0 / cross2(a.normal, b.normal),
-                                                                      static_cast<std::int8_t>(ia),
                                                                       a.source,
                                                                       b.source};
     }
-    // Lines before the first edge or after the last are bracketed by the closing vertex.
+    // Each cable line that is no edge is checked at the vertex whose edges bracket it in angle;
+    // lines before the first edge or after the last are bracketed by the closing vertex, so they
+    // go last (the checks run in vertex order).
     int next = 0, vertex = w.count - 1, checks = 0;
+    std::array<PolygonHint::Check, 2 * 8> closing;
+    int closing_count = 0;
     for (int k = 0; k < set.count; ++k) {
       const bool is_edge = next < w.count && w.edge[static_cast<std::size_t>(next)] == k;
       while (next < w.count && w.edge[static_cast<std::size_t>(next)] <= k) vertex = next++;
       if (is_edge || line(k).cable < 0) continue;
-      cycle.check[static_cast<std::size_t>(checks++)] = PolygonHint::Check{
-          line(k).normal.x(), line(k).normal.y(), line(k).source, static_cast<std::int8_t>(vertex)};
+      const PolygonHint::Check check{
+          {line(k).normal.x(), line(k).normal.y()}, line(k).source, static_cast<std::int8_t>(vertex)};
+      if (vertex == w.count - 1) {
+        closing[static_cast<std::size_t>(closing_count++)] = check;
+      } else {
+        cycle.check[static_cast<std::size_t>(checks++)] = check;
+      }
     }
+    for (int q = 0; q < closing_count; ++q)
+      cycle.check[static_cast<std::size_t>(checks++)] = closing[static_cast<std::size_t>(q)];
     cycle.checks = static_cast<std::int8_t>(checks);
   }
 };
@@ -449,19 +471,26 @@ struct HintAccess {
 namespace {
 
 // The walk's polygon for the offsets by slot (fill_slots()), from the hint when one of its cycles
-// still forms it. The radius is computed here when the walk is needed and fill_slots() left it out.
+// still forms it (unless `tried`: the caller has tried them). The radius is computed here when the
+// walk is needed and fill_slots() left it out.
 bool hinted_walk(const LineSet& set, std::uint64_t solver, const double* lower, const double* upper,
-                 const double* slot, Extent& extent, PolygonHint* hint, WalkResult& w) {
+                 const double* slot, Extent& extent, PolygonHint* hint, WalkResult& w, bool tried = false) {
   if (hint != nullptr) {
     const double eps = 1e-12 * extent.box;  // walk()'s tolerance
-    if (detail::HintAccess::polygon(*hint, solver, slot, eps, w)) return true;
+    if (!tried && detail::HintAccess::polygon(*hint, solver, slot, eps, w)) return true;
     extent.radius = parallelogram_radius(set, lower, upper, 0.0);
   }
   std::array<double, kMaxLines> offset{};
   gather_offsets(set, slot, offset.data());
   const bool found = walk(set, offset.data(), extent, w);
-  if (hint != nullptr && found) detail::HintAccess::keep(*hint, solver, set, w);
-  return found;
+  if (!found) return false;
+  w.binding_mask = 0;
+  for (int k = 0; k < w.count; ++k) {
+    const int cable = set.lines[static_cast<std::size_t>(w.edge[static_cast<std::size_t>(k)])].cable;
+    if (cable >= 0) w.binding_mask |= bit(cable);
+  }
+  if (hint != nullptr) detail::HintAccess::keep(*hint, solver, set, w);
+  return true;
 }
 
 // Vertex k is where edge k meets edge k + 1.
@@ -501,7 +530,7 @@ struct PlaneView {
 template <int M>
 TensionDistribution polygon_solve(const LineSet& set, const CableVector& particular, PlaneView basis,
                                   const CableVector& tmin, const CableVector& tmax,
-                                  PolygonHint* hint = nullptr, std::uint64_t solver = 0) {
+                                  PolygonHint* hint = nullptr, std::uint64_t solver = 0, bool tried = false) {
   const int m = M > 0 ? M : static_cast<int>(particular.size());
   const double tol = kTensionTolerance * limit_scale(tmin, tmax);
   std::array<double, kMaxCables> lower, upper;
@@ -522,7 +551,7 @@ TensionDistribution polygon_solve(const LineSet& set, const CableVector& particu
 
   std::array<double, 2 * kMaxCables + 1> slot;
   if (fill_slots(set, lower.data(), upper.data(), m, 0.0, slot.data(), extent, hint == nullptr) &&
-      hinted_walk(set, solver, lower.data(), upper.data(), slot.data(), extent, hint, w)) {
+      hinted_walk(set, solver, lower.data(), upper.data(), slot.data(), extent, hint, w, tried)) {
     double area = 0;
     const Vec2 c = detail::area_centroid(w.vertex.data(), w.count, area);
     tension_at(c);
@@ -533,10 +562,7 @@ TensionDistribution polygon_solve(const LineSet& set, const CableVector& particu
       result.vertex_count = std::min<int>(w.count, static_cast<int>(result.vertices.size()));
       std::copy_n(w.vertex.begin(), result.vertex_count, result.vertices.begin());
       result.area = area;
-      for (int k = 0; k < w.count; ++k) {
-        const int cable = set.lines[static_cast<std::size_t>(w.edge[static_cast<std::size_t>(k)])].cable;
-        if (cable >= 0) result.binding_mask |= bit(cable);
-      }
+      result.binding_mask = w.binding_mask;
       return result;
     }
   }
@@ -571,9 +597,33 @@ TensionDistribution polygon_solve(const LineSet& set, const CableVector& particu
   }
   hi = hi * (1 + 1e-12) + tol;  // λ = 0 meets every limit widened by this much
   double lo = tol;
-  if (nonempty(hi)) {
-    keep();
+  // The linear program gives the smallest widening directly; two walks just above and below it
+  // confirm it (the bisection's bracket, 0.25 tol wide), and the bisection only runs when they
+  // do not (a widening off by rounding).
+  bool kept = false;
+  double least = 0;
+  std::array<Vec2, kMaxCables> rows;  // constant cables' rows as zero: no λ moves them
+  for (int i = 0; i < m; ++i) {
+    rows[static_cast<std::size_t>(i)] =
+        (set.constant & bit(i)) != 0 ? Vec2(0, 0) : Vec2(basis(i, 0), basis(i, 1));
   }
+  if (detail::least_widening(rows.data(), lower.data(), upper.data(), m, least)) {
+    const double above = least + 0.124 * tol, below = least - 0.124 * tol;
+    if (above < hi && nonempty(above)) {
+      hi = above;
+      keep();
+      kept = true;
+      if (below > lo) {
+        if (nonempty(below)) {
+          hi = below;
+          keep();
+        } else {
+          lo = below;
+        }
+      }
+    }
+  }
+  if (!kept && nonempty(hi)) keep();
   while (hi - lo > 0.25 * tol) {
     const double mid = 0.5 * (lo + hi);
     if (nonempty(mid)) {
@@ -586,6 +636,95 @@ TensionDistribution polygon_solve(const LineSet& set, const CableVector& particu
   tension_at(best);
   result.status = TensionStatus::Infeasible;
   result.margin = tension_margin(result.tension, tmin, tmax, tol, result.conflict_mask);
+  return result;
+}
+
+// τ_p = W⁺ f, W⁺ column-major with leading dimension m. Through a fixed-size Eigen map for
+// m = 8 (the solver's hot path): Eigen's vector kernels, no aliasing checks.
+template <int M>
+void particular_solution(const double* pinv, int runtime_m, const Vec6& f, double* out) {
+  if constexpr (M > 0) {
+    Eigen::Map<Eigen::Matrix<double, M, 1>>(out).noalias() =
+        Eigen::Map<const Eigen::Matrix<double, M, 6>>(pinv) * f;
+  } else {
+    const int m = runtime_m;
+    for (int i = 0; i < m; ++i) out[i] = pinv[i] * f[0];
+    for (int c = 1; c < 6; ++c) {
+      for (int i = 0; i < m; ++i) out[i] += pinv[i + c * m] * f[c];
+    }
+  }
+}
+
+// solve()'s first path for 8 cables with a hint: a remembered cycle forms the polygon and its
+// centroid meets the limits. The same arithmetic as fill_slots(), hinted_walk() and
+// polygon_solve(), two cables at a time, so the answer is theirs bit for bit. Returns false (the
+// hint has counted a miss) when no cycle forms the polygon, when the centroid misses the limits
+// or when a cable is constant: polygon_solve() then decides, without trying the cycles again.
+struct HintedAnswer {
+  WalkResult w;
+  alignas(16) std::array<double, 8> tension;
+  double area = 0;
+  double margin = 0;
+};
+
+bool hinted_eight_cables(const LineSet& set, std::uint64_t solver, const double* pinv, const double* basis,
+                         const Vec6& f, const CableVector& tmin, const CableVector& tmax, PolygonHint& hint,
+                         HintedAnswer& out) {
+  constexpr int m = 8;
+  if (set.constant != 0 || set.box_a < 0) return false;
+  alignas(16) std::array<double, m> particular;
+  particular_solution<m>(pinv, m, f, particular.data());
+  alignas(16) std::array<double, 2 * m + 1> slot;
+  alignas(16) std::array<double, m> lower, upper;
+  const Lanes zero{0.0, 0.0};
+  for (int j = 0; j < m; j += 2) {
+    const Lanes p = load_lanes(&particular[static_cast<std::size_t>(j)]);
+    const Lanes lo = load_lanes(&tmin[j]) - p, up = load_lanes(&tmax[j]) - p;
+    const Lanes scale = load_lanes(&set.scale[static_cast<std::size_t>(j)]);
+    store_lanes(lo, &lower[static_cast<std::size_t>(j)]);
+    store_lanes(up, &upper[static_cast<std::size_t>(j)]);
+    store_lanes((up + zero) * scale, &slot[static_cast<std::size_t>(j)]);
+    store_lanes((zero - lo) * scale, &slot[static_cast<std::size_t>(j + m)]);
+  }
+  double reach = 0;
+  for (const int i : {set.box_a, set.box_b}) {
+    reach = std::max({reach, std::abs(lower[static_cast<std::size_t>(i)] - 0.0),
+                      std::abs(upper[static_cast<std::size_t>(i)] + 0.0)});
+  }
+  const double box = walk_box(set.box_gain, reach);
+  slot[2 * m] = box;
+  if (!detail::HintAccess::polygon(hint, solver, slot.data(), 1e-12 * box, out.w)) return false;
+  const Vec2 c = detail::area_centroid(out.w.vertex.data(), out.w.count, out.area);
+  const Lanes cx{c.x(), c.x()}, cy{c.y(), c.y()};
+  Lanes scale{1.0, 1.0},
+      margin{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  for (int j = 0; j < m; j += 2) {
+    const Lanes lo = load_lanes(&tmin[j]), hi = load_lanes(&tmax[j]);
+    const Lanes tau = load_lanes(&particular[static_cast<std::size_t>(j)]) +
+                      (load_lanes(basis + j) * cx + load_lanes(basis + m + j) * cy);
+    store_lanes(tau, &out.tension[static_cast<std::size_t>(j)]);
+    const Lanes below = tau - lo, above = hi - tau;
+    const Lanes slack = above < below ? above : below;  // std::min(below, above)
+    margin = slack < margin ? slack : margin;
+    const Lanes size_lo = lane_abs(lo), size_hi = lane_abs(hi);
+    scale = scale < size_lo ? size_lo : scale;
+    scale = scale < size_hi ? size_hi : scale;
+  }
+  out.margin = std::min(margin[0], margin[1]);
+  const double tol = kTensionTolerance * std::max(scale[0], scale[1]);
+  return !(out.margin < -tol);
+}
+
+// Built in place in the caller's return value (a prvalue: no copy of the 700-byte result).
+TensionDistribution feasible_distribution(const HintedAnswer& answer) {
+  TensionDistribution result;
+  result.status = TensionStatus::Feasible;
+  result.tension = Eigen::Map<const Eigen::Matrix<double, 8, 1>>(answer.tension.data());
+  result.margin = answer.margin;
+  result.vertex_count = answer.w.count;
+  std::copy_n(answer.w.vertex.begin(), answer.w.count, result.vertices.begin());
+  result.area = answer.area;
+  result.binding_mask = answer.w.binding_mask;
   return result;
 }
 
@@ -715,6 +854,93 @@ struct DualActiveSet {
 // ----------------------------------------------------------------------------------- detail
 
 namespace detail {
+
+bool least_widening(const Vec2* rows, const double* lower, const double* upper, int m, double& widening) {
+  const int count = 2 * m;
+  auto normal = [&](int k) {
+    const double sign = k < m ? 1.0 : -1.0;
+    const Vec2& n = rows[k < m ? k : k - m];
+    return Vec3(sign * n.x(), sign * n.y(), -1.0);
+  };
+  auto bound = [&](int k) { return k < m ? upper[k] : -lower[k - m]; };
+  // λ = 0 and δ the largest miss of τ_p: feasible, with that constraint active.
+  Vec3 x(0, 0, -std::numeric_limits<double>::infinity());
+  std::array<int, 3> active{};
+  int active_count = 1;
+  for (int k = 0; k < count; ++k) {
+    if (-bound(k) > x.z()) x.z() = -bound(k), active[0] = k;
+  }
+  const Vec3 objective(0, 0, 1);
+  for (int iteration = 0; iteration < 8 * count; ++iteration) {
+    Vec3 d = Vec3::Zero();
+    if (active_count == 3) {
+      Mat3 g;
+      for (int r = 0; r < 3; ++r) g.row(r) = normal(active[static_cast<std::size_t>(r)]).transpose();
+      const double determinant = g.determinant();
+      const double size = g.cwiseAbs().maxCoeff();
+      if (!(std::abs(determinant) > 1e-14 * size * size * size)) return false;
+      const Mat3 inverse = g.inverse();
+      const Vec3 mu = -inverse.transpose() * objective;  // objective = -Σ μ_k g_k
+      // Bland: the lowest constraint index with a negative multiplier leaves.
+      int leave = -1;
+      for (int r = 0; r < 3; ++r) {
+        if (mu[r] < -1e-12 &&
+            (leave < 0 || active[static_cast<std::size_t>(r)] < active[static_cast<std::size_t>(leave)]))
+          leave = r;
+      }
+      if (leave < 0) {
+        widening = x.z();
+        return std::isfinite(widening);
+      }
+      d = -inverse.col(leave);  // keeps the other two active, leaves this one
+      active[static_cast<std::size_t>(leave)] = active[2];
+      active_count = 2;
+    } else if (active_count == 2) {
+      const Vec3 ga = normal(active[0]), gb = normal(active[1]);
+      d = ga.cross(gb);
+      const double along = objective.dot(d);
+      if (std::abs(along) <= 1e-13 * d.norm()) {
+        // The objective is in the span of the two normals: optimal unless a multiplier is negative.
+        Eigen::Matrix<double, 3, 2> g2;
+        g2 << ga, gb;
+        const Eigen::Vector2d mu = -g2.colPivHouseholderQr().solve(objective);
+        const int leave = mu[0] < -1e-12 ? 0 : (mu[1] < -1e-12 ? 1 : -1);
+        if (leave < 0) {
+          widening = x.z();
+          return std::isfinite(widening);
+        }
+        active[0] = active[static_cast<std::size_t>(1 - leave)];
+        active_count = 1;
+        continue;
+      }
+      if (along > 0) d = -d;
+    } else {
+      const Vec3 g = normal(active[0]);
+      d = -(objective - (objective.dot(g) / g.squaredNorm()) * g);
+      if (d.norm() <= 1e-13) {
+        widening = x.z();  // a constant cable's miss: nothing moves it
+        return std::isfinite(widening);
+      }
+    }
+    // Ratio test: the first constraint the step meets enters (Bland: the lowest index on ties).
+    double step = std::numeric_limits<double>::infinity();
+    int enter = -1;
+    const double size = d.norm();
+    for (int k = 0; k < count; ++k) {
+      if (std::find(active.begin(), active.begin() + active_count, k) != active.begin() + active_count)
+        continue;
+      const Vec3 g = normal(k);
+      const double rate = g.dot(d);
+      if (!(rate > 1e-12 * g.norm() * size)) continue;
+      const double t = std::max(0.0, (bound(k) - g.dot(x)) / rate);
+      if (t < step) step = t, enter = k;
+    }
+    if (enter < 0) return false;  // unbounded: cannot happen for strips, bail out
+    x += step * d;
+    active[static_cast<std::size_t>(active_count++)] = enter;
+  }
+  return false;
+}
 
 Vec2 area_centroid(const Vec2* v, int count, double& area) {
   area = 0;
@@ -1354,22 +1580,6 @@ bool one_wrench_eight_cables(const WrenchMatrix& w, const Vec6& f, const CableVe
   return true;
 }
 
-// τ_p = W⁺ f, W⁺ column-major with leading dimension m. Through a fixed-size Eigen map for
-// m = 8 (the solver's hot path): Eigen's vector kernels, no aliasing checks.
-template <int M>
-void particular_solution(const double* pinv, int runtime_m, const Vec6& f, double* out) {
-  if constexpr (M > 0) {
-    Eigen::Map<Eigen::Matrix<double, M, 1>>(out).noalias() =
-        Eigen::Map<const Eigen::Matrix<double, M, 6>>(pinv) * f;
-  } else {
-    const int m = runtime_m;
-    for (int i = 0; i < m; ++i) out[i] = pinv[i] * f[0];
-    for (int c = 1; c < 6; ++c) {
-      for (int i = 0; i < m; ++i) out[i] += pinv[i + c * m] * f[c];
-    }
-  }
-}
-
 }  // namespace
 
 bool TensionSolver::factor(const WrenchMatrix& w) {
@@ -1406,9 +1616,15 @@ TensionDistribution TensionSolver::solve(const Vec6& wrench, const CableVector& 
   CableVector particular(cable_count_);
   if (null_dimension_ == 2) {
     // m = 8: the only cable count with a 2-D null space.
+    if (hint != nullptr) {
+      HintedAnswer answer;
+      if (hinted_eight_cables(lines_, id_, pseudo_inverse_.data(), null_basis_.data(), wrench, tension_min,
+                              tension_max, *hint, answer))
+        return feasible_distribution(answer);
+    }
     particular_solution<8>(pseudo_inverse_.data(), 8, wrench, particular.data());
     return polygon_solve<8>(lines_, particular, PlaneView{null_basis_.data(), 8}, tension_min, tension_max,
-                            hint, id_);
+                            hint, id_, hint != nullptr);
   }
   particular_solution<0>(pseudo_inverse_.data(), cable_count_, wrench, particular.data());
   return detail::nearest_distribution(particular, null_basis_, tension_min, tension_max);
@@ -1422,6 +1638,17 @@ TensionSummary TensionSolver::summarise(const Vec6& wrench, const CableVector& t
   };
   if (null_dimension_ != 2 || !full_rank_) return from_solve();
   check_inputs(cable_count_, wrench, tension_min, tension_max);
+  if (hint != nullptr) {
+    HintedAnswer answer;
+    if (hinted_eight_cables(lines_, id_, pseudo_inverse_.data(), null_basis_.data(), wrench, tension_min,
+                            tension_max, *hint, answer))
+      return TensionSummary{TensionStatus::Feasible, 0, answer.margin};
+    CableVector particular(8);
+    particular_solution<8>(pseudo_inverse_.data(), 8, wrench, particular.data());
+    const TensionDistribution d = polygon_solve<8>(lines_, particular, PlaneView{null_basis_.data(), 8},
+                                                   tension_min, tension_max, hint, id_, true);
+    return TensionSummary{d.status, d.conflict_mask, d.margin};
+  }
   // polygon_solve<8>'s first path with the same arithmetic in the same order; everything else
   // (degenerate or empty polygons, a centroid outside the limits) is left to solve().
   constexpr int m = 8;
@@ -1435,8 +1662,8 @@ TensionSummary TensionSolver::summarise(const Vec6& wrench, const CableVector& t
   std::array<double, 2 * m + 1> slot;
   Extent extent;
   WalkResult w;
-  if (!fill_slots(lines_, lower.data(), upper.data(), m, 0.0, slot.data(), extent, hint == nullptr) ||
-      !hinted_walk(lines_, id_, lower.data(), upper.data(), slot.data(), extent, hint, w))
+  if (!fill_slots(lines_, lower.data(), upper.data(), m, 0.0, slot.data(), extent) ||
+      !hinted_walk(lines_, id_, lower.data(), upper.data(), slot.data(), extent, nullptr, w))
     return from_solve();
   double area = 0;
   const Vec2 c = detail::area_centroid(w.vertex.data(), w.count, area);

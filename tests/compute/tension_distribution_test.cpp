@@ -492,6 +492,54 @@ TEST(TensionSolver, InfeasibleCasesReportTheLeastViolation) {
   EXPECT_GE(checked, 30);
 }
 
+// The least widening (the infeasible path's linear program) against brute force: the best vertex
+// of the program in (λ, δ), every triple of the 2m constraints solved and checked. Random strips,
+// some of them zero rows (constant cables), some parallel, at m = 3 to 10.
+TEST(LeastWidening, AgreesWithBruteForceOverAllVertices) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), v(0.0, 1.0);
+  int settled = 0, cases = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    const int m = 3 + trial % 8;
+    std::vector<Vec2> rows(static_cast<std::size_t>(m));
+    std::vector<double> lower(static_cast<std::size_t>(m)), upper(static_cast<std::size_t>(m));
+    for (int i = 0; i < m; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      rows[k] = Vec2(u(rng), u(rng));
+      if (trial % 5 == 1 && i == 2) rows[k] = Vec2::Zero();             // a constant cable
+      if (trial % 7 == 3 && i == 1 && m > 3) rows[k] = -2.0 * rows[0];  // a parallel strip
+      lower[k] = 20000 * u(rng);
+      upper[k] = lower[k] + (trial % 4 == 0 ? 50.0 : 8000.0) * v(rng);  // narrow strips: large misses
+    }
+    auto normal = [&](int k) {
+      const Vec2& n = rows[static_cast<std::size_t>(k < m ? k : k - m)];
+      return k < m ? Vec3(n.x(), n.y(), -1.0) : Vec3(-n.x(), -n.y(), -1.0);
+    };
+    auto bound = [&](int k) {
+      return k < m ? upper[static_cast<std::size_t>(k)] : -lower[static_cast<std::size_t>(k - m)];
+    };
+    double brute = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 2 * m; ++a)
+      for (int b = a + 1; b < 2 * m; ++b)
+        for (int c = b + 1; c < 2 * m; ++c) {
+          Mat3 g;
+          g << normal(a).transpose(), normal(b).transpose(), normal(c).transpose();
+          if (std::abs(g.determinant()) < 1e-9) continue;
+          const Vec3 x = g.inverse() * Vec3(bound(a), bound(b), bound(c));
+          bool inside = true;
+          for (int k = 0; k < 2 * m && inside; ++k) inside = normal(k).dot(x) <= bound(k) + 1e-6;
+          if (inside) brute = std::min(brute, x.z());
+        }
+    ASSERT_TRUE(std::isfinite(brute)) << "trial " << trial;
+    double widening = 0;
+    ++cases;
+    if (!detail::least_widening(rows.data(), lower.data(), upper.data(), m, widening)) continue;
+    ++settled;
+    EXPECT_NEAR(widening, brute, 1e-9 * 20000) << "trial " << trial << " m " << m;
+  }
+  EXPECT_GE(settled, cases * 98 / 100);  // the rest would bisect
+}
+
 TEST(TensionSolver, ImpossibleLimitsAreInfeasibleNotNaN) {
   std::mt19937 rng(5);
   const RandomCase c = random_case(rng, 8);

@@ -103,21 +103,26 @@ class PolygonHint {
  private:
   friend struct detail::HintAccess;
   static constexpr int kLines = 2 * 8 + 4;  // the walk's lines for 8 cables, the only m it serves
-  // Vertex k, where edge k (line a) meets edge k + 1 (line b), as the walk's meet() computes it.
+  // Vertex k, where edge k (line a) meets edge k + 1 (line b): λ = (c_a from_a + c_b from_b) / (a x b)
+  // with from_a = (b_y, -b_x) and from_b = (-a_y, a_x), which is meet()'s arithmetic, two lanes at
+  // a time. from_b also gives edge k's direction for the test that its length is not negative.
   struct Corner {
-    double ax, ay, bx, by, inverse;    // the normals, 1 / (a x b)
-    std::int8_t line, slot_a, slot_b;  // edge k's line; the offset slots of a and b
+    alignas(16) double from_a[2];
+    alignas(16) double from_b[2];
+    double inverse;              // 1 / (a x b)
+    std::int8_t slot_a, slot_b;  // the offset slots of lines a and b
   };
   // A cable line that is not an edge, and the vertex farthest along its normal.
   struct Check {
-    double nx, ny;
+    alignas(16) double normal[2];
     std::int8_t slot, vertex;
   };
   struct Cycle {
     std::array<Corner, kLines> corner;
-    std::array<Check, 2 * 8> check;
-    std::int8_t count;   // edges (>= 3)
-    std::int8_t checks;  // entries of check
+    std::array<Check, 2 * 8> check;  // by vertex: tested as soon as their vertex is known
+    std::uint32_t binding_mask;      // the cables whose lines are edges
+    std::int8_t count;               // edges (>= 3)
+    std::int8_t checks;              // entries of check
   };
   std::array<Cycle, kCycles> cycle_{};
   std::array<std::int8_t, kCycles> order_{0, 1, 2, 3};  // slots of cycle_, most recent first
@@ -191,6 +196,12 @@ bool feasible_polygon(const Vec2* rows, const double* lower, const double* upper
 // The same polygon by clipping a large square with the 2m half-planes (Sutherland-Hodgman):
 // slower, simpler, the cross-check for the edge walk.
 bool clipped_polygon(const Vec2* rows, const double* lower, const double* upper, int m, Polygon& polygon);
+// The smallest δ such that lower_i - δ <= rows_i · λ <= upper_i + δ (i < m) holds for some λ:
+// every limit widened by δ makes the polygon non-empty, so the least-violating τ misses its
+// limits by δ. The linear program in (λ, δ) by the simplex method (from λ = 0 along the edges of
+// its feasible region, Bland's rule against cycling). A zero row is a cable no λ moves. Returns
+// false when it does not settle (a singular vertex): the caller then bisects.
+bool least_widening(const Vec2* rows, const double* lower, const double* upper, int m, double& widening);
 // Area (shoelace, closing edge included) and area centroid of a polygon. When the area is zero
 // (a point or a segment) the centroid is the centre of the perimeter (the midpoint of a segment).
 Vec2 area_centroid(const Vec2* vertices, int count, double& area);
