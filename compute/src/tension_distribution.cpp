@@ -132,6 +132,10 @@ double limit_scale(const CableVector& tmin, const CableVector& tmax) {
 // W can be factored: finite, and every force column u_i a unit vector (a zero one is a
 // zero-length chord). x * 0 is 0 for finite x and NaN otherwise: one test for all the entries.
 bool usable_wrench_matrix(const WrenchMatrix& w) {
+  if (w.cols() == 8) {  // fixed size: unrolled, where the dynamic reductions cost ~400 instructions
+    const Eigen::Map<const Eigen::Matrix<double, 6, 8>> w8(w.data());
+    return (w8.array() * 0.0).sum() == 0 && w8.topRows<3>().colwise().squaredNorm().minCoeff() > 0.25;
+  }
   return w.cols() >= 6 && (w.array() * 0.0).sum() == 0 &&
          w.topRows<3>().colwise().squaredNorm().minCoeff() > 0.25;
 }
@@ -377,7 +381,6 @@ struct HintAccess {
     // Vertex by vertex, each edge and check as soon as its vertices are known: a wrong cycle
     // usually fails early, and a right one takes the same branches every time.
     const PolygonHint::Check* check = cycle.check.data();
-    const PolygonHint::Check* const checks_end = check + cycle.checks;
     Lanes previous{};
     for (int j = 0; j < c; ++j) {
       const PolygonHint::Corner& k = cycle.corner[static_cast<std::size_t>(j)];
@@ -386,7 +389,7 @@ struct HintAccess {
                       Lanes{k.inverse, k.inverse};
       store_lanes(v, out.vertex[static_cast<std::size_t>(j)]);
       if (j > 0 && !(lane_sum(load_lanes(k.from_b) * (v - previous)) >= -eps)) return false;  // along edge j
-      for (; check != checks_end && check->vertex == j; ++check) {
+      for (const PolygonHint::Check* const end = check + k.checks; check != end; ++check) {
         if (!(lane_sum(load_lanes(check->normal) * v) <= slot[check->slot] + eps)) return false;
       }
       previous = v;
@@ -441,28 +444,31 @@ struct HintAccess {
                                                                       {-a.normal.y(), a.normal.x()},
                                                                       1.0 / cross2(a.normal, b.normal),
                                                                       a.source,
-                                                                      b.source};
+                                                                      b.source,
+                                                                      0};
     }
     // Each cable line that is no edge is checked at the vertex whose edges bracket it in angle;
-    // lines before the first edge or after the last are bracketed by the closing vertex, so they
-    // go last (the checks run in vertex order).
-    int next = 0, vertex = w.count - 1, checks = 0;
-    std::array<PolygonHint::Check, 2 * 8> closing;
-    int closing_count = 0;
+    // lines before the first edge or after the last are bracketed by the closing vertex. Listed by
+    // vertex, the order the checks run in.
+    std::array<std::int8_t, 2 * 8> at_vertex;
+    int next = 0, vertex = w.count - 1, candidates = 0;
+    std::array<PolygonHint::Check, 2 * 8> found;
     for (int k = 0; k < set.count; ++k) {
       const bool is_edge = next < w.count && w.edge[static_cast<std::size_t>(next)] == k;
       while (next < w.count && w.edge[static_cast<std::size_t>(next)] <= k) vertex = next++;
       if (is_edge || line(k).cable < 0) continue;
-      const PolygonHint::Check check{
-          {line(k).normal.x(), line(k).normal.y()}, line(k).source, static_cast<std::int8_t>(vertex)};
-      if (vertex == w.count - 1) {
-        closing[static_cast<std::size_t>(closing_count++)] = check;
-      } else {
-        cycle.check[static_cast<std::size_t>(checks++)] = check;
+      at_vertex[static_cast<std::size_t>(candidates)] = static_cast<std::int8_t>(vertex);
+      found[static_cast<std::size_t>(candidates++)] =
+          PolygonHint::Check{{line(k).normal.x(), line(k).normal.y()}, line(k).source};
+    }
+    int checks = 0;
+    for (int j = 0; j < w.count; ++j) {
+      for (int q = 0; q < candidates; ++q) {
+        if (at_vertex[static_cast<std::size_t>(q)] != j) continue;
+        cycle.check[static_cast<std::size_t>(checks++)] = found[static_cast<std::size_t>(q)];
+        ++cycle.corner[static_cast<std::size_t>(j)].checks;
       }
     }
-    for (int q = 0; q < closing_count; ++q)
-      cycle.check[static_cast<std::size_t>(checks++)] = closing[static_cast<std::size_t>(q)];
     cycle.checks = static_cast<std::int8_t>(checks);
   }
 };
@@ -671,15 +677,18 @@ bool hinted_eight_cables(const LineSet& set, std::uint64_t solver, const double*
                          const Vec6& f, const CableVector& tmin, const CableVector& tmax, PolygonHint& hint,
                          HintedAnswer& out) {
   constexpr int m = 8;
-  if (set.constant != 0 || set.box_a < 0) return false;
+  if (set.constant != 0 || set.box_a < 0 || tmin.size() != m || tmax.size() != m) return false;
   alignas(16) std::array<double, m> particular;
   particular_solution<m>(pinv, m, f, particular.data());
   alignas(16) std::array<double, 2 * m + 1> slot;
   alignas(16) std::array<double, m> lower, upper;
   const Lanes zero{0.0, 0.0};
+  // check_inputs()'s test, folded in: x * 0 is 0 for finite x, NaN otherwise.
+  Lanes probe = (load_lanes(&f[0]) + load_lanes(&f[2]) + load_lanes(&f[4])) * 0.0;
   for (int j = 0; j < m; j += 2) {
     const Lanes p = load_lanes(&particular[static_cast<std::size_t>(j)]);
     const Lanes lo = load_lanes(&tmin[j]) - p, up = load_lanes(&tmax[j]) - p;
+    probe += (lo + up) * 0.0;
     const Lanes scale = load_lanes(&set.scale[static_cast<std::size_t>(j)]);
     store_lanes(lo, &lower[static_cast<std::size_t>(j)]);
     store_lanes(up, &upper[static_cast<std::size_t>(j)]);
@@ -691,6 +700,7 @@ bool hinted_eight_cables(const LineSet& set, std::uint64_t solver, const double*
     reach = std::max({reach, std::abs(lower[static_cast<std::size_t>(i)] - 0.0),
                       std::abs(upper[static_cast<std::size_t>(i)] + 0.0)});
   }
+  if (probe[0] + probe[1] != 0) return false;  // not finite: check_inputs() says which
   const double box = walk_box(set.box_gain, reach);
   slot[2 * m] = box;
   if (!detail::HintAccess::polygon(hint, solver, slot.data(), 1e-12 * box, out.w)) return false;
@@ -946,20 +956,25 @@ Vec2 area_centroid(const Vec2* v, int count, double& area) {
   area = 0;
   if (count <= 0) return Vec2::Zero();
   const Vec2 origin = v[0];  // shoelace about a vertex: no cancellation far from λ = 0
+  // Two lanes (x, y); the same products and sums as with Vec2, so every path gets the same bits.
+  const Lanes o = load_lanes(origin);
   double twice_area = 0;
-  Vec2 moment = Vec2::Zero();
-  double l1_perimeter = 0;  // >= the perimeter: decides the common case without square roots
+  Lanes moment{0.0, 0.0};
+  Lanes l1{0.0, 0.0};  // >= the perimeter: decides the common case without square roots
+  Lanes from = o - o;
   for (int k = 0; k < count; ++k) {
-    const Vec2 a = v[k] - origin;
-    const Vec2 b = v[k + 1 < count ? k + 1 : 0] - origin;
-    const double c = cross2(a, b);
+    const Lanes to = load_lanes(v[k + 1 < count ? k + 1 : 0]) - o;
+    const Lanes products = from * Lanes{to[1], to[0]};  // from.x to.y, from.y to.x
+    const double c = products[0] - products[1];
     twice_area += c;
-    moment += c * (a + b);
-    l1_perimeter += std::abs(b.x() - a.x()) + std::abs(b.y() - a.y());
+    moment += Lanes{c, c} * (from + to);
+    l1 += lane_abs(to - from);
+    from = to;
   }
+  const double l1_perimeter = l1[0] + l1[1];
   if (twice_area > 1e-13 * l1_perimeter * l1_perimeter && twice_area > 0) {
     area = 0.5 * twice_area;
-    return origin + moment / (3.0 * twice_area);
+    return origin + Vec2(moment[0], moment[1]) / (3.0 * twice_area);
   }
   double perimeter = 0;
   Vec2 perimeter_moment = Vec2::Zero();
@@ -972,7 +987,7 @@ Vec2 area_centroid(const Vec2* v, int count, double& area) {
   }
   if (twice_area > 1e-13 * perimeter * perimeter && twice_area > 0) {
     area = 0.5 * twice_area;
-    return origin + moment / (3.0 * twice_area);
+    return origin + Vec2(moment[0], moment[1]) / (3.0 * twice_area);
   }
   if (perimeter > 0) return origin + perimeter_moment / perimeter;
   return origin;
@@ -1605,6 +1620,13 @@ bool TensionSolver::factor(const WrenchMatrix& w) {
 
 TensionDistribution TensionSolver::solve(const Vec6& wrench, const CableVector& tension_min,
                                          const CableVector& tension_max, PolygonHint* hint) const {
+  // m = 8 (the only cable count with a 2-D null space) from a remembered polygon; it checks the
+  // inputs itself and leaves anything it does not decide to the code below.
+  HintedAnswer answer;
+  if (null_dimension_ == 2 && full_rank_ && hint != nullptr &&
+      hinted_eight_cables(lines_, id_, pseudo_inverse_.data(), null_basis_.data(), wrench, tension_min,
+                          tension_max, *hint, answer))
+    return feasible_distribution(answer);
   check_inputs(cable_count_, wrench, tension_min, tension_max);
   if (!full_rank_) {
     TensionDistribution result;
@@ -1615,13 +1637,6 @@ TensionDistribution TensionSolver::solve(const Vec6& wrench, const CableVector& 
   }
   CableVector particular(cable_count_);
   if (null_dimension_ == 2) {
-    // m = 8: the only cable count with a 2-D null space.
-    if (hint != nullptr) {
-      HintedAnswer answer;
-      if (hinted_eight_cables(lines_, id_, pseudo_inverse_.data(), null_basis_.data(), wrench, tension_min,
-                              tension_max, *hint, answer))
-        return feasible_distribution(answer);
-    }
     particular_solution<8>(pseudo_inverse_.data(), 8, wrench, particular.data());
     return polygon_solve<8>(lines_, particular, PlaneView{null_basis_.data(), 8}, tension_min, tension_max,
                             hint, id_, hint != nullptr);
@@ -1637,18 +1652,19 @@ TensionSummary TensionSolver::summarise(const Vec6& wrench, const CableVector& t
     return TensionSummary{d.status, d.conflict_mask, d.margin};
   };
   if (null_dimension_ != 2 || !full_rank_) return from_solve();
-  check_inputs(cable_count_, wrench, tension_min, tension_max);
   if (hint != nullptr) {
     HintedAnswer answer;
     if (hinted_eight_cables(lines_, id_, pseudo_inverse_.data(), null_basis_.data(), wrench, tension_min,
                             tension_max, *hint, answer))
       return TensionSummary{TensionStatus::Feasible, 0, answer.margin};
+    check_inputs(cable_count_, wrench, tension_min, tension_max);
     CableVector particular(8);
     particular_solution<8>(pseudo_inverse_.data(), 8, wrench, particular.data());
     const TensionDistribution d = polygon_solve<8>(lines_, particular, PlaneView{null_basis_.data(), 8},
                                                    tension_min, tension_max, hint, id_, true);
     return TensionSummary{d.status, d.conflict_mask, d.margin};
   }
+  check_inputs(cable_count_, wrench, tension_min, tension_max);
   // polygon_solve<8>'s first path with the same arithmetic in the same order; everything else
   // (degenerate or empty polygons, a centroid outside the limits) is left to solve().
   constexpr int m = 8;

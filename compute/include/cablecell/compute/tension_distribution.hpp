@@ -111,11 +111,12 @@ class PolygonHint {
     alignas(16) double from_b[2];
     double inverse;              // 1 / (a x b)
     std::int8_t slot_a, slot_b;  // the offset slots of lines a and b
+    std::int8_t checks;          // entries of Cycle::check at this vertex (they follow the previous ones')
   };
-  // A cable line that is not an edge, and the vertex farthest along its normal.
+  // A cable line that is not an edge, checked at the vertex farthest along its normal.
   struct Check {
     alignas(16) double normal[2];
-    std::int8_t slot, vertex;
+    std::int8_t slot;
   };
   struct Cycle {
     std::array<Corner, kLines> corner;
