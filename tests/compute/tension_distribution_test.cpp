@@ -592,21 +592,58 @@ TEST(TensionSolver, RankDeficientCellsAreReported) {
 
 TEST(TensionSolver, BadInputsNameTheField) {
   std::mt19937 rng(3);
-  const RandomCase c = random_case(rng, 8);
+  const RandomCase bad = random_case(rng, 8);
   TensionSolver solver;
-  ASSERT_TRUE(solver.factor(c.w));
-  Vec6 f = c.wrench;
+  ASSERT_TRUE(solver.factor(bad.w));
+  Vec6 f = bad.wrench;
   f[2] = std::numeric_limits<double>::quiet_NaN();
   try {
-    (void)solver.solve(f, c.tmin, c.tmax);
+    (void)solver.solve(f, bad.tmin, bad.tmax);
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("wrench[2]"), std::string::npos) << e.what();
   }
-  EXPECT_THROW((void)solver.solve(c.wrench, c.tmin.head(7), c.tmax), std::invalid_argument);
-  CableVector tmax = c.tmax;
+  EXPECT_THROW((void)solver.solve(bad.wrench, bad.tmin.head(7), bad.tmax), std::invalid_argument);
+  CableVector tmax = bad.tmax;
   tmax[5] = std::numeric_limits<double>::infinity();
-  EXPECT_THROW((void)solver.feasible(c.wrench, c.tmin, tmax), std::invalid_argument);
+  EXPECT_THROW((void)solver.feasible(bad.wrench, bad.tmin, tmax), std::invalid_argument);
+
+  // A warm hint whose polygon fits the wrench must not let a bad input through its fast path.
+  RandomCase c = random_case(rng, 8);
+  for (int draw = 0; draw < 100; ++draw) {
+    ASSERT_TRUE(solver.factor(c.w));
+    if (solver.feasible(c.wrench, c.tmin, c.tmax)) break;
+    c = random_case(rng, 8);
+  }
+  PolygonHint hint;
+  ASSERT_TRUE(solver.solve(c.wrench, c.tmin, c.tmax, &hint).feasible());
+  ASSERT_TRUE(solver.solve(c.wrench, c.tmin, c.tmax, &hint).feasible());
+  ASSERT_EQ(hint.hits(), 1U);
+  auto message = [&](auto&& call) {
+    try {
+      call();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no exception");
+  };
+  CableVector wide = c.tmax;
+  wide[5] = std::numeric_limits<double>::infinity();
+  EXPECT_NE(message([&] { (void)solver.solve(c.wrench, c.tmin, wide, &hint); }).find("tension_max[5] = inf"),
+            std::string::npos);
+  EXPECT_NE(
+      message([&] { (void)solver.summarise(c.wrench, c.tmin, wide, &hint); }).find("tension_max[5] = inf"),
+      std::string::npos);
+  Vec6 g = c.wrench;
+  g[4] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(message([&] { (void)solver.summarise(g, c.tmin, c.tmax, &hint); }).find("wrench[4]"),
+            std::string::npos);
+  CableVector low = c.tmin;
+  low[0] = -std::numeric_limits<double>::infinity();
+  EXPECT_NE(message([&] { (void)solver.solve(c.wrench, low, c.tmax, &hint); }).find("tension_min[0] = -inf"),
+            std::string::npos);
+  EXPECT_THROW((void)solver.summarise(c.wrench, c.tmin.head(7), c.tmax, &hint), std::invalid_argument);
+  EXPECT_EQ(hint.hits(), 1U);  // none of them was answered from the hint
 }
 
 // ----------------------------------------------------------------------- centroid properties
