@@ -4,7 +4,10 @@
 // convex polygon in λ; we return its area centroid (Lamaury & Gouttefarde 2013), which moves
 // continuously with the pose. For any other m we return the feasible τ nearest to the middle of
 // the limits, min ||τ - (τ_min + τ_max)/2||² (a dual active-set QP, Goldfarb & Idnani 1983),
-// which exists and is found whenever any feasible τ exists. Nothing here allocates on the heap.
+// which exists and is found whenever any feasible τ exists. When no τ meets the limits (m = n + 2),
+// the answer is the least-violating one: the smallest widening δ of every limit that makes the
+// polygon non-empty (a linear program in (λ, δ), least_widening()), and the centroid of the
+// sliver polygon there. Nothing here allocates on the heap.
 #pragma once
 
 #include "cablecell/compute/types.hpp"
