@@ -1297,6 +1297,61 @@ struct EightCableElimination {
     return run_complete();
   }
 
+  // eliminate() for the single-wrench path (P = 5: W and f), which reads only the free columns
+  // 6 and 7 and f (column 8). When no column is skipped (the usual case) the rows are cleared
+  // below the pivots only and those columns back substituted: 122 lane updates instead of
+  // Gauss-Jordan's 210, with run_partial()'s pivot values, so the same skip decisions. Otherwise
+  // it reloads and runs eliminate().
+  template <typename Load>
+  bool eliminate_one_wrench(Load&& load) {
+    static_assert(P == 5);
+    load(*this);
+    const double threshold = 0.1 * largest_in_w();
+    int rows_left[6] = {0, 1, 2, 3, 4, 5};
+    if (forward_step<0>(rows_left, threshold) && forward_step<1>(rows_left, threshold) &&
+        forward_step<2>(rows_left, threshold) && forward_step<3>(rows_left, threshold) &&
+        forward_step<4>(rows_left, threshold) && forward_step<5>(rows_left, threshold)) {
+      for (int q = 4; q >= 0; --q) {  // unit diagonal: pivot row q minus the later ones it holds
+        const int p = row[q];
+        for (int later = q + 1; later < 6; ++later) {
+          const Lanes factor = {entry(p, later), entry(p, later)};
+          a[p][3] -= factor * a[row[later]][3];
+          a[p][4] -= factor * a[row[later]][4];
+        }
+      }
+      free[0] = 6, free[1] = 7;
+      return true;
+    }
+    return eliminate(load);
+  }
+
+  // Pivot step K of the above on column K: the largest |a_rK| of the rows left (false when it is
+  // below `threshold`, where run_partial() would skip the column), then those rows cleared from
+  // lane pair K / 2 on (the pairs before it hold cleared columns only).
+  template <int K>
+  bool forward_step(int* rows_left, double threshold) {
+    constexpr int left = 6 - K, from = K / 2;
+    int best = 0;
+    double top = std::abs(entry(rows_left[0], K));
+    for (int q = 1; q < left; ++q) {
+      const double value = std::abs(entry(rows_left[q], K));
+      best = value > top ? q : best;
+      top = value > top ? value : top;
+    }
+    if (!(top >= threshold)) return false;
+    const int p = rows_left[best];
+    rows_left[best] = rows_left[left - 1];
+    row[K] = p, column[K] = K;
+    const Lanes inverse = Lanes{1.0, 1.0} / entry(p, K);
+    for (int j = from; j < P; ++j) a[p][j] *= inverse;
+    for (int q = 0; q < left - 1; ++q) {
+      const int r = rows_left[q];
+      const Lanes factor = {entry(r, K), entry(r, K)};
+      for (int j = from; j < P; ++j) a[r][j] -= factor * a[p][j];
+    }
+    return true;
+  }
+
   // Partial pivoting down the columns in order, a column skipped when its best free entry is
   // below a tenth of the largest |W_ij| (it nearly depends on the columns before it): six values
   // and a short tree per step instead of a search of the whole free block, so each pivot step
@@ -1486,7 +1541,7 @@ bool one_wrench_eight_cables(const WrenchMatrix& w, const Vec6& f, const CableVe
   constexpr int m = 8;
   if (!usable_wrench_matrix(w)) return false;
   EightCableElimination<5> e;  // columns 0-7 hold W, 8 the wrench
-  const bool full_rank = e.eliminate([&](EightCableElimination<5>& target) {
+  const bool full_rank = e.eliminate_one_wrench([&](EightCableElimination<5>& target) {
     load_wrench_matrix(w, target);
     for (int r = 0; r < 6; ++r) target.a[r][4] = Lanes{f[r], 0.0};
   });
