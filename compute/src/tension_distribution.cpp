@@ -1459,19 +1459,22 @@ struct EightCableElimination {
     }
     n0[free[0]] = 1.0;
     n1[free[1]] = 1.0;
+    // n1 is projected against n0 before n0 is normalised, so the square root and the division of
+    // n0's length run beside the projection instead of before it (a shorter dependency chain).
     double s0 = 0;
     for (int i = 0; i < m; ++i) s0 += n0[i] * n0[i];
-    s0 = 1.0 / std::sqrt(s0);
-    for (int i = 0; i < m; ++i) n0[i] *= s0;
+    const double inverse_s0 = 1.0 / s0;
+    const double scale0 = 1.0 / std::sqrt(s0);
     for (int pass = 0; pass < 2; ++pass) {
       double d = 0;
       for (int i = 0; i < m; ++i) d += n0[i] * n1[i];
+      d *= inverse_s0;
       for (int i = 0; i < m; ++i) n1[i] -= d * n0[i];
     }
     double s1 = 0;
     for (int i = 0; i < m; ++i) s1 += n1[i] * n1[i];
-    s1 = 1.0 / std::sqrt(s1);
-    for (int i = 0; i < m; ++i) n1[i] *= s1;
+    const double scale1 = 1.0 / std::sqrt(s1);
+    for (int i = 0; i < m; ++i) n0[i] *= scale0, n1[i] *= scale1;
   }
 };
 
@@ -1776,14 +1779,15 @@ bool TensionSolver::feasible(const Vec6& wrench, const CableVector& tension_min,
 
 TensionDistribution distribute_tensions(const WrenchMatrix& w, const Vec6& wrench,
                                         const CableVector& tension_min, const CableVector& tension_max) {
+  TensionDistribution result;  // the only object returned: built in the caller's place
   if (w.cols() == 8) {
     check_inputs(8, wrench, tension_min, tension_max);
-    TensionDistribution result;
     if (one_wrench_eight_cables(w, wrench, tension_min, tension_max, result)) return result;
   }
   TensionSolver solver;
   solver.factor(w);
-  return solver.solve(wrench, tension_min, tension_max);
+  result = solver.solve(wrench, tension_min, tension_max);
+  return result;
 }
 
 }  // namespace cablecell::compute
