@@ -664,9 +664,11 @@ void particular_solution(const double* pinv, int runtime_m, const Vec6& f, doubl
 // solve()'s first path for 8 cables with a hint: a remembered cycle forms the polygon and its
 // centroid meets the limits. The same arithmetic as fill_slots(), hinted_walk() and
 // polygon_solve(), two cables at a time, so the answer is theirs bit for bit. Returns false (the
-// hint has counted a miss) when no cycle forms the polygon, when the centroid misses the limits
-// or when a cable is constant: polygon_solve() then decides, without trying the cycles again.
+// hint has counted a miss, `tried`) when no cycle forms the polygon or the centroid misses the
+// limits, and before trying (`tried` false) when a cable is constant or an input is not finite:
+// polygon_solve() then decides, without trying the cycles again.
 struct HintedAnswer {
+  bool tried = false;  // the hint's cycles were tried (and counted)
   WalkResult w;
   alignas(16) std::array<double, 8> tension;
   double area = 0;
@@ -703,6 +705,7 @@ bool hinted_eight_cables(const LineSet& set, std::uint64_t solver, const double*
   if (probe[0] + probe[1] != 0) return false;  // not finite: check_inputs() says which
   const double box = walk_box(set.box_gain, reach);
   slot[2 * m] = box;
+  out.tried = true;
   if (!detail::HintAccess::polygon(hint, solver, slot.data(), 1e-12 * box, out.w)) return false;
   const Vec2 c = detail::area_centroid(out.w.vertex.data(), out.w.count, out.area);
   const Lanes cx{c.x(), c.x()}, cy{c.y(), c.y()};
@@ -1697,7 +1700,7 @@ TensionDistribution TensionSolver::solve(const Vec6& wrench, const CableVector& 
   if (null_dimension_ == 2) {
     particular_solution<8>(pseudo_inverse_.data(), 8, wrench, particular.data());
     return polygon_solve<8>(lines_, particular, PlaneView{null_basis_.data(), 8}, tension_min, tension_max,
-                            hint, id_, hint != nullptr);
+                            hint, id_, answer.tried);
   }
   particular_solution<0>(pseudo_inverse_.data(), cable_count_, wrench, particular.data());
   return detail::nearest_distribution(particular, null_basis_, tension_min, tension_max);
@@ -1719,7 +1722,7 @@ TensionSummary TensionSolver::summarise(const Vec6& wrench, const CableVector& t
     CableVector particular(8);
     particular_solution<8>(pseudo_inverse_.data(), 8, wrench, particular.data());
     const TensionDistribution d = polygon_solve<8>(lines_, particular, PlaneView{null_basis_.data(), 8},
-                                                   tension_min, tension_max, hint, id_, true);
+                                                   tension_min, tension_max, hint, id_, answer.tried);
     return TensionSummary{d.status, d.conflict_mask, d.margin};
   }
   check_inputs(cable_count_, wrench, tension_min, tension_max);
