@@ -107,10 +107,15 @@ inline double walk_box(double gain, double reach) { return 2.0 * gain * reach + 
 inline bool upper_half(const Vec2& v) { return v.y() > 0 || (v.y() == 0 && v.x() > 0); }
 
 double limit_scale(const CableVector& tmin, const CableVector& tmax) {
-  double scale = 1.0;
-  for (Eigen::Index i = 0; i < tmin.size(); ++i)
-    scale = std::max({scale, std::abs(tmin[i]), std::abs(tmax[i])});
-  return scale;
+  Lanes scale{1.0, 1.0};  // two cables at a time (max is exact: the same value in any order)
+  Eigen::Index i = 0;
+  for (; i + 1 < tmin.size(); i += 2) {
+    const Lanes lo = lane_abs(load_lanes(&tmin[i])), hi = lane_abs(load_lanes(&tmax[i]));
+    scale = scale < lo ? lo : scale;
+    scale = scale < hi ? hi : scale;
+  }
+  for (; i < tmin.size(); ++i) scale[0] = std::max({scale[0], std::abs(tmin[i]), std::abs(tmax[i])});
+  return std::max(scale[0], scale[1]);
 }
 
 [[noreturn]] void reject_inputs(int m, const Vec6& wrench, const CableVector& tmin, const CableVector& tmax) {
@@ -140,17 +145,20 @@ bool usable_wrench_matrix(const WrenchMatrix& w) {
          w.topRows<3>().colwise().squaredNorm().minCoeff() > 0.25;
 }
 
+// The sizes match m and every entry is finite. x * 0 is 0 for every finite x and NaN for ±inf
+// and NaN: one branch for all the entries.
+bool usable_inputs(int m, const Vec6& wrench, const CableVector& tmin, const CableVector& tmax) {
+  if (tmin.size() != m || tmax.size() != m) return false;
+  Lanes probe{0.0, 0.0};
+  for (int i = 0; i < 6; i += 2) probe += load_lanes(&wrench[i]) * 0.0;
+  int i = 0;
+  for (; i + 1 < m; i += 2) probe += load_lanes(&tmin[i]) * 0.0 + load_lanes(&tmax[i]) * 0.0;
+  for (; i < m; ++i) probe[0] += tmin[i] * 0.0 + tmax[i] * 0.0;
+  return probe[0] + probe[1] == 0;
+}
+
 void check_inputs(int m, const Vec6& wrench, const CableVector& tmin, const CableVector& tmax) {
-  if (tmin.size() == m && tmax.size() == m) {
-    // x * 0 is 0 for every finite x and NaN for ±inf and NaN: one branch for all the entries.
-    Lanes probe{0.0, 0.0};
-    for (int i = 0; i < 6; i += 2) probe += load_lanes(&wrench[i]) * 0.0;
-    int i = 0;
-    for (; i + 1 < m; i += 2) probe += load_lanes(&tmin[i]) * 0.0 + load_lanes(&tmax[i]) * 0.0;
-    for (; i < m; ++i) probe[0] += tmin[i] * 0.0 + tmax[i] * 0.0;
-    if (probe[0] + probe[1] == 0) return;
-  }
-  reject_inputs(m, wrench, tmin, tmax);
+  if (!usable_inputs(m, wrench, tmin, tmax)) reject_inputs(m, wrench, tmin, tmax);
 }
 
 // ------------------------------------------------------------------------------ polygon walk
@@ -665,7 +673,7 @@ void particular_solution(const double* pinv, int runtime_m, const Vec6& f, doubl
 // centroid meets the limits. The same arithmetic as fill_slots(), hinted_walk() and
 // polygon_solve(), two cables at a time, so the answer is theirs bit for bit. Returns false (the
 // hint has counted a miss, `tried`) when no cycle forms the polygon or the centroid misses the
-// limits, and before trying (`tried` false) when a cable is constant or an input is not finite:
+// limits, and before trying (`tried` false) when a cable is constant or an input is unusable:
 // polygon_solve() then decides, without trying the cycles again.
 struct HintedAnswer {
   bool tried = false;  // the hint's cycles were tried (and counted)
@@ -679,18 +687,15 @@ bool hinted_eight_cables(const LineSet& set, std::uint64_t solver, const double*
                          const Vec6& f, const CableVector& tmin, const CableVector& tmax, PolygonHint& hint,
                          HintedAnswer& out) {
   constexpr int m = 8;
-  if (set.constant != 0 || set.box_a < 0 || tmin.size() != m || tmax.size() != m) return false;
+  if (set.constant != 0 || set.box_a < 0 || !usable_inputs(m, f, tmin, tmax)) return false;
   alignas(16) std::array<double, m> particular;
   particular_solution<m>(pinv, m, f, particular.data());
   alignas(16) std::array<double, 2 * m + 1> slot;
   alignas(16) std::array<double, m> lower, upper;
   const Lanes zero{0.0, 0.0};
-  // check_inputs()'s test, folded in: x * 0 is 0 for finite x, NaN otherwise.
-  Lanes probe = (load_lanes(&f[0]) + load_lanes(&f[2]) + load_lanes(&f[4])) * 0.0;
   for (int j = 0; j < m; j += 2) {
     const Lanes p = load_lanes(&particular[static_cast<std::size_t>(j)]);
     const Lanes lo = load_lanes(&tmin[j]) - p, up = load_lanes(&tmax[j]) - p;
-    probe += (lo + up) * 0.0;
     const Lanes scale = load_lanes(&set.scale[static_cast<std::size_t>(j)]);
     store_lanes(lo, &lower[static_cast<std::size_t>(j)]);
     store_lanes(up, &upper[static_cast<std::size_t>(j)]);
@@ -702,15 +707,13 @@ bool hinted_eight_cables(const LineSet& set, std::uint64_t solver, const double*
     reach = std::max({reach, std::abs(lower[static_cast<std::size_t>(i)] - 0.0),
                       std::abs(upper[static_cast<std::size_t>(i)] + 0.0)});
   }
-  if (probe[0] + probe[1] != 0) return false;  // not finite: check_inputs() says which
   const double box = walk_box(set.box_gain, reach);
   slot[2 * m] = box;
   out.tried = true;
   if (!detail::HintAccess::polygon(hint, solver, slot.data(), 1e-12 * box, out.w)) return false;
   const Vec2 c = detail::area_centroid(out.w.vertex.data(), out.w.count, out.area);
   const Lanes cx{c.x(), c.x()}, cy{c.y(), c.y()};
-  Lanes scale{1.0, 1.0},
-      margin{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  Lanes margin{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   for (int j = 0; j < m; j += 2) {
     const Lanes lo = load_lanes(&tmin[j]), hi = load_lanes(&tmax[j]);
     const Lanes tau = load_lanes(&particular[static_cast<std::size_t>(j)]) +
@@ -719,13 +722,18 @@ bool hinted_eight_cables(const LineSet& set, std::uint64_t solver, const double*
     const Lanes below = tau - lo, above = hi - tau;
     const Lanes slack = above < below ? above : below;  // std::min(below, above)
     margin = slack < margin ? slack : margin;
-    const Lanes size_lo = lane_abs(lo), size_hi = lane_abs(hi);
-    scale = scale < size_lo ? size_lo : scale;
-    scale = scale < size_hi ? size_hi : scale;
   }
   out.margin = std::min(margin[0], margin[1]);
-  const double tol = kTensionTolerance * std::max(scale[0], scale[1]);
-  return !(out.margin < -tol);
+  return !(out.margin < -kTensionTolerance * limit_scale(tmin, tmax));
+}
+
+// The 8-cable solve after the hinted path: τ_p, then the walk (the hint's cycles unless `tried`).
+TensionDistribution walked_eight_cables(const LineSet& set, std::uint64_t solver, const double* pinv,
+                                        const double* basis, const Vec6& f, const CableVector& tmin,
+                                        const CableVector& tmax, PolygonHint* hint, bool tried) {
+  CableVector particular(8);
+  particular_solution<8>(pinv, 8, f, particular.data());
+  return polygon_solve<8>(set, particular, PlaneView{basis, 8}, tmin, tmax, hint, solver, tried);
 }
 
 // Built in place in the caller's return value (a prvalue: no copy of the 700-byte result).
@@ -884,6 +892,10 @@ bool least_widening(const Vec2* rows, const double* lower, const double* upper, 
     if (-bound(k) > x.z()) x.z() = -bound(k), active[0] = k;
   }
   const Vec3 objective(0, 0, 1);
+  auto optimal = [&] {
+    widening = x.z();
+    return std::isfinite(widening);
+  };
   for (int iteration = 0; iteration < 8 * count; ++iteration) {
     Vec3 d = Vec3::Zero();
     if (active_count == 3) {
@@ -901,10 +913,7 @@ bool least_widening(const Vec2* rows, const double* lower, const double* upper, 
             (leave < 0 || active[static_cast<std::size_t>(r)] < active[static_cast<std::size_t>(leave)]))
           leave = r;
       }
-      if (leave < 0) {
-        widening = x.z();
-        return std::isfinite(widening);
-      }
+      if (leave < 0) return optimal();
       d = -inverse.col(leave);  // keeps the other two active, leaves this one
       active[static_cast<std::size_t>(leave)] = active[2];
       active_count = 2;
@@ -918,10 +927,7 @@ bool least_widening(const Vec2* rows, const double* lower, const double* upper, 
         g2 << ga, gb;
         const Eigen::Vector2d mu = -g2.colPivHouseholderQr().solve(objective);
         const int leave = mu[0] < -1e-12 ? 0 : (mu[1] < -1e-12 ? 1 : -1);
-        if (leave < 0) {
-          widening = x.z();
-          return std::isfinite(widening);
-        }
+        if (leave < 0) return optimal();
         active[0] = active[static_cast<std::size_t>(1 - leave)];
         active_count = 1;
         continue;
@@ -930,10 +936,7 @@ bool least_widening(const Vec2* rows, const double* lower, const double* upper, 
     } else {
       const Vec3 g = normal(active[0]);
       d = -(objective - (objective.dot(g) / g.squaredNorm()) * g);
-      if (d.norm() <= 1e-13) {
-        widening = x.z();  // a constant cable's miss: nothing moves it
-        return std::isfinite(widening);
-      }
+      if (d.norm() <= 1e-13) return optimal();  // a constant cable's miss: nothing moves it
     }
     // Ratio test: the first constraint the step meets enters (Bland: the lowest index on ties).
     double step = std::numeric_limits<double>::infinity();
@@ -1065,6 +1068,7 @@ TensionDistribution polygon_distribution(const CableVector& particular, const Pl
   const int m = static_cast<int>(particular.size());
   check_inputs(m, Vec6::Zero(), tension_min, tension_max);
   std::array<Vec2, kMaxCables> rows;
+  rows.fill(Vec2::Zero());  // Eigen leaves a Vec2 unset; GCC cannot see that m rows are filled
   for (int i = 0; i < m; ++i) rows[static_cast<std::size_t>(i)] = basis.row(i).transpose();
   LineSet set;
   build_lines(rows.data(), m, set);
@@ -1683,11 +1687,14 @@ TensionDistribution TensionSolver::solve(const Vec6& wrench, const CableVector& 
                                          const CableVector& tension_max, PolygonHint* hint) const {
   // m = 8 (the only cable count with a 2-D null space) from a remembered polygon; it checks the
   // inputs itself and leaves anything it does not decide to the code below.
-  HintedAnswer answer;
-  if (null_dimension_ == 2 && full_rank_ && hint != nullptr &&
-      hinted_eight_cables(lines_, id_, pseudo_inverse_.data(), null_basis_.data(), wrench, tension_min,
-                          tension_max, *hint, answer))
-    return feasible_distribution(answer);
+  bool tried = false;
+  if (null_dimension_ == 2 && full_rank_ && hint != nullptr) {
+    HintedAnswer answer;
+    if (hinted_eight_cables(lines_, id_, pseudo_inverse_.data(), null_basis_.data(), wrench, tension_min,
+                            tension_max, *hint, answer))
+      return feasible_distribution(answer);
+    tried = answer.tried;
+  }
   check_inputs(cable_count_, wrench, tension_min, tension_max);
   if (!full_rank_) {
     TensionDistribution result;
@@ -1696,12 +1703,11 @@ TensionDistribution TensionSolver::solve(const Vec6& wrench, const CableVector& 
     result.margin = -std::numeric_limits<double>::infinity();
     return result;
   }
-  CableVector particular(cable_count_);
   if (null_dimension_ == 2) {
-    particular_solution<8>(pseudo_inverse_.data(), 8, wrench, particular.data());
-    return polygon_solve<8>(lines_, particular, PlaneView{null_basis_.data(), 8}, tension_min, tension_max,
-                            hint, id_, answer.tried);
+    return walked_eight_cables(lines_, id_, pseudo_inverse_.data(), null_basis_.data(), wrench, tension_min,
+                               tension_max, hint, tried);
   }
+  CableVector particular(cable_count_);
   particular_solution<0>(pseudo_inverse_.data(), cable_count_, wrench, particular.data());
   return detail::nearest_distribution(particular, null_basis_, tension_min, tension_max);
 }
@@ -1719,10 +1725,8 @@ TensionSummary TensionSolver::summarise(const Vec6& wrench, const CableVector& t
                             tension_max, *hint, answer))
       return TensionSummary{TensionStatus::Feasible, 0, answer.margin};
     check_inputs(cable_count_, wrench, tension_min, tension_max);
-    CableVector particular(8);
-    particular_solution<8>(pseudo_inverse_.data(), 8, wrench, particular.data());
-    const TensionDistribution d = polygon_solve<8>(lines_, particular, PlaneView{null_basis_.data(), 8},
-                                                   tension_min, tension_max, hint, id_, answer.tried);
+    const TensionDistribution d = walked_eight_cables(lines_, id_, pseudo_inverse_.data(), null_basis_.data(),
+                                                      wrench, tension_min, tension_max, hint, answer.tried);
     return TensionSummary{d.status, d.conflict_mask, d.margin};
   }
   check_inputs(cable_count_, wrench, tension_min, tension_max);
