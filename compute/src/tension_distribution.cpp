@@ -427,57 +427,84 @@ struct HintAccess {
   }
   // Remembers a walk's cycle as the most recent, in place of the least recent.
   static void keep(PolygonHint& hint, std::uint64_t solver, const LineSet& set, const WalkResult& w) {
+    adopt(hint, solver);
+    // Only the 8-cable walk (20 lines) is remembered.
+    if (set.count > PolygonHint::kLines) return;
+    if (build(set, w.edge.data(), w.count, spare(hint))) {
+      install(hint);
+    } else {
+      drop_spare(hint);
+    }
+  }
+
+ private:
+  static void adopt(PolygonHint& hint, std::uint64_t solver) {
     if (hint.solver_ != solver) hint.cycles_ = 0;
     hint.solver_ = solver;
-    // Only the 8-cable walk (20 lines) is remembered, and only cycles of cable lines: a box edge's
-    // offset depends on the limits.
-    if (set.count > PolygonHint::kLines) return;
-    for (int j = 0; j < w.count; ++j) {
-      if (set.lines[static_cast<std::size_t>(w.edge[static_cast<std::size_t>(j)])].cable < 0) return;
-    }
+  }
+  // The slot the next cycle is built in: a free one, else the least recent.
+  static Cycle& spare(PolygonHint& hint) {
+    const int at = hint.order_[static_cast<std::size_t>(std::min(hint.cycles_, PolygonHint::kCycles - 1))];
+    return hint.cycle_[static_cast<std::size_t>(at)];
+  }
+  // The spare holds no usable cycle: when it was the least recent one, it no longer counts.
+  static void drop_spare(PolygonHint& hint) {
+    hint.cycles_ = std::min(hint.cycles_, PolygonHint::kCycles - 1);
+  }
+  // The spare becomes the most recent cycle.
+  static void install(PolygonHint& hint) {
     hint.cycles_ = std::min(hint.cycles_ + 1, PolygonHint::kCycles);
     const std::int8_t at = hint.order_[static_cast<std::size_t>(hint.cycles_ - 1)];
     for (int r = hint.cycles_ - 1; r > 0; --r)
       hint.order_[static_cast<std::size_t>(r)] = hint.order_[static_cast<std::size_t>(r - 1)];
     hint.order_[0] = at;
-    Cycle& cycle = hint.cycle_[static_cast<std::size_t>(at)];
-    cycle.count = static_cast<std::int8_t>(w.count);
-    cycle.binding_mask = 0;
+  }
+  // The cycle of these edges (line indices, increasing, as walk() lists them). False unless it is
+  // one polygon's: only cable lines (a box edge's offset depends on the limits), each edge turning
+  // left of the one before by less than π (a positive crossing), once around.
+  static bool build(const LineSet& set, const int* edge, int count, Cycle& cycle) {
     auto line = [&](int k) -> const BoundLine& { return set.lines[static_cast<std::size_t>(k)]; };
-    for (int j = 0; j < w.count; ++j) {
-      const BoundLine& a = line(w.edge[static_cast<std::size_t>(j)]);
-      const BoundLine& b = line(w.edge[static_cast<std::size_t>(j + 1 < w.count ? j + 1 : 0)]);
+    if (count < 3 || count > PolygonHint::kLines) return false;
+    cycle.binding_mask = 0;
+    for (int j = 0; j < count; ++j) {
+      const int a_line = edge[j], b_line = edge[j + 1 < count ? j + 1 : 0];
+      if (j + 1 < count && !(a_line < b_line)) return false;
+      const BoundLine& a = line(a_line);
+      const BoundLine& b = line(b_line);
+      const double crossing = cross2(a.normal, b.normal);
+      if (a.cable < 0 || !(crossing > 0)) return false;
       cycle.binding_mask |= bit(a.cable);
       cycle.corner[static_cast<std::size_t>(j)] = PolygonHint::Corner{{b.normal.y(), -b.normal.x()},
                                                                       {-a.normal.y(), a.normal.x()},
-                                                                      1.0 / cross2(a.normal, b.normal),
+                                                                      1.0 / crossing,
                                                                       a.source,
                                                                       b.source,
                                                                       0};
     }
+    cycle.count = static_cast<std::int8_t>(count);
     // Each cable line that is no edge is checked at the vertex whose edges bracket it in angle;
     // lines before the first edge or after the last are bracketed by the closing vertex. Listed by
-    // vertex, the order the checks run in.
-    std::array<std::int8_t, 2 * 8> at_vertex;
-    int next = 0, vertex = w.count - 1, candidates = 0;
-    std::array<PolygonHint::Check, 2 * 8> found;
+    // vertex, the order the checks run in: in line order the vertices only grow, except for the
+    // closing vertex's lines, which go last.
+    std::array<PolygonHint::Check, 2 * 8> closing;
+    int next = 0, vertex = count - 1, checks = 0, closing_count = 0;
     for (int k = 0; k < set.count; ++k) {
-      const bool is_edge = next < w.count && w.edge[static_cast<std::size_t>(next)] == k;
-      while (next < w.count && w.edge[static_cast<std::size_t>(next)] <= k) vertex = next++;
+      const bool is_edge = next < count && edge[next] == k;
+      while (next < count && edge[next] <= k) vertex = next++;
       if (is_edge || line(k).cable < 0) continue;
-      at_vertex[static_cast<std::size_t>(candidates)] = static_cast<std::int8_t>(vertex);
-      found[static_cast<std::size_t>(candidates++)] =
-          PolygonHint::Check{{line(k).normal.x(), line(k).normal.y()}, line(k).source};
-    }
-    int checks = 0;
-    for (int j = 0; j < w.count; ++j) {
-      for (int q = 0; q < candidates; ++q) {
-        if (at_vertex[static_cast<std::size_t>(q)] != j) continue;
-        cycle.check[static_cast<std::size_t>(checks++)] = found[static_cast<std::size_t>(q)];
-        ++cycle.corner[static_cast<std::size_t>(j)].checks;
+      const PolygonHint::Check check{{line(k).normal.x(), line(k).normal.y()}, line(k).source};
+      if (vertex == count - 1) {
+        closing[static_cast<std::size_t>(closing_count++)] = check;
+      } else {
+        cycle.check[static_cast<std::size_t>(checks++)] = check;
+        ++cycle.corner[static_cast<std::size_t>(vertex)].checks;
       }
     }
+    for (int q = 0; q < closing_count; ++q)
+      cycle.check[static_cast<std::size_t>(checks++)] = closing[static_cast<std::size_t>(q)];
+    cycle.corner[static_cast<std::size_t>(count - 1)].checks = static_cast<std::int8_t>(closing_count);
     cycle.checks = static_cast<std::int8_t>(checks);
+    return true;
   }
 };
 }  // namespace detail
@@ -687,21 +714,32 @@ bool hinted_eight_cables(const LineSet& set, std::uint64_t solver, const double*
                          const Vec6& f, const CableVector& tmin, const CableVector& tmax, PolygonHint& hint,
                          HintedAnswer& out) {
   constexpr int m = 8;
-  if (set.constant != 0 || set.box_a < 0 || !usable_inputs(m, f, tmin, tmax)) return false;
+  if (set.constant != 0 || set.box_a < 0 || tmin.size() != m || tmax.size() != m) return false;
   alignas(16) std::array<double, m> particular;
   particular_solution<m>(pinv, m, f, particular.data());
   alignas(16) std::array<double, 2 * m + 1> slot;
   alignas(16) std::array<double, m> lower, upper;
   const Lanes zero{0.0, 0.0};
+  // usable_inputs() and limit_scale() folded into the one pass over the limits: lo * 0 is NaN
+  // unless tmin and τ_p are finite, and every column of W⁺ is non-zero (W W⁺ = I), so a wrench
+  // entry that is not finite makes some τ_p,i not finite.
+  Lanes probe = zero, largest{1.0, 1.0};
   for (int j = 0; j < m; j += 2) {
     const Lanes p = load_lanes(&particular[static_cast<std::size_t>(j)]);
-    const Lanes lo = load_lanes(&tmin[j]) - p, up = load_lanes(&tmax[j]) - p;
+    const Lanes tl = load_lanes(&tmin[j]), th = load_lanes(&tmax[j]);
+    const Lanes lo = tl - p, up = th - p;
+    probe += lo * 0.0 + up * 0.0;
+    const Lanes al = lane_abs(tl), ah = lane_abs(th);
+    largest = largest < al ? al : largest;
+    largest = largest < ah ? ah : largest;
     const Lanes scale = load_lanes(&set.scale[static_cast<std::size_t>(j)]);
     store_lanes(lo, &lower[static_cast<std::size_t>(j)]);
     store_lanes(up, &upper[static_cast<std::size_t>(j)]);
     store_lanes((up + zero) * scale, &slot[static_cast<std::size_t>(j)]);
     store_lanes((zero - lo) * scale, &slot[static_cast<std::size_t>(j + m)]);
   }
+  if (!(lane_sum(probe) == 0)) return false;
+  const double tolerance = kTensionTolerance * std::max(largest[0], largest[1]);  // limit_scale()'s
   double reach = 0;
   for (const int i : {set.box_a, set.box_b}) {
     reach = std::max({reach, std::abs(lower[static_cast<std::size_t>(i)] - 0.0),
@@ -710,7 +748,8 @@ bool hinted_eight_cables(const LineSet& set, std::uint64_t solver, const double*
   const double box = walk_box(set.box_gain, reach);
   slot[2 * m] = box;
   out.tried = true;
-  if (!detail::HintAccess::polygon(hint, solver, slot.data(), 1e-12 * box, out.w)) return false;
+  const double eps = 1e-12 * box;  // walk()'s tolerance
+  if (!detail::HintAccess::polygon(hint, solver, slot.data(), eps, out.w)) return false;
   const Vec2 c = detail::area_centroid(out.w.vertex.data(), out.w.count, out.area);
   const Lanes cx{c.x(), c.x()}, cy{c.y(), c.y()};
   Lanes margin{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
@@ -724,7 +763,7 @@ bool hinted_eight_cables(const LineSet& set, std::uint64_t solver, const double*
     margin = slack < margin ? slack : margin;
   }
   out.margin = std::min(margin[0], margin[1]);
-  return !(out.margin < -kTensionTolerance * limit_scale(tmin, tmax));
+  return !(out.margin < -tolerance);
 }
 
 // The 8-cable solve after the hinted path: τ_p, then the walk (the hint's cycles unless `tried`).
