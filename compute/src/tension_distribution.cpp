@@ -1333,6 +1333,18 @@ struct EightCableElimination {
     return std::max(top[0], top[1]);
   }
 
+  // usable_wrench_matrix() on W as loaded (the 8 columns in lanes), without reading W again:
+  // every entry finite (x * 0 is NaN otherwise) and every force column of unit length.
+  [[nodiscard]] bool usable_as_loaded() const {
+    Lanes probe = {0, 0}, shortest = {1.0, 1.0};
+    for (int j = 0; j < 4; ++j) {
+      for (int r = 0; r < 6; ++r) probe += a[r][j] * 0.0;
+      const Lanes squared = a[0][j] * a[0][j] + a[1][j] * a[1][j] + a[2][j] * a[2][j];
+      shortest = squared < shortest ? squared : shortest;
+    }
+    return lane_sum(probe) == 0 && std::min(shortest[0], shortest[1]) > 0.25;
+  }
+
   // `load` fills the rows; the elimination tries partial pivoting first and reloads for the
   // complete pivoting when that does not do.
   template <typename Load>
@@ -1349,9 +1361,9 @@ struct EightCableElimination {
   // Gauss-Jordan's 210, with run_partial()'s pivot values, so the same skip decisions. Otherwise
   // it reloads and runs eliminate().
   template <typename Load>
-  bool eliminate_one_wrench(Load&& load) {
+  bool eliminate_one_wrench(Load&& load, bool loaded = false) {
     static_assert(P == 5);
-    load(*this);
+    if (!loaded) load(*this);
     const double threshold = 0.1 * largest_in_w();
     int rows_left[6] = {0, 1, 2, 3, 4, 5};
     if (forward_step<0>(rows_left, threshold) && forward_step<1>(rows_left, threshold) &&
@@ -1588,13 +1600,13 @@ bool factor_eight_cables(const WrenchMatrix& w, double* pinv, double* null,
 bool one_wrench_eight_cables(const WrenchMatrix& w, const Vec6& f, const CableVector& tmin,
                              const CableVector& tmax, TensionDistribution& out) {
   constexpr int m = 8;
-  if (!usable_wrench_matrix(w)) return false;
   EightCableElimination<5> e;  // columns 0-7 hold W, 8 the wrench
-  const bool full_rank = e.eliminate_one_wrench([&](EightCableElimination<5>& target) {
+  auto load = [&](EightCableElimination<5>& target) {
     load_wrench_matrix(w, target);
     for (int r = 0; r < 6; ++r) target.a[r][4] = Lanes{f[r], 0.0};
-  });
-  if (!full_rank) return false;
+  };
+  load(e);
+  if (!e.usable_as_loaded() || !e.eliminate_one_wrench(load, true)) return false;
   double n0[m], n1[m], x[m] = {};
   e.null_basis(n0, n1);
   for (int k = 0; k < 6; ++k) x[e.column[k]] = e.entry(e.row[k], m);
@@ -1639,41 +1651,55 @@ bool one_wrench_eight_cables(const WrenchMatrix& w, const Vec6& f, const CableVe
   }
   int count = 4;
   int current = 0;
+  // Clips by the half-plane whose signed distances (> eps: outside) are given per vertex; false
+  // when fewer than three vertices are left.
+  std::array<double, kMost + 1> distance;
+  auto clip = [&](int i) {
+    Vec2* next = buffer[1 - current].data();
+    int* next_edge = edge_buffer[1 - current].data();
+    int kept = 0;
+    for (int j = 0; j < count; ++j) {
+      const int after = j + 1 < count ? j + 1 : 0;
+      const Vec2& a = vertex[j];
+      const Vec2& b = vertex[after];
+      const double da = distance[static_cast<std::size_t>(j)], db = distance[static_cast<std::size_t>(after)];
+      const bool a_in = da <= eps, b_in = db <= eps;
+      if (a_in) next[kept] = a, next_edge[kept++] = edge[j];
+      if (a_in != b_in && kept < kMost) {
+        next[kept] = a + (da / (da - db)) * (b - a);
+        // Leaving: the new edge runs along this line; entering: the rest of edge j.
+        next_edge[kept++] = a_in ? i : edge[j];
+      }
+    }
+    count = kept;
+    current = 1 - current;
+    vertex = next, edge = next_edge;
+    return kept >= 3;
+  };
   for (int i = 0; i < m; ++i) {
     if (i == box_a || i == box_b) continue;
-    for (const bool above : {true, false}) {
-      const Vec2 normal = above ? rows[i] : Vec2(-rows[i]);
-      const double offset = above ? upper[i] : -lower[i];
-      // Most half-planes hold at every vertex: one dot product each, and nothing is copied.
-      std::array<double, kMost + 1> distance;
-      bool cuts = false;
-      for (int j = 0; j < count; ++j) {
-        distance[static_cast<std::size_t>(j)] = normal.dot(vertex[j]) - offset;
-        cuts |= distance[static_cast<std::size_t>(j)] > eps;
-      }
-      if (!cuts) continue;
-      Vec2* next = buffer[1 - current].data();
-      int* next_edge = edge_buffer[1 - current].data();
-      int kept = 0;
-      for (int j = 0; j < count; ++j) {
-        const int after = j + 1 < count ? j + 1 : 0;
-        const Vec2& a = vertex[j];
-        const Vec2& b = vertex[after];
-        const double da = distance[static_cast<std::size_t>(j)],
-                     db = distance[static_cast<std::size_t>(after)];
-        const bool a_in = da <= eps, b_in = db <= eps;
-        if (a_in) next[kept] = a, next_edge[kept++] = edge[j];
-        if (a_in != b_in && kept < kMost) {
-          next[kept] = a + (da / (da - db)) * (b - a);
-          // Leaving: the new edge runs along this line; entering: the rest of edge j.
-          next_edge[kept++] = a_in ? i : edge[j];
-        }
-      }
-      if (kept < 3) return false;
-      count = kept;
-      current = 1 - current;
-      vertex = next, edge = next_edge;
+    // Both lines of the strip from one dot product per vertex: (-n_i)·v - (-lower_i) is
+    // lower_i - n_i·v to the bit. Most half-planes hold at every vertex and copy nothing.
+    std::array<double, kMost + 1> along;
+    auto project = [&] {
+      for (int j = 0; j < count; ++j) along[static_cast<std::size_t>(j)] = rows[i].dot(vertex[j]);
+    };
+    project();
+    bool cuts = false;
+    for (int j = 0; j < count; ++j) {
+      distance[static_cast<std::size_t>(j)] = along[static_cast<std::size_t>(j)] - upper[i];
+      cuts |= distance[static_cast<std::size_t>(j)] > eps;
     }
+    if (cuts) {
+      if (!clip(i)) return false;
+      project();
+    }
+    cuts = false;
+    for (int j = 0; j < count; ++j) {
+      distance[static_cast<std::size_t>(j)] = lower[i] - along[static_cast<std::size_t>(j)];
+      cuts |= distance[static_cast<std::size_t>(j)] > eps;
+    }
+    if (cuts && !clip(i)) return false;
   }
   double area = 0;
   const Vec2 c = detail::area_centroid(vertex, count, area);

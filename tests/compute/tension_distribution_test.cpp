@@ -588,6 +588,20 @@ TEST(TensionSolver, RankDeficientCellsAreReported) {
   d = distribute_tensions(w, f, g.tension_min(), g.tension_max());
   EXPECT_EQ(d.status, TensionStatus::RankDeficient);
   EXPECT_TRUE(d.tension.allFinite());
+
+  // The single-wrench path checks W itself. A zero column (what a zero-length chord leaves) with
+  // the other seven still of rank 6: the elimination alone would find N and a polygon.
+  w = wrench_matrix(cable_chords(exits, g.anchors(), pose));
+  w.col(2).setZero();
+  d = distribute_tensions(w, f, g.tension_min(), g.tension_max());
+  EXPECT_EQ(d.status, TensionStatus::RankDeficient);
+  EXPECT_TRUE(d.tension.allFinite());
+  w = wrench_matrix(cable_chords(exits, g.anchors(), pose));
+  w(5, 1) = std::numeric_limits<double>::infinity();
+  d = distribute_tensions(w, f, g.tension_min(), g.tension_max());
+  EXPECT_EQ(d.status, TensionStatus::RankDeficient);
+  EXPECT_TRUE(d.tension.allFinite());
+  EXPECT_FALSE(std::isnan(d.margin));
 }
 
 TEST(TensionSolver, BadInputsNameTheField) {
