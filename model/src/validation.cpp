@@ -8,6 +8,7 @@
 #endif
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
 #include <algorithm>
 #include <array>
@@ -669,6 +670,79 @@ std::optional<std::string> mesh_problem(const std::string& path, const std::file
 #endif
 }
 
+// Where things sit in the building's box: the platform's reference point over the whole
+// performance set and at every via point (it cannot be outside the walls), and each box or
+// cylinder obstacle at least partly inside (one wholly outside is a unit or sign slip; one that
+// runs into a wall or the floor is a fair model). Mesh obstacles are placed by their file and
+// are not read here.
+void check_inside_building(Checker& check, const Cell& cell) {
+  const Building& b = cell.building;
+  const Vec3 low = b.min_corner, high = b.max_corner();
+  if (!low.allFinite() || !high.allFinite() || (b.size.array() <= 0).any()) return;  // reported already
+  constexpr double kSlack = 1e-9;  // m: a range that ends on a wall, after the degree round trip
+  const char* axis[3] = {"x", "y", "z"};
+  // Six digits for the walls and extents a reader compares (min_corner + size is rarely round).
+  auto approx = [](double v) {
+    std::ostringstream s;
+    s.precision(6);
+    s << v;
+    return s.str();
+  };
+  auto approx3 = [&](const Vec3& v) {
+    return "[" + approx(v.x()) + ", " + approx(v.y()) + ", " + approx(v.z()) + "]";
+  };
+  auto walls = [&](int i) {
+    return std::string(axis[i]) + " from " + approx(low[i]) + " to " + approx(high[i]) + " m";
+  };
+  const std::array<const Range*, 3> ranges{&cell.performance.x, &cell.performance.y, &cell.performance.z};
+  for (int i = 0; i < 3; ++i) {
+    const Range& r = *ranges[static_cast<std::size_t>(i)];
+    if (!std::isfinite(r.min) || !std::isfinite(r.max)) continue;
+    if (r.min < low[i] - kSlack || r.max > high[i] + kSlack) {
+      check.add(std::string("/performance/") + axis[i],
+                "[" + number_text(r.min) + ", " + number_text(r.max) + "] m",
+                "must lie inside the building (" + walls(i) + ")");
+    }
+  }
+  for (std::size_t k = 0; k < cell.trajectories.size(); ++k) {
+    const auto& t = cell.trajectories[k];
+    for (std::size_t v = 0; v < t.via_points.size(); ++v) {
+      for (int i = 0; i < 3; ++i) {
+        const double x = t.via_points[v][i];
+        if (std::isfinite(x) && (x < low[i] - kSlack || x > high[i] + kSlack)) {
+          check.add(
+              "/trajectories" + index(k) + "/via_points" + index(v) + index(static_cast<std::size_t>(i)),
+              number_text(x) + " m", "must lie inside the building (" + walls(i) + ")");
+        }
+      }
+    }
+  }
+  auto rotation = [](const Vec3& a) {
+    return Mat3(Eigen::AngleAxisd(a.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(a.y(), Vec3::UnitY()) *
+                Eigen::AngleAxisd(a.x(), Vec3::UnitX()));
+  };
+  for (std::size_t k = 0; k < b.obstacles.size(); ++k) {
+    Vec3 center, half;  // the shape's axis-aligned bounding box
+    if (const auto* box = std::get_if<BoxShape>(&b.obstacles[k].shape)) {
+      center = box->center;
+      half = rotation(box->rotation).cwiseAbs() * (0.5 * box->size);
+    } else if (const auto* cylinder = std::get_if<CylinderShape>(&b.obstacles[k].shape)) {
+      center = cylinder->center;
+      half = rotation(cylinder->rotation).cwiseAbs() *
+             Vec3(cylinder->radius, cylinder->radius, 0.5 * cylinder->height);  // its enclosing box's
+    } else {
+      continue;
+    }
+    if (!center.allFinite() || !half.allFinite()) continue;  // reported already
+    const Vec3 from = center - half, to = center + half;
+    if ((to.array() < low.array()).any() || (from.array() > high.array()).any()) {
+      check.add("/building/obstacles" + index(k) + "/shape/center", vector_text(center),
+                "puts the obstacle wholly outside the building (from " + approx3(low) + " to " +
+                    approx3(high) + " m; it reaches from " + approx3(from) + " to " + approx3(to) + " m)");
+    }
+  }
+}
+
 Problems validate(const Cell& cell, const std::filesystem::path& base_dir) {
   Problems problems;
   Checker check(problems);
@@ -681,6 +755,7 @@ Problems validate(const Cell& cell, const std::filesystem::path& base_dir) {
   check_performance(check, cell);
   check_exit_point_heights(check, cell);
   check_trajectories(check, cell);
+  check_inside_building(check, cell);
   check_analysis(check, cell);
   return problems;
 }

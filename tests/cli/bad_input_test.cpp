@@ -59,6 +59,12 @@ const std::vector<BadFile>& bad_files() {
        "unreadable mesh: no-such-mesh.stl: the mesh file does not exist"},
       {"corrupt-mesh.json", "/building/obstacles/0/shape/path", "\"corrupt-mesh.stl\"",
        "unreadable mesh: corrupt-mesh.stl, line 4: vertex: coordinate 'zero' is not a number"},
+      {"workspace-outside-building.json", "/performance/x", "[-4, 12] m",
+       "must lie inside the building (x from -11 to 11 m)"},
+      {"obstacle-outside-building.json", "/building/obstacles/0/shape/center", "[1500, 0, 1000]",
+       "puts the obstacle wholly outside the building (from [-11, -8, -0.1] to [11, 6, 6.3] m; it reaches "
+       "from "
+       "[500, -500, 0] to [2500, 500, 2000] m)"},
       {"performance-set-too-large.json", "/performance", "1024000000 cases",
        "is too large: at most 5e7 cases (the product of all samples) can be analysed; this set would take "
        "about "

@@ -88,6 +88,72 @@ TEST(Validation, PlatformWithoutAnchors) {
   EXPECT_EQ(problems[1].pointer, "/cables/0/anchor");
 }
 
+// The building's box (x -11..11, y -8..6, z -0.1..6.3 on the paper cell) holds the workspace,
+// the via points and at least part of every obstacle.
+TEST(Validation, WorkspaceOutsideTheBuilding) {
+  Cell c = testing::paper_cell();
+  c.performance.x.max = 11.5;
+  expect_only(validate(c), "/performance/x", "must lie inside the building (x from -11 to 11 m)");
+  c = testing::paper_cell();
+  c.performance.z.min = -0.2;
+  expect_only(validate(c), "/performance/z", "must lie inside the building (z from -0.1 to 6.3 m)");
+  c = testing::paper_cell();
+  c.trajectories[0].via_points[1][1] = -8.5;
+  expect_only(validate(c), "/trajectories/0/via_points/1/1",
+              "must lie inside the building (y from -8 to 6 m)");
+  EXPECT_EQ(validate(c)[0].value, "-8.5 m");
+  // A smaller building then leaves the paper cell's workspace (x from -4 to 4) outside.
+  c = testing::paper_cell();
+  c.building.min_corner.x() = -3;
+  c.building.size.x() = 14;
+  const Problems problems = validate(c);
+  ASSERT_FALSE(problems.empty());
+  EXPECT_EQ(problems[0].pointer, "/performance/x") << listing(problems);
+}
+
+TEST(Validation, ObstacleWhollyOutsideTheBuilding) {
+  Cell c = testing::paper_cell();
+  Obstacle o;
+  o.id = "press";
+  BoxShape box;
+  box.center = Vec3(0, 0, 1);
+  box.size = Vec3(2, 2, 2);
+  o.shape = box;
+  c.building.obstacles.push_back(o);
+  EXPECT_TRUE(validate(c).empty()) << listing(validate(c));
+  // Millimetres typed for metres: 1000 m away.
+  std::get<BoxShape>(c.building.obstacles[0].shape).center = Vec3(1000, 0, 1);
+  expect_only(validate(c), "/building/obstacles/0/shape/center", "wholly outside the building");
+  // Running into a wall is a fair model: half of it is inside.
+  std::get<BoxShape>(c.building.obstacles[0].shape).center = Vec3(11, 0, 1);
+  EXPECT_TRUE(validate(c).empty()) << listing(validate(c));
+  // Centre outside, but a long beam turned by 45° about z reaches in.
+  BoxShape beam;
+  beam.center = Vec3(12.5, 0, 1);
+  beam.size = Vec3(6, 0.2, 0.2);
+  beam.rotation = Vec3(0, 0, M_PI / 4);  // reaches x = 12.5 - 2.19 = 10.3
+  c.building.obstacles[0].shape = beam;
+  EXPECT_TRUE(validate(c).empty()) << listing(validate(c));
+  beam.rotation = Vec3::Zero();
+  beam.center.x() = 14.5;  // from 11.5 to 17.5
+  c.building.obstacles[0].shape = beam;
+  expect_only(validate(c), "/building/obstacles/0/shape/center", "reaches from [11.5, -0.1, 0.9] to [17.5, 0.1, 1.1] m");
+  // A cylinder above the roof, and one lying down that reaches under it.
+  CylinderShape post;
+  post.center = Vec3(0, 0, 7.0);
+  post.radius = 0.3;
+  post.height = 1.0;  // z 6.5 .. 7.5, above the roof at 6.3
+  c.building.obstacles[0].shape = post;
+  expect_only(validate(c), "/building/obstacles/0/shape/center", "wholly outside the building");
+  post.rotation = Vec3(M_PI / 2, 0, 0);  // axis along y: z 6.7 .. 7.3
+  c.building.obstacles[0].shape = post;
+  expect_only(validate(c), "/building/obstacles/0/shape/center", "wholly outside the building");
+  post.height = 3.0;
+  post.center.z() = 6.5;  // lying at z 6.2 .. 6.8: partly inside
+  c.building.obstacles[0].shape = post;
+  EXPECT_TRUE(validate(c).empty()) << listing(validate(c));
+}
+
 TEST(Validation, AnalysisSettings) {
   Cell c = testing::paper_cell();
   c.analysis.online_step = 0;

@@ -144,6 +144,30 @@ TEST(CellDocument, StructuralEditUndoes) {
   EXPECT_FALSE(doc.isModified());
 }
 
+// model::validate keeps the workspace and the obstacles in the building, so an edit that takes
+// them out is refused with the field named, and the cell keeps its old value.
+TEST(CellDocument, EditThatLeavesTheBuildingIsRefused) {
+  CellDocument doc;
+  doc.reset(testing::paper_cell(), {});
+  model::Cell cell = doc.cell();
+  cell.building.obstacles.push_back(
+      {"pillar", "Pillar", model::BoxShape{model::Vec3(8, 4, 1), model::Vec3(1, 1, 2), model::Vec3::Zero()}});
+  ASSERT_TRUE(doc.replaceCell(cell, "Add pillar"));
+  QString error;
+  EXPECT_FALSE(doc.setProperty({ElementKind::Obstacle, "pillar"}, "center.x", 8000.0, &error));
+  EXPECT_TRUE(error.contains("/building/obstacles/0/shape/center")) << error.toStdString();
+  EXPECT_TRUE(error.contains("wholly outside the building")) << error.toStdString();
+  EXPECT_DOUBLE_EQ(std::get<model::BoxShape>(doc.cell().building.obstacles[0].shape).center.x(), 8.0);
+  // Into the wall is fine: x from 10.5 to 11.5 with the wall at 11.
+  EXPECT_TRUE(doc.setProperty({ElementKind::Obstacle, "pillar"}, "center.x", 11.0, &error));
+  error.clear();
+  EXPECT_FALSE(doc.setProperty({ElementKind::Performance, {}}, "y.max", 7.0, &error));
+  EXPECT_TRUE(error.contains("/performance/y")) << error.toStdString();
+  EXPECT_TRUE(error.contains("must lie inside the building (y from -8 to 6 m)")) << error.toStdString();
+  EXPECT_DOUBLE_EQ(doc.cell().performance.y.max, 3.0);
+  EXPECT_EQ(doc.undoStack()->count(), 2);
+}
+
 TEST(CellDocument, OpenSaveAndModifiedTracking) {
   QTemporaryDir dir;
   ASSERT_TRUE(dir.isValid());
