@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 namespace cablecell::model {
 namespace {
@@ -131,7 +132,7 @@ TEST(Validation, ObstacleWhollyOutsideTheBuilding) {
   BoxShape beam;
   beam.center = Vec3(12.5, 0, 1);
   beam.size = Vec3(6, 0.2, 0.2);
-  beam.rotation = Vec3(0, 0, M_PI / 4);  // reaches x = 12.5 - 2.19 = 10.3
+  beam.rotation = Vec3(0, 0, std::numbers::pi / 4);  // reaches x = 12.5 - 2.19 = 10.3
   c.building.obstacles[0].shape = beam;
   EXPECT_TRUE(validate(c).empty()) << listing(validate(c));
   beam.rotation = Vec3::Zero();
@@ -145,7 +146,7 @@ TEST(Validation, ObstacleWhollyOutsideTheBuilding) {
   post.height = 1.0;  // z 6.5 .. 7.5, above the roof at 6.3
   c.building.obstacles[0].shape = post;
   expect_only(validate(c), "/building/obstacles/0/shape/center", "wholly outside the building");
-  post.rotation = Vec3(M_PI / 2, 0, 0);  // axis along y: z 6.7 .. 7.3
+  post.rotation = Vec3(std::numbers::pi / 2, 0, 0);  // axis along y: z 6.7 .. 7.3
   c.building.obstacles[0].shape = post;
   expect_only(validate(c), "/building/obstacles/0/shape/center", "wholly outside the building");
   post.height = 3.0;
