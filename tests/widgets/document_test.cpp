@@ -126,14 +126,19 @@ TEST(CellDocument, DragIsOneUndoStep) {
   EXPECT_DOUBLE_EQ(doc.cell().parameters[0].initial, 6.0);
 }
 
+// The paper cell with a 1 x 1 x 2 m pillar at (8, 4, 1).
+model::Cell with_pillar(const model::Cell& cell) {
+  model::Cell c = cell;
+  c.building.obstacles.push_back(
+      {"pillar", "Pillar", model::BoxShape{model::Vec3(8, 4, 1), model::Vec3(1, 1, 2), model::Vec3::Zero()}});
+  return c;
+}
+
 TEST(CellDocument, StructuralEditUndoes) {
   CellDocument doc;
   doc.reset(testing::paper_cell(), {});
-  model::Cell cell = doc.cell();
-  cell.building.obstacles.push_back(
-      {"pillar", "Pillar", model::BoxShape{model::Vec3(8, 4, 1), model::Vec3(1, 1, 2), model::Vec3::Zero()}});
   QSignalSpy reset(&doc, &CellDocument::cellReset);
-  ASSERT_TRUE(doc.replaceCell(cell, "Add pillar"));
+  ASSERT_TRUE(doc.replaceCell(with_pillar(doc.cell()), "Add pillar"));
   EXPECT_EQ(doc.cell().building.obstacles.size(), 1u);
   EXPECT_EQ(reset.count(), 1);
   ASSERT_TRUE(doc.setProperty({ElementKind::Obstacle, "pillar"}, "size.z", 3.0));
@@ -149,10 +154,7 @@ TEST(CellDocument, StructuralEditUndoes) {
 TEST(CellDocument, EditThatLeavesTheBuildingIsRefused) {
   CellDocument doc;
   doc.reset(testing::paper_cell(), {});
-  model::Cell cell = doc.cell();
-  cell.building.obstacles.push_back(
-      {"pillar", "Pillar", model::BoxShape{model::Vec3(8, 4, 1), model::Vec3(1, 1, 2), model::Vec3::Zero()}});
-  ASSERT_TRUE(doc.replaceCell(cell, "Add pillar"));
+  ASSERT_TRUE(doc.replaceCell(with_pillar(doc.cell()), "Add pillar"));
   QString error;
   EXPECT_FALSE(doc.setProperty({ElementKind::Obstacle, "pillar"}, "center.x", 8000.0, &error));
   EXPECT_TRUE(error.contains("/building/obstacles/0/shape/center")) << error.toStdString();
