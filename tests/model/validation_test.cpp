@@ -138,7 +138,8 @@ TEST(Validation, ObstacleWhollyOutsideTheBuilding) {
   beam.rotation = Vec3::Zero();
   beam.center.x() = 14.5;  // from 11.5 to 17.5
   c.building.obstacles[0].shape = beam;
-  expect_only(validate(c), "/building/obstacles/0/shape/center", "reaches from [11.5, -0.1, 0.9] to [17.5, 0.1, 1.1] m");
+  expect_only(validate(c), "/building/obstacles/0/shape/center",
+              "reaches from [11.5, -0.1, 0.9] to [17.5, 0.1, 1.1] m");
   // A cylinder above the roof, and one lying down that reaches under it.
   CylinderShape post;
   post.center = Vec3(0, 0, 7.0);
