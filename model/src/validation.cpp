@@ -250,16 +250,69 @@ std::optional<std::string> local_mesh_problem(const std::filesystem::path& file)
 }
 #endif
 
-void check_mesh(Checker& check, const std::string& pointer, const MeshShape& mesh,
-                const std::filesystem::path& base_dir) {
+// A mesh file read once for validation: why it cannot be used, or the box its vertices span
+// (in the file's coordinates; none from the fallback reader, which only checks the file).
+struct MeshInspection {
+  std::optional<std::string> problem;
+  std::optional<std::array<Vec3, 2>> bounds;  // lowest and highest vertex coordinates
+};
+
+MeshInspection inspect_mesh(const std::string& path, const std::filesystem::path& base_dir) {
+  const auto file = resolve(path, base_dir);
+#ifdef CABLECELL_HAVE_MESH_READER
+  const auto mesh = read_mesh(file);
+  if (mesh.ok()) {
+    Vec3 low = Vec3::Constant(INFINITY), high = Vec3::Constant(-INFINITY);
+    for (const auto& v : mesh.value->vertices) low = low.cwiseMin(v), high = high.cwiseMax(v);
+    return {std::nullopt, std::array<Vec3, 2>{low, high}};
+  }
+  if (mesh.problems.empty()) return {"'" + file.string() + "' could not be read", std::nullopt};
+  std::string why;
+  for (const auto& p : mesh.problems) {
+    if (!why.empty()) why += "; ";
+    why += p.message;  // names the file (and line) already
+  }
+  return {why, std::nullopt};
+#else
+  return {local_mesh_problem(file), std::nullopt};
+#endif
+}
+
+// R = Rz·Ry·Rx, the cell's Euler angles (radians).
+Mat3 euler_rotation(const Vec3& a) {
+  return Mat3(Eigen::AngleAxisd(a.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(a.y(), Vec3::UnitY()) *
+              Eigen::AngleAxisd(a.x(), Vec3::UnitX()));
+}
+
+// The axis-aligned world box around a placed shape: centre and half-extent.
+struct WorldBox {
+  Vec3 center, half;
+};
+
+// Also the world box of the mesh's vertices, when the file and the placement are usable.
+std::optional<WorldBox> check_mesh(Checker& check, const std::string& pointer, const MeshShape& mesh,
+                                   const std::filesystem::path& base_dir) {
+  std::optional<std::array<Vec3, 2>> bounds;
   if (mesh.path.empty()) {
     check.add(pointer + "/path", "\"\"", "must name an STL or OBJ file");
-  } else if (auto why = mesh_problem(mesh.path, base_dir)) {
-    check.add(pointer + "/path", "\"" + mesh.path + "\"", "unreadable mesh: " + *why);
+  } else {
+    MeshInspection seen = inspect_mesh(mesh.path, base_dir);
+    if (seen.problem) {
+      check.add(pointer + "/path", "\"" + mesh.path + "\"", "unreadable mesh: " + *seen.problem);
+    } else {
+      bounds = seen.bounds;
+    }
   }
   check.coordinates(pointer + "/translation", mesh.translation);
   check.angles(pointer + "/rotation", mesh.rotation);
   check.positive(pointer + "/scale", mesh.scale, "a scale factor");
+  if (!bounds || !mesh.translation.allFinite() || !mesh.rotation.allFinite() || !std::isfinite(mesh.scale) ||
+      !(mesh.scale > 0))
+    return std::nullopt;
+  const Mat3 r = euler_rotation(mesh.rotation);  // world = R·(scale·v) + t
+  const Vec3 middle = 0.5 * mesh.scale * ((*bounds)[0] + (*bounds)[1]);
+  const Vec3 half = 0.5 * mesh.scale * ((*bounds)[1] - (*bounds)[0]);
+  return WorldBox{r * middle + mesh.translation, r.cwiseAbs() * half};
 }
 
 void check_box(Checker& check, const std::string& pointer, const BoxShape& box) {
@@ -267,6 +320,41 @@ void check_box(Checker& check, const std::string& pointer, const BoxShape& box) 
   for (int i = 0; i < 3; ++i)
     check.length(pointer + "/size" + index(static_cast<std::size_t>(i)), box.size[i]);
   check.angles(pointer + "/rotation", box.rotation);
+}
+
+// Six digits for the walls and extents a reader compares (min_corner + size is rarely round).
+std::string approx(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+std::string approx(const Vec3& v) {
+  return "[" + approx(v.x()) + ", " + approx(v.y()) + ", " + approx(v.z()) + "]";
+}
+
+// The building's volume, when its fields are usable (else they are reported on their own).
+std::optional<std::array<Vec3, 2>> building_volume(const Building& b) {
+  const Vec3 low = b.min_corner, high = b.max_corner();
+  if (!low.allFinite() || !high.allFinite() || (b.size.array() <= 0).any()) return std::nullopt;
+  return std::array<Vec3, 2>{low, high};
+}
+
+// Every obstacle must reach into the building: one wholly outside is a unit or sign slip
+// (millimetres typed for metres), one that runs into a wall or the floor is a fair model. Judged
+// by the shape's axis-aligned world box, which can only make it look larger.
+void check_obstacle_placement(Checker& check, const Building& b, const std::string& pointer,
+                              const std::string& value, const WorldBox& box) {
+  const auto volume = building_volume(b);
+  if (!volume || !box.center.allFinite() || !box.half.allFinite() || (box.half.array() < 0).any()) return;
+  const Vec3 from = box.center - box.half, to = box.center + box.half;
+  const auto& [low, high] = *volume;
+  if ((to.array() < low.array()).any() || (from.array() > high.array()).any()) {
+    check.add(pointer, value,
+              "puts the obstacle wholly outside the building (from " + approx(low) + " to " + approx(high) +
+                  " m; it reaches from " + approx(from) + " to " + approx(to) + " m)");
+  }
 }
 
 void check_building(Checker& check, const Cell& cell, const std::filesystem::path& base_dir) {
@@ -280,13 +368,58 @@ void check_building(Checker& check, const Cell& cell, const std::filesystem::pat
     const std::string shape = pointer + "/shape";
     if (const auto* box = std::get_if<BoxShape>(&o.shape)) {
       check_box(check, shape, *box);
+      check_obstacle_placement(check, b, shape + "/center", vector_text(box->center),
+                               {box->center, euler_rotation(box->rotation).cwiseAbs() * (0.5 * box->size)});
     } else if (const auto* cylinder = std::get_if<CylinderShape>(&o.shape)) {
       check.coordinates(shape + "/center", cylinder->center);
       check.length(shape + "/radius", cylinder->radius);
       check.length(shape + "/height", cylinder->height);
       check.angles(shape + "/rotation", cylinder->rotation);
+      // The box around the cylinder (its axis is +z before the rotation).
+      const Vec3 half(cylinder->radius, cylinder->radius, 0.5 * cylinder->height);
+      check_obstacle_placement(check, b, shape + "/center", vector_text(cylinder->center),
+                               {cylinder->center, euler_rotation(cylinder->rotation).cwiseAbs() * half});
     } else {
-      check_mesh(check, shape, std::get<MeshShape>(o.shape), base_dir);
+      const auto& mesh = std::get<MeshShape>(o.shape);
+      if (const auto placed = check_mesh(check, shape, mesh, base_dir)) {
+        check_obstacle_placement(check, b, shape + "/translation", vector_text(mesh.translation), *placed);
+      }
+    }
+  }
+}
+
+// The platform's reference point over the whole performance set and at every via point: it
+// cannot be outside the walls.
+void check_workspace_inside_building(Checker& check, const Cell& cell) {
+  const auto volume = building_volume(cell.building);
+  if (!volume) return;
+  const auto& [low, high] = *volume;
+  constexpr double kSlack = 1e-9;  // m: a range that ends on a wall, after the degree round trip
+  const char* axis[3] = {"x", "y", "z"};
+  auto walls = [&](int i) {
+    return std::string(axis[i]) + " from " + approx(low[i]) + " to " + approx(high[i]) + " m";
+  };
+  const std::array<const Range*, 3> ranges{&cell.performance.x, &cell.performance.y, &cell.performance.z};
+  for (int i = 0; i < 3; ++i) {
+    const Range& r = *ranges[static_cast<std::size_t>(i)];
+    if (!std::isfinite(r.min) || !std::isfinite(r.max)) continue;
+    if (r.min < low[i] - kSlack || r.max > high[i] + kSlack) {
+      check.add(std::string("/performance/") + axis[i],
+                "[" + number_text(r.min) + ", " + number_text(r.max) + "] m",
+                "must lie inside the building (" + walls(i) + ")");
+    }
+  }
+  for (std::size_t k = 0; k < cell.trajectories.size(); ++k) {
+    const auto& t = cell.trajectories[k];
+    for (std::size_t v = 0; v < t.via_points.size(); ++v) {
+      for (int i = 0; i < 3; ++i) {
+        const double x = t.via_points[v][i];
+        if (std::isfinite(x) && (x < low[i] - kSlack || x > high[i] + kSlack)) {
+          check.add(
+              "/trajectories" + index(k) + "/via_points" + index(v) + index(static_cast<std::size_t>(i)),
+              number_text(x) + " m", "must lie inside the building (" + walls(i) + ")");
+        }
+      }
     }
   }
 }
@@ -654,93 +787,7 @@ void check_analysis(Checker& check, const Cell& cell) {
 }  // namespace
 
 std::optional<std::string> mesh_problem(const std::string& path, const std::filesystem::path& base_dir) {
-  const auto file = resolve(path, base_dir);
-#ifdef CABLECELL_HAVE_MESH_READER
-  const auto mesh = read_mesh(file);
-  if (mesh.ok()) return std::nullopt;
-  if (mesh.problems.empty()) return "'" + file.string() + "' could not be read";
-  std::string why;
-  for (const auto& p : mesh.problems) {
-    if (!why.empty()) why += "; ";
-    why += p.message;  // names the file (and line) already
-  }
-  return why;
-#else
-  return local_mesh_problem(file);
-#endif
-}
-
-// Where things sit in the building's box: the platform's reference point over the whole
-// performance set and at every via point (it cannot be outside the walls), and each box or
-// cylinder obstacle at least partly inside (one wholly outside is a unit or sign slip; one that
-// runs into a wall or the floor is a fair model). Mesh obstacles are placed by their file and
-// are not read here.
-void check_inside_building(Checker& check, const Cell& cell) {
-  const Building& b = cell.building;
-  const Vec3 low = b.min_corner, high = b.max_corner();
-  if (!low.allFinite() || !high.allFinite() || (b.size.array() <= 0).any()) return;  // reported already
-  constexpr double kSlack = 1e-9;  // m: a range that ends on a wall, after the degree round trip
-  const char* axis[3] = {"x", "y", "z"};
-  // Six digits for the walls and extents a reader compares (min_corner + size is rarely round).
-  auto approx = [](double v) {
-    std::ostringstream s;
-    s.precision(6);
-    s << v;
-    return s.str();
-  };
-  auto approx3 = [&](const Vec3& v) {
-    return "[" + approx(v.x()) + ", " + approx(v.y()) + ", " + approx(v.z()) + "]";
-  };
-  auto walls = [&](int i) {
-    return std::string(axis[i]) + " from " + approx(low[i]) + " to " + approx(high[i]) + " m";
-  };
-  const std::array<const Range*, 3> ranges{&cell.performance.x, &cell.performance.y, &cell.performance.z};
-  for (int i = 0; i < 3; ++i) {
-    const Range& r = *ranges[static_cast<std::size_t>(i)];
-    if (!std::isfinite(r.min) || !std::isfinite(r.max)) continue;
-    if (r.min < low[i] - kSlack || r.max > high[i] + kSlack) {
-      check.add(std::string("/performance/") + axis[i],
-                "[" + number_text(r.min) + ", " + number_text(r.max) + "] m",
-                "must lie inside the building (" + walls(i) + ")");
-    }
-  }
-  for (std::size_t k = 0; k < cell.trajectories.size(); ++k) {
-    const auto& t = cell.trajectories[k];
-    for (std::size_t v = 0; v < t.via_points.size(); ++v) {
-      for (int i = 0; i < 3; ++i) {
-        const double x = t.via_points[v][i];
-        if (std::isfinite(x) && (x < low[i] - kSlack || x > high[i] + kSlack)) {
-          check.add(
-              "/trajectories" + index(k) + "/via_points" + index(v) + index(static_cast<std::size_t>(i)),
-              number_text(x) + " m", "must lie inside the building (" + walls(i) + ")");
-        }
-      }
-    }
-  }
-  auto rotation = [](const Vec3& a) {
-    return Mat3(Eigen::AngleAxisd(a.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(a.y(), Vec3::UnitY()) *
-                Eigen::AngleAxisd(a.x(), Vec3::UnitX()));
-  };
-  for (std::size_t k = 0; k < b.obstacles.size(); ++k) {
-    Vec3 center, half;  // the shape's axis-aligned bounding box
-    if (const auto* box = std::get_if<BoxShape>(&b.obstacles[k].shape)) {
-      center = box->center;
-      half = rotation(box->rotation).cwiseAbs() * (0.5 * box->size);
-    } else if (const auto* cylinder = std::get_if<CylinderShape>(&b.obstacles[k].shape)) {
-      center = cylinder->center;
-      half = rotation(cylinder->rotation).cwiseAbs() *
-             Vec3(cylinder->radius, cylinder->radius, 0.5 * cylinder->height);  // its enclosing box's
-    } else {
-      continue;
-    }
-    if (!center.allFinite() || !half.allFinite()) continue;  // reported already
-    const Vec3 from = center - half, to = center + half;
-    if ((to.array() < low.array()).any() || (from.array() > high.array()).any()) {
-      check.add("/building/obstacles" + index(k) + "/shape/center", vector_text(center),
-                "puts the obstacle wholly outside the building (from " + approx3(low) + " to " +
-                    approx3(high) + " m; it reaches from " + approx3(from) + " to " + approx3(to) + " m)");
-    }
-  }
+  return inspect_mesh(path, base_dir).problem;
 }
 
 Problems validate(const Cell& cell, const std::filesystem::path& base_dir) {
@@ -755,7 +802,7 @@ Problems validate(const Cell& cell, const std::filesystem::path& base_dir) {
   check_performance(check, cell);
   check_exit_point_heights(check, cell);
   check_trajectories(check, cell);
-  check_inside_building(check, cell);
+  check_workspace_inside_building(check, cell);
   check_analysis(check, cell);
   return problems;
 }

@@ -361,6 +361,16 @@ class MeshFiles : public ::testing::Test {
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
   void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
+  // tetra.stl: the unit tetrahedron (0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), ASCII STL.
+  void write_tetrahedron() {
+    write("tetra.stl",
+          "solid tetra\n"
+          "facet normal 0 0 -1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n"
+          "facet normal 0 -1 0\nouter loop\nvertex 0 0 0\nvertex 0 0 1\nvertex 1 0 0\nendloop\nendfacet\n"
+          "facet normal -1 0 0\nouter loop\nvertex 0 0 0\nvertex 0 1 0\nvertex 0 0 1\nendloop\nendfacet\n"
+          "facet normal 1 1 1\nouter loop\nvertex 1 0 0\nvertex 0 0 1\nvertex 0 1 0\nendloop\nendfacet\n"
+          "endsolid tetra\n");
+  }
   static void add_mesh_obstacle(json& j, const std::string& path) {
     j["building"]["obstacles"].push_back(
         {{"id", "machine"}, {"shape", {{"type", "mesh"}, {"path", path}, {"translation", {0, 0, 0}}}}});
@@ -381,17 +391,38 @@ TEST_F(MeshFiles, CorruptMeshFile) {
 }
 
 TEST_F(MeshFiles, ReadableMeshRelativeToTheCellFolder) {
-  write("tetra.stl",
-        "solid tetra\n"
-        "facet normal 0 0 -1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n"
-        "facet normal 0 -1 0\nouter loop\nvertex 0 0 0\nvertex 0 0 1\nvertex 1 0 0\nendloop\nendfacet\n"
-        "facet normal -1 0 0\nouter loop\nvertex 0 0 0\nvertex 0 1 0\nvertex 0 0 1\nendloop\nendfacet\n"
-        "facet normal 1 1 1\nouter loop\nvertex 1 0 0\nvertex 0 0 1\nvertex 0 1 0\nendloop\nendfacet\n"
-        "endsolid tetra\n");
+  write_tetrahedron();
   json j = paper_json();
   add_mesh_obstacle(j, "tetra.stl");
   const auto loaded = cell_from_json_text(j.dump(), dir_);
   EXPECT_TRUE(loaded.ok()) << listing(loaded.problems);
+}
+
+// A mesh obstacle is placed by its vertices: world = R·(scale·v) + translation must reach into
+// the building (x from -11 to 11 m on the paper cell).
+TEST_F(MeshFiles, MeshObstacleWhollyOutsideTheBuilding) {
+  write_tetrahedron();
+  auto placed = [&](double x, double turn_deg, double scale) {
+    json j = paper_json();
+    add_mesh_obstacle(j, "tetra.stl");
+    auto& shape = j["building"]["obstacles"][0]["shape"];
+    shape["translation"] = {x, 0.0, 1.0};
+    shape["rotation"] = {0.0, 0.0, turn_deg};
+    shape["scale"] = scale;
+    return cell_from_json_text(j.dump(), dir_).problems;
+  };
+  // Translation in millimetres: x from 4000 to 4001 m.
+  const Problems problems = placed(4000, 0, 1);
+  expect_only(problems, "/building/obstacles/0/shape/translation", "wholly outside the building");
+  EXPECT_EQ(problems[0].value, "[4000, 0, 1]");
+  EXPECT_NE(problems[0].message.find("it reaches from [4000, 0, 1] to [4001, 1, 2] m"), std::string::npos)
+      << listing(problems);
+  // x from 11.5 to 12.5: outside; turned by 180° about z, from 10.5 to 11.5: into the wall.
+  expect_only(placed(11.5, 0, 1), "/building/obstacles/0/shape/translation", "wholly outside the building");
+  EXPECT_TRUE(placed(11.5, 180, 1).empty()) << listing(placed(11.5, 180, 1));
+  // Scaled to 2 m and put at x = 9.5: reaches x = 11.5 but starts inside.
+  EXPECT_TRUE(placed(9.5, 0, 2).empty()) << listing(placed(9.5, 0, 2));
+  expect_only(placed(12, 0, 2), "/building/obstacles/0/shape/translation", "wholly outside the building");
 }
 
 TEST(CellLoader, UnknownFormat) {
