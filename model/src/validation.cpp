@@ -20,6 +20,7 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -262,7 +263,7 @@ MeshInspection inspect_mesh(const std::string& path, const std::filesystem::path
 #ifdef CABLECELL_HAVE_MESH_READER
   const auto mesh = read_mesh(file);
   if (mesh.ok()) {
-    Vec3 low = Vec3::Constant(INFINITY), high = Vec3::Constant(-INFINITY);
+    Vec3 low = Vec3::Constant(std::numeric_limits<double>::infinity()), high = -low;
     for (const auto& v : mesh.value->vertices) low = low.cwiseMin(v), high = high.cwiseMax(v);
     return {std::nullopt, std::array<Vec3, 2>{low, high}};
   }
@@ -349,7 +350,7 @@ void check_obstacle_placement(Checker& check, const Building& b, const std::stri
   const auto volume = building_volume(b);
   if (!volume || !box.center.allFinite() || !box.half.allFinite() || (box.half.array() < 0).any()) return;
   const Vec3 from = box.center - box.half, to = box.center + box.half;
-  const auto& [low, high] = *volume;
+  const Vec3 low = (*volume)[0], high = (*volume)[1];
   if ((to.array() < low.array()).any() || (from.array() > high.array()).any()) {
     check.add(pointer, value,
               "puts the obstacle wholly outside the building (from " + approx(low) + " to " + approx(high) +
@@ -393,7 +394,7 @@ void check_building(Checker& check, const Cell& cell, const std::filesystem::pat
 void check_workspace_inside_building(Checker& check, const Cell& cell) {
   const auto volume = building_volume(cell.building);
   if (!volume) return;
-  const auto& [low, high] = *volume;
+  const Vec3 low = (*volume)[0], high = (*volume)[1];  // not a structured binding: the lambda reads them
   constexpr double kSlack = 1e-9;  // m: a range that ends on a wall, after the degree round trip
   const char* axis[3] = {"x", "y", "z"};
   auto walls = [&](int i) {
