@@ -136,11 +136,8 @@ double limit_scale(const CableVector& tmin, const CableVector& tmax) {
 
 // W can be factored: finite, and every force column u_i a unit vector (a zero one is a
 // zero-length chord). x * 0 is 0 for finite x and NaN otherwise: one test for all the entries.
+// For 8 cables the elimination checks the same on W as it loads it (usable_as_loaded()).
 bool usable_wrench_matrix(const WrenchMatrix& w) {
-  if (w.cols() == 8) {  // fixed size: unrolled, where the dynamic reductions cost ~400 instructions
-    const Eigen::Map<const Eigen::Matrix<double, 6, 8>> w8(w.data());
-    return (w8.array() * 0.0).sum() == 0 && w8.topRows<3>().colwise().squaredNorm().minCoeff() > 0.25;
-  }
   return w.cols() >= 6 && (w.array() * 0.0).sum() == 0 &&
          w.topRows<3>().colwise().squaredNorm().minCoeff() > 0.25;
 }
@@ -1333,8 +1330,9 @@ struct EightCableElimination {
     return std::max(top[0], top[1]);
   }
 
-  // usable_wrench_matrix() on W as loaded (the 8 columns in lanes), without reading W again:
-  // every entry finite (x * 0 is NaN otherwise) and every force column of unit length.
+  // Whether W as loaded (the 8 columns in lanes) can be factored, without reading W again:
+  // every entry finite (x * 0 is NaN otherwise) and every force column of unit length (a zero
+  // one is a zero-length chord); usable_wrench_matrix() states the rule for other cable counts.
   [[nodiscard]] bool usable_as_loaded() const {
     Lanes probe = {0, 0}, shortest = {1.0, 1.0};
     for (int j = 0; j < 4; ++j) {
@@ -1345,11 +1343,11 @@ struct EightCableElimination {
     return lane_sum(probe) == 0 && std::min(shortest[0], shortest[1]) > 0.25;
   }
 
-  // `load` fills the rows; the elimination tries partial pivoting first and reloads for the
-  // complete pivoting when that does not do.
+  // `load` fills the rows (unless the caller has: `loaded`); the elimination tries partial
+  // pivoting first and reloads for the complete pivoting when that does not do.
   template <typename Load>
-  bool eliminate(Load&& load) {
-    load(*this);
+  bool eliminate(Load&& load, bool loaded = false) {
+    if (!loaded) load(*this);
     if (run_partial()) return true;
     load(*this);
     return run_complete();
@@ -1551,14 +1549,16 @@ bool factor_eight_cables(const WrenchMatrix& w, double* pinv, double* null,
                          std::array<Vec2, kMaxCables>& rows) {
   constexpr int m = 8;
   EightCableElimination<7> e;  // columns 0-7 hold W, 8-13 E
-  const bool full_rank = e.eliminate([&](EightCableElimination<7>& target) {
+  auto load = [&](EightCableElimination<7>& target) {
     load_wrench_matrix(w, target);
     for (int r = 0; r < 6; ++r) {
       for (int j = 4; j < 7; ++j)
         target.a[r][j] = Lanes{2 * (j - 4) == r ? 1.0 : 0.0, 2 * (j - 4) + 1 == r ? 1.0 : 0.0};
     }
-  });
-  if (!full_rank) return false;
+  };
+  load(e);
+  // W is checked as loaded, as the single-wrench path checks it.
+  if (!e.usable_as_loaded() || !e.eliminate(load, true)) return false;
   // Right inverse G (row column[k] = row row[k] of E, the others 0), column-major, leading
   // dimension 8.
   for (int i = 0; i < 6 * m; ++i) pinv[i] = 0.0;
@@ -1736,7 +1736,7 @@ bool TensionSolver::factor(const WrenchMatrix& w) {
   null_dimension_ = m - 6;
   full_rank_ = false;
   lines_.count = 0;
-  if (!usable_wrench_matrix(w)) return false;
+  if (m != 8 && !usable_wrench_matrix(w)) return false;
   pseudo_inverse_.resize(m, 6);
   null_basis_.resize(m, null_dimension_);
   std::array<Vec2, kMaxCables> rows;
