@@ -290,6 +290,12 @@ struct WorldBox {
   Vec3 center, half;
 };
 
+// The world box of a shape whose own box (half-extents `half`) is turned by R and centred at
+// `center`: |R| maps the half-extents onto the world axes.
+WorldBox turned_box(const Vec3& center, const Mat3& r, const Vec3& half) {
+  return {center, r.cwiseAbs() * half};
+}
+
 // Also the world box of the mesh's vertices, when the file and the placement are usable.
 std::optional<WorldBox> check_mesh(Checker& check, const std::string& pointer, const MeshShape& mesh,
                                    const std::filesystem::path& base_dir) {
@@ -313,7 +319,7 @@ std::optional<WorldBox> check_mesh(Checker& check, const std::string& pointer, c
   const Mat3 r = euler_rotation(mesh.rotation);  // world = R·(scale·v) + t
   const Vec3 middle = 0.5 * mesh.scale * ((*bounds)[0] + (*bounds)[1]);
   const Vec3 half = 0.5 * mesh.scale * ((*bounds)[1] - (*bounds)[0]);
-  return WorldBox{r * middle + mesh.translation, r.cwiseAbs() * half};
+  return turned_box(r * middle + mesh.translation, r, half);
 }
 
 void check_box(Checker& check, const std::string& pointer, const BoxShape& box) {
@@ -370,7 +376,7 @@ void check_building(Checker& check, const Cell& cell, const std::filesystem::pat
     if (const auto* box = std::get_if<BoxShape>(&o.shape)) {
       check_box(check, shape, *box);
       check_obstacle_placement(check, b, shape + "/center", vector_text(box->center),
-                               {box->center, euler_rotation(box->rotation).cwiseAbs() * (0.5 * box->size)});
+                               turned_box(box->center, euler_rotation(box->rotation), 0.5 * box->size));
     } else if (const auto* cylinder = std::get_if<CylinderShape>(&o.shape)) {
       check.coordinates(shape + "/center", cylinder->center);
       check.length(shape + "/radius", cylinder->radius);
@@ -379,7 +385,7 @@ void check_building(Checker& check, const Cell& cell, const std::filesystem::pat
       // The box around the cylinder (its axis is +z before the rotation).
       const Vec3 half(cylinder->radius, cylinder->radius, 0.5 * cylinder->height);
       check_obstacle_placement(check, b, shape + "/center", vector_text(cylinder->center),
-                               {cylinder->center, euler_rotation(cylinder->rotation).cwiseAbs() * half});
+                               turned_box(cylinder->center, euler_rotation(cylinder->rotation), half));
     } else {
       const auto& mesh = std::get<MeshShape>(o.shape);
       if (const auto placed = check_mesh(check, shape, mesh, base_dir)) {
