@@ -13,8 +13,10 @@
 #include "widgets/view/cell_view.hpp"
 #include "widgets/view/vtk_opengl_widget.hpp"
 
+#include <QApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <QMouseEvent>
 #include <QTest>
 
 namespace cablecell::widgets {
@@ -180,6 +182,18 @@ TEST(PaperCellPicking, ClickingACableSelectsItInTheTree) {
   // And the reverse: the tree's selection is highlighted in the view.
   window.tree()->selectElement({ElementKind::Platform, {}});
   EXPECT_EQ(view->scene().selection(), (ElementRef{ElementKind::Platform, {}}));
+  // A move with no button held between press and release, as the window system sends when
+  // another window is mapped under the pointer (parallel tests on one Xvfb), keeps the click a
+  // click on the same spot: the camera does not turn.
+  const auto cable = view->widgetPosition(view->scene().cableMidpoint(2));
+  ASSERT_TRUE(cable);
+  QTest::mousePress(view->glWidget(), Qt::LeftButton, {}, cable->toPoint());
+  const QPointF away = cable->toPoint() + QPointF(120, 80);
+  QMouseEvent hover(QEvent::MouseMove, away, view->glWidget()->mapToGlobal(away), Qt::NoButton, Qt::NoButton,
+                    Qt::NoModifier);
+  QApplication::sendEvent(view->glWidget(), &hover);
+  QTest::mouseRelease(view->glWidget(), Qt::LeftButton, {}, cable->toPoint());
+  EXPECT_EQ(window.tree()->selectedElement(), (ElementRef{ElementKind::Cable, "cable-3"}));
   // Clicking on empty floor far from everything clears the selection.
   const auto floor = view->widgetPosition(model::Vec3(10.5, -7.5, -0.1));
   ASSERT_TRUE(floor);

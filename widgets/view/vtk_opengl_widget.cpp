@@ -192,6 +192,7 @@ void VtkOpenGLWidget::mousePressEvent(QMouseEvent* event) {
   setEventInformation(event->position(), event->modifiers());
   press_position_ = event->position().toPoint();
   press_moved_ = false;
+  if (event->button() == Qt::LeftButton) left_pressed_ = true;
   switch (event->button()) {
     case Qt::LeftButton:
       interactor_->InvokeEvent(vtkCommand::LeftButtonPressEvent, event);
@@ -210,6 +211,10 @@ void VtkOpenGLWidget::mousePressEvent(QMouseEvent* event) {
 
 void VtkOpenGLWidget::mouseMoveEvent(QMouseEvent* event) {
   if (!ready_) return;
+  // A move without the left button while it is pressed comes from the window system, not from a
+  // drag (another window mapped under the pointer sends one): it must neither turn the camera
+  // nor turn the click into a drag.
+  if (left_pressed_ && !(event->buttons() & Qt::LeftButton)) return;
   if ((event->position().toPoint() - press_position_).manhattanLength() > 3) press_moved_ = true;
   setEventInformation(event->position(), event->modifiers());
   interactor_->InvokeEvent(vtkCommand::MouseMoveEvent, event);
@@ -232,6 +237,7 @@ void VtkOpenGLWidget::mouseReleaseEvent(QMouseEvent* event) {
     default:
       break;
   }
+  if (event->button() == Qt::LeftButton) left_pressed_ = false;
   if (event->button() == Qt::LeftButton && !press_moved_) {
     const int* position = interactor_->GetEventPosition();
     emit clicked(QPoint(position[0], position[1]));

@@ -63,6 +63,7 @@ class VtkOpenGLWidget : public QOpenGLWidget {
   int wheel_accumulator_ = 0;
   QPoint press_position_;
   bool press_moved_ = false;
+  bool left_pressed_ = false;  // between a left press and its release
 };
 
 }  // namespace cablecell::widgets
