@@ -1309,10 +1309,16 @@ bool factor_wrench_matrix(const WrenchMatrix& w, double* pinv, double* null,
   return true;
 }
 
+// u · v for 8 entries in four lane pairs, summed as a tree.
+inline double dot_of_eight(const Lanes* u, const Lanes* v) {
+  return lane_sum((u[0] * v[0] + u[1] * v[1]) + (u[2] * v[2] + u[3] * v[3]));
+}
+
 // Gauss-Jordan over the first 8 columns (W) of six rows of P lane pairs, partial pivoting first
 // and complete pivoting when that does not do; the columns after W (E, or a wrench) are carried
-// along. The pivots are recorded instead of swapped, so nothing moves in memory; the W part comes
-// out the same whatever is carried. eliminate() returns false when rank W < 6; else pivot k is at
+// along. The pivots are recorded instead of swapped, so nothing moves in memory (the single-wrench
+// forward steps, which run six fixed steps, move the pivot row instead); the W part comes out the
+// same whatever is carried. eliminate() returns false when rank W < 6; else pivot k is at
 // (row[k], column[k]) and `free` holds the two other columns.
 template <int P>
 struct EightCableElimination {
@@ -1363,13 +1369,13 @@ struct EightCableElimination {
     static_assert(P == 5);
     if (!loaded) load(*this);
     const double threshold = 0.1 * largest_in_w();
-    int rows_left[6] = {0, 1, 2, 3, 4, 5};
-    if (forward_step<0>(rows_left, threshold) && forward_step<1>(rows_left, threshold) &&
-        forward_step<2>(rows_left, threshold) && forward_step<3>(rows_left, threshold) &&
-        forward_step<4>(rows_left, threshold) && forward_step<5>(rows_left, threshold)) {
+    if (forward_step<0>(threshold) && forward_step<1>(threshold) && forward_step<2>(threshold) &&
+        forward_step<3>(threshold) && forward_step<4>(threshold) && forward_step<5>(threshold)) {
       for (int q = 4; q >= 0; --q) {  // unit diagonal: pivot row q minus the later ones it holds
         const int p = row[q];
-        for (int later = q + 1; later < 6; ++later) {
+        // Row q + 1, the one finished last, goes last: the chain through the rows is five steps
+        // long instead of fifteen.
+        for (int later = 5; later > q; --later) {
           const Lanes factor = {entry(p, later), entry(p, later)};
           a[p][3] -= factor * a[row[later]][3];
           a[p][4] -= factor * a[row[later]][4];
@@ -1381,29 +1387,40 @@ struct EightCableElimination {
     return eliminate(load);
   }
 
-  // Pivot step K of the above on column K: the largest |a_rK| of the rows left (false when it is
-  // below `threshold`, where run_partial() would skip the column), then those rows cleared from
-  // lane pair K / 2 on (the pairs before it hold cleared columns only).
+  // Pivot step K of the above on column K: the largest |a_rK| of the rows not yet pivots
+  // (positions K to 5; false when it is below `threshold`, where run_partial() would skip the
+  // column), moved to position K, then the rows below it cleared from lane pair K / 2 on (the
+  // pairs before it hold cleared columns only). Rows are equations, so their order does not change
+  // the solution; moving the pivot row gives every later access a fixed index, so the steps no
+  // longer wait on one another through computed addresses. With the division started from the
+  // search's value, this took the whole call from about 420 to 350 ns (indexing the rows through
+  // a list of the rows left, as before, cost more than the arithmetic).
   template <int K>
-  bool forward_step(int* rows_left, double threshold) {
-    constexpr int left = 6 - K, from = K / 2;
-    int best = 0;
-    double top = std::abs(entry(rows_left[0], K));
-    for (int q = 1; q < left; ++q) {
-      const double value = std::abs(entry(rows_left[q], K));
-      best = value > top ? q : best;
-      top = value > top ? value : top;
+  bool forward_step(double threshold) {
+    constexpr int from = K / 2;
+    int best = K;
+    double pivot = entry(K, K);
+    double top = std::abs(pivot);
+    for (int r = K + 1; r < 6; ++r) {
+      const double value = entry(r, K);
+      const bool larger = std::abs(value) > top;
+      best = larger ? r : best;
+      top = larger ? std::abs(value) : top;
+      pivot = larger ? value : pivot;
     }
     if (!(top >= threshold)) return false;
-    const int p = rows_left[best];
-    rows_left[best] = rows_left[left - 1];
-    row[K] = p, column[K] = K;
-    const Lanes inverse = Lanes{1.0, 1.0} / entry(p, K);
-    for (int j = from; j < P; ++j) a[p][j] *= inverse;
-    for (int q = 0; q < left - 1; ++q) {
-      const int r = rows_left[q];
+    // The division starts from the search's own value, beside the move of the pivot row, which is
+    // scaled as it moves. No branch: when best == K the second store writes row K.
+    const Lanes inverse = Lanes{1.0, 1.0} / pivot;
+    for (int j = from; j < P; ++j) {
+      const Lanes moved = a[best][j], here = a[K][j];
+      a[best][j] = here;
+      a[K][j] = moved * inverse;
+    }
+    row[K] = K, column[K] = K;
+    for (int r = K + 1; r < 6; ++r) {
       const Lanes factor = {entry(r, K), entry(r, K)};
-      for (int j = from; j < P; ++j) a[r][j] -= factor * a[p][j];
+      for (int j = from; j < P; ++j) a[r][j] -= factor * a[K][j];
     }
     return true;
   }
@@ -1504,9 +1521,8 @@ struct EightCableElimination {
     return true;
   }
 
-  // The orthonormal null basis (columns n0, n1 of length 8) from P [-C; I]: Gram-Schmidt, twice for
-  // the second column (the walk's conditioning needs orthonormal rows).
-  void null_basis(double* n0, double* n1) const {
+  // The null basis P [-C; I] as the elimination leaves it: not orthogonal, not normalised.
+  void raw_null_basis(double* n0, double* n1) const {
     constexpr int m = 8;
     for (int i = 0; i < m; ++i) n0[i] = 0.0, n1[i] = 0.0;
     for (int k = 0; k < 6; ++k) {
@@ -1515,22 +1531,31 @@ struct EightCableElimination {
     }
     n0[free[0]] = 1.0;
     n1[free[1]] = 1.0;
-    // n1 is projected against n0 before n0 is normalised, so the square root and the division of
-    // n0's length run beside the projection instead of before it (a shorter dependency chain).
-    double s0 = 0;
-    for (int i = 0; i < m; ++i) s0 += n0[i] * n0[i];
+  }
+
+  // The orthonormal null basis (columns n0, n1 of length 8) from P [-C; I]: Gram-Schmidt, twice for
+  // the second column (the walk's conditioning needs orthonormal rows).
+  void null_basis(double* n0, double* n1) const {
+    raw_null_basis(n0, n1);
+    // Four lane pairs per column and the sums as trees: the dot products, square roots and
+    // divisions here are one chain, which eight additions in a row made longer. n1 is projected
+    // against n0 before n0 is normalised, so the square root and the division of n0's length run
+    // beside the projection instead of before it.
+    Lanes c0[4], c1[4];
+    for (int j = 0; j < 4; ++j) c0[j] = load_lanes(n0 + 2 * j), c1[j] = load_lanes(n1 + 2 * j);
+    auto dot = dot_of_eight;
+    const double s0 = dot(c0, c0);
     const double inverse_s0 = 1.0 / s0;
     const double scale0 = 1.0 / std::sqrt(s0);
     for (int pass = 0; pass < 2; ++pass) {
-      double d = 0;
-      for (int i = 0; i < m; ++i) d += n0[i] * n1[i];
-      d *= inverse_s0;
-      for (int i = 0; i < m; ++i) n1[i] -= d * n0[i];
+      const double d = dot(c0, c1) * inverse_s0;
+      for (int j = 0; j < 4; ++j) c1[j] -= Lanes{d, d} * c0[j];
     }
-    double s1 = 0;
-    for (int i = 0; i < m; ++i) s1 += n1[i] * n1[i];
-    const double scale1 = 1.0 / std::sqrt(s1);
-    for (int i = 0; i < m; ++i) n0[i] *= scale0, n1[i] *= scale1;
+    const double scale1 = 1.0 / std::sqrt(dot(c1, c1));
+    for (int j = 0; j < 4; ++j) {
+      store_lanes(c0[j] * Lanes{scale0, scale0}, n0 + 2 * j);
+      store_lanes(c1[j] * Lanes{scale1, scale1}, n1 + 2 * j);
+    }
   }
 };
 
