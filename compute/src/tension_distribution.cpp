@@ -1615,13 +1615,17 @@ bool factor_eight_cables(const WrenchMatrix& w, double* pinv, double* null,
   return true;
 }
 
-// One wrench at 8 cables with W not kept (distribute_tensions): Gauss-Jordan on [W | f] gives N
-// and a basic solution at once (no E, no W⁺), and the polygon comes from clipping the
-// parallelogram of the two most independent strips by the other six (sorting the lines for the
-// walk pays off only over many wrenches). Same N, τ_p, tolerance and centroid as the solver, so
-// the answer agrees with solve() to rounding. Returns false unless the polygon is plainly not
-// degenerate and its centroid meets the limits: the solver then decides, so the status is
-// always solve()'s.
+// One wrench at 8 cables with W not kept (distribute_tensions): Gauss-Jordan on [W | f] gives a
+// basis B = P [-C; I] of ker W and a basic solution x at once (no E, no W⁺), and the polygon comes
+// from clipping the parallelogram of the two most independent strips by the other six (sorting
+// the lines for the walk pays off only over many wrenches). The polygon is found in B's own
+// coordinates μ (τ = x + B μ): the area centroid moves with any linear change of coordinates, so
+// τ is the solver's (orthonormal N, τ_p) to rounding, and nothing waits for Gram-Schmidt, its
+// square roots or τ_p, which run beside the clipping and only turn the polygon into N's λ at the
+// end. Distances to the lines are tensions in either coordinates; the tolerance comes from B's rows
+// as the solver's from N's, which moves only what rounding decides, and the sliver test is made in
+// λ. Returns false unless the polygon is plainly not degenerate and its centroid meets the limits:
+// the solver then decides, so the status is always solve()'s.
 bool one_wrench_eight_cables(const WrenchMatrix& w, const Vec6& f, const CableVector& tmin,
                              const CableVector& tmax, TensionDistribution& out) {
   constexpr int m = 8;
@@ -1632,21 +1636,39 @@ bool one_wrench_eight_cables(const WrenchMatrix& w, const Vec6& f, const CableVe
   };
   load(e);
   if (!e.usable_as_loaded() || !e.eliminate_one_wrench(load, true)) return false;
-  double n0[m], n1[m], x[m] = {};
-  e.null_basis(n0, n1);
+  alignas(16) double n0[m], n1[m], x[m] = {};  // B's columns
+  e.raw_null_basis(n0, n1);
   for (int k = 0; k < 6; ++k) x[e.column[k]] = e.entry(e.row[k], m);
-  // The minimum-norm solution, as the solver's W⁺ f: τ_p = x - N Nᵀ x.
-  double d0 = 0, d1 = 0;
-  for (int i = 0; i < m; ++i) d0 += n0[i] * x[i], d1 += n1[i] * x[i];
-  double particular[m], lower[m], upper[m];
-  Vec2 rows[m];
-  for (int i = 0; i < m; ++i) {
-    particular[i] = x[i] - (n0[i] * d0 + n1[i] * d1);
-    lower[i] = tmin[i] - particular[i];
-    upper[i] = tmax[i] - particular[i];
-    rows[i] = Vec2(n0[i], n1[i]);
-    if (!(rows[i].norm() > kNegligibleRow)) return false;  // a constant cable: the solver's case
+  Lanes c0[4], c1[4];
+  for (int j = 0; j < 4; ++j) c0[j] = load_lanes(&n0[2 * j]), c1[j] = load_lanes(&n1[2 * j]);
+  alignas(16) double lower[m], upper[m];
+  Lanes shortest{1.0, 1.0};
+  for (int j = 0; j < 4; ++j) {
+    const Lanes p = load_lanes(&x[2 * j]);
+    store_lanes(load_lanes(&tmin[2 * j]) - p, &lower[2 * j]);
+    store_lanes(load_lanes(&tmax[2 * j]) - p, &upper[2 * j]);
+    const Lanes squared = c0[j] * c0[j] + c1[j] * c1[j];
+    shortest = squared < shortest ? squared : shortest;
   }
+  // A constant cable (a zero row of B, as of N) is the solver's case.
+  if (!(std::min(shortest[0], shortest[1]) > kNegligibleRow * kNegligibleRow)) return false;
+  // N = B R⁻¹ with R upper triangular (Gram-Schmidt, twice for the second column, as the solver's
+  // null basis) and τ_p = x - N Nᵀ x, so x + B μ = τ_p + N λ with λ = R μ + Nᵀ x.
+  auto dot = dot_of_eight;
+  const double s0 = dot(c0, c0);
+  double along0 = 0;  // (b_1 · b_0) / |b_0|²
+  Lanes orthogonal[4] = {c1[0], c1[1], c1[2], c1[3]};
+  for (int pass = 0; pass < 2; ++pass) {
+    const double d = dot(c0, orthogonal) / s0;
+    along0 += d;
+    for (int j = 0; j < 4; ++j) orthogonal[j] -= Lanes{d, d} * c0[j];
+  }
+  // r00, r11 >= 1: each column of B has a 1 where the other has a 0.
+  const double r00 = std::sqrt(s0), r01 = along0 * r00, r11 = std::sqrt(dot(orthogonal, orthogonal));
+  const Lanes cx[4] = {load_lanes(&x[0]), load_lanes(&x[2]), load_lanes(&x[4]), load_lanes(&x[6])};
+  const Vec2 shift(dot(c0, cx) / r00, dot(orthogonal, cx) / r11);  // Nᵀ x
+  Vec2 rows[m];
+  for (int i = 0; i < m; ++i) rows[i] = Vec2(n0[i], n1[i]);
   // The pair build_lines() takes for the box, and the walk's tolerance.
   const BoxPair box = most_independent_rows(rows, m, 0);
   if (box.a < 0) return false;  // all rows parallel: the solver's case
@@ -1663,8 +1685,9 @@ bool one_wrench_eight_cables(const WrenchMatrix& w, const Vec6& f, const CableVe
   std::array<int, kMost + 1> edge_buffer[2];
   Vec2* vertex = buffer[0].data();  // clipped in turn from one buffer into the other
   int* edge = edge_buffer[0].data();
+  const double inverse_det = 1.0 / det;  // one division for the four corners
   auto corner = [&](double oa, double ob) {
-    return Vec2((oa * rb.y() - ob * ra.y()) / det, (ra.x() * ob - rb.x() * oa) / det);
+    return Vec2((oa * rb.y() - ob * ra.y()) * inverse_det, (ra.x() * ob - rb.x() * oa) * inverse_det);
   };
   vertex[0] = corner(lower[box_a], lower[box_b]), edge[0] = box_b;
   vertex[1] = corner(upper[box_a], lower[box_b]), edge[1] = box_a;
@@ -1728,14 +1751,22 @@ bool one_wrench_eight_cables(const WrenchMatrix& w, const Vec6& f, const CableVe
   }
   double area = 0;
   const Vec2 c = detail::area_centroid(vertex, count, area);
+  // The polygon in N's coordinates λ, where the solver would judge it: a sliver there is left to
+  // the solver's tolerance.
+  for (int j = 0; j < count; ++j) {
+    const Vec2& mu = vertex[j];
+    out.vertices[static_cast<std::size_t>(j)] = Vec2(r00 * mu.x() + r01 * mu.y(), r11 * mu.y()) + shift;
+  }
+  area *= r00 * r11;  // det R
   double l1_perimeter = 0;
   for (int j = 0; j < count; ++j) {
-    const Vec2 d = vertex[j + 1 < count ? j + 1 : 0] - vertex[j];
+    const Vec2 d = out.vertices[static_cast<std::size_t>(j + 1 < count ? j + 1 : 0)] -
+                   out.vertices[static_cast<std::size_t>(j)];
     l1_perimeter += std::abs(d.x()) + std::abs(d.y());
   }
-  if (!(area > 1e-6 * l1_perimeter * l1_perimeter)) return false;  // a sliver: the solver's tolerance decides
+  if (!(area > 1e-6 * l1_perimeter * l1_perimeter)) return false;
   out.tension.resize(m);
-  for (int i = 0; i < m; ++i) out.tension[i] = particular[i] + (n0[i] * c.x() + n1[i] * c.y());
+  for (int i = 0; i < m; ++i) out.tension[i] = x[i] + (n0[i] * c.x() + n1[i] * c.y());
   std::uint32_t violated = 0;
   out.margin = tension_margin(out.tension, tmin, tmax, kTensionTolerance * limit_scale(tmin, tmax), violated);
   if (violated != 0) return false;
@@ -1743,10 +1774,7 @@ bool one_wrench_eight_cables(const WrenchMatrix& w, const Vec6& f, const CableVe
   out.area = area;
   out.vertex_count = count;
   out.binding_mask = 0;
-  for (int j = 0; j < count; ++j) {
-    out.vertices[static_cast<std::size_t>(j)] = vertex[j];
-    out.binding_mask |= bit(edge[j]);
-  }
+  for (int j = 0; j < count; ++j) out.binding_mask |= bit(edge[j]);
   return true;
 }
 
