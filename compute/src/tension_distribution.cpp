@@ -1314,6 +1314,26 @@ inline double dot_of_eight(const Lanes* u, const Lanes* v) {
   return lane_sum((u[0] * v[0] + u[1] * v[1]) + (u[2] * v[2] + u[3] * v[3]));
 }
 
+// Gram-Schmidt of an 8-entry column b1 against b0 (four lane pairs each), twice: b1 = orthogonal +
+// along · b0 with orthogonal ⊥ b0.
+struct SecondColumn {
+  double squared_b0 = 0;  // |b0|²
+  double along = 0;
+  Lanes orthogonal[4];
+};
+inline SecondColumn orthogonalise(const Lanes* b0, const Lanes* b1) {
+  SecondColumn out;
+  out.squared_b0 = dot_of_eight(b0, b0);
+  const double inverse = 1.0 / out.squared_b0;
+  for (int j = 0; j < 4; ++j) out.orthogonal[j] = b1[j];
+  for (int pass = 0; pass < 2; ++pass) {
+    const double d = dot_of_eight(b0, out.orthogonal) * inverse;
+    out.along += d;
+    for (int j = 0; j < 4; ++j) out.orthogonal[j] -= Lanes{d, d} * b0[j];
+  }
+  return out;
+}
+
 // Gauss-Jordan over the first 8 columns (W) of six rows of P lane pairs, partial pivoting first
 // and complete pivoting when that does not do; the columns after W (E, or a wrench) are carried
 // along. The pivots are recorded instead of swapped, so nothing moves in memory (the single-wrench
@@ -1543,18 +1563,12 @@ struct EightCableElimination {
     // beside the projection instead of before it.
     Lanes c0[4], c1[4];
     for (int j = 0; j < 4; ++j) c0[j] = load_lanes(n0 + 2 * j), c1[j] = load_lanes(n1 + 2 * j);
-    auto dot = dot_of_eight;
-    const double s0 = dot(c0, c0);
-    const double inverse_s0 = 1.0 / s0;
-    const double scale0 = 1.0 / std::sqrt(s0);
-    for (int pass = 0; pass < 2; ++pass) {
-      const double d = dot(c0, c1) * inverse_s0;
-      for (int j = 0; j < 4; ++j) c1[j] -= Lanes{d, d} * c0[j];
-    }
-    const double scale1 = 1.0 / std::sqrt(dot(c1, c1));
+    const SecondColumn second = orthogonalise(c0, c1);
+    const double scale0 = 1.0 / std::sqrt(second.squared_b0);
+    const double scale1 = 1.0 / std::sqrt(dot_of_eight(second.orthogonal, second.orthogonal));
     for (int j = 0; j < 4; ++j) {
       store_lanes(c0[j] * Lanes{scale0, scale0}, n0 + 2 * j);
-      store_lanes(c1[j] * Lanes{scale1, scale1}, n1 + 2 * j);
+      store_lanes(second.orthogonal[j] * Lanes{scale1, scale1}, n1 + 2 * j);
     }
   }
 };
@@ -1636,11 +1650,11 @@ bool one_wrench_eight_cables(const WrenchMatrix& w, const Vec6& f, const CableVe
   };
   load(e);
   if (!e.usable_as_loaded() || !e.eliminate_one_wrench(load, true)) return false;
-  alignas(16) double n0[m], n1[m], x[m] = {};  // B's columns
-  e.raw_null_basis(n0, n1);
+  alignas(16) double b0[m], b1[m], x[m] = {};  // B's columns, a basic solution
+  e.raw_null_basis(b0, b1);
   for (int k = 0; k < 6; ++k) x[e.column[k]] = e.entry(e.row[k], m);
   Lanes c0[4], c1[4];
-  for (int j = 0; j < 4; ++j) c0[j] = load_lanes(&n0[2 * j]), c1[j] = load_lanes(&n1[2 * j]);
+  for (int j = 0; j < 4; ++j) c0[j] = load_lanes(&b0[2 * j]), c1[j] = load_lanes(&b1[2 * j]);
   alignas(16) double lower[m], upper[m];
   Lanes shortest{1.0, 1.0};
   for (int j = 0; j < 4; ++j) {
@@ -1654,21 +1668,14 @@ bool one_wrench_eight_cables(const WrenchMatrix& w, const Vec6& f, const CableVe
   if (!(std::min(shortest[0], shortest[1]) > kNegligibleRow * kNegligibleRow)) return false;
   // N = B R⁻¹ with R upper triangular (Gram-Schmidt, twice for the second column, as the solver's
   // null basis) and τ_p = x - N Nᵀ x, so x + B μ = τ_p + N λ with λ = R μ + Nᵀ x.
-  auto dot = dot_of_eight;
-  const double s0 = dot(c0, c0);
-  double along0 = 0;  // (b_1 · b_0) / |b_0|²
-  Lanes orthogonal[4] = {c1[0], c1[1], c1[2], c1[3]};
-  for (int pass = 0; pass < 2; ++pass) {
-    const double d = dot(c0, orthogonal) / s0;
-    along0 += d;
-    for (int j = 0; j < 4; ++j) orthogonal[j] -= Lanes{d, d} * c0[j];
-  }
+  const SecondColumn second = orthogonalise(c0, c1);
   // r00, r11 >= 1: each column of B has a 1 where the other has a 0.
-  const double r00 = std::sqrt(s0), r01 = along0 * r00, r11 = std::sqrt(dot(orthogonal, orthogonal));
+  const double r00 = std::sqrt(second.squared_b0), r01 = second.along * r00;
+  const double r11 = std::sqrt(dot_of_eight(second.orthogonal, second.orthogonal));
   const Lanes cx[4] = {load_lanes(&x[0]), load_lanes(&x[2]), load_lanes(&x[4]), load_lanes(&x[6])};
-  const Vec2 shift(dot(c0, cx) / r00, dot(orthogonal, cx) / r11);  // Nᵀ x
+  const Vec2 shift(dot_of_eight(c0, cx) / r00, dot_of_eight(second.orthogonal, cx) / r11);  // Nᵀ x
   Vec2 rows[m];
-  for (int i = 0; i < m; ++i) rows[i] = Vec2(n0[i], n1[i]);
+  for (int i = 0; i < m; ++i) rows[i] = Vec2(b0[i], b1[i]);
   // The pair build_lines() takes for the box, and the walk's tolerance.
   const BoxPair box = most_independent_rows(rows, m, 0);
   if (box.a < 0) return false;  // all rows parallel: the solver's case
@@ -1766,7 +1773,7 @@ bool one_wrench_eight_cables(const WrenchMatrix& w, const Vec6& f, const CableVe
   }
   if (!(area > 1e-6 * l1_perimeter * l1_perimeter)) return false;
   out.tension.resize(m);
-  for (int i = 0; i < m; ++i) out.tension[i] = x[i] + (n0[i] * c.x() + n1[i] * c.y());
+  for (int i = 0; i < m; ++i) out.tension[i] = x[i] + (b0[i] * c.x() + b1[i] * c.y());
   std::uint32_t violated = 0;
   out.margin = tension_margin(out.tension, tmin, tmax, kTensionTolerance * limit_scale(tmin, tmax), violated);
   if (violated != 0) return false;
