@@ -1909,13 +1909,17 @@ bool TensionSolver::feasible(const Vec6& wrench, const CableVector& tension_min,
          walk(lines_, offset.data(), extent, w);
 }
 
+bool detail::single_wrench_eight_cables(const WrenchMatrix& w, const Vec6& wrench, const CableVector& tension_min,
+                                        const CableVector& tension_max, TensionDistribution& out) {
+  if (w.cols() != 8) return false;
+  check_inputs(8, wrench, tension_min, tension_max);
+  return one_wrench_eight_cables(w, wrench, tension_min, tension_max, out);
+}
+
 TensionDistribution distribute_tensions(const WrenchMatrix& w, const Vec6& wrench,
                                         const CableVector& tension_min, const CableVector& tension_max) {
   TensionDistribution result;  // the only object returned: built in the caller's place
-  if (w.cols() == 8) {
-    check_inputs(8, wrench, tension_min, tension_max);
-    if (one_wrench_eight_cables(w, wrench, tension_min, tension_max, result)) return result;
-  }
+  if (detail::single_wrench_eight_cables(w, wrench, tension_min, tension_max, result)) return result;
   TensionSolver solver;
   solver.factor(w);
   result = solver.solve(wrench, tension_min, tension_max);

@@ -222,5 +222,11 @@ TensionDistribution nearest_distribution(
     const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCables, kMaxCables>& basis,
     const CableVector& tension_min, const CableVector& tension_max);
 
+// distribute_tensions()'s own path for one wrench at 8 cables: true when it answered (a polygon
+// plainly not degenerate whose centroid meets the limits) and `out` holds the answer; false leaves
+// the case to TensionSolver (out is then unspecified). std::invalid_argument as solve().
+bool single_wrench_eight_cables(const WrenchMatrix& w, const Vec6& wrench, const CableVector& tension_min,
+                                const CableVector& tension_max, TensionDistribution& out);
+
 }  // namespace detail
 }  // namespace cablecell::compute
