@@ -1909,8 +1909,9 @@ bool TensionSolver::feasible(const Vec6& wrench, const CableVector& tension_min,
          walk(lines_, offset.data(), extent, w);
 }
 
-bool detail::single_wrench_eight_cables(const WrenchMatrix& w, const Vec6& wrench, const CableVector& tension_min,
-                                        const CableVector& tension_max, TensionDistribution& out) {
+bool detail::single_wrench_eight_cables(const WrenchMatrix& w, const Vec6& wrench,
+                                        const CableVector& tension_min, const CableVector& tension_max,
+                                        TensionDistribution& out) {
   if (w.cols() != 8) return false;
   check_inputs(8, wrench, tension_min, tension_max);
   return one_wrench_eight_cables(w, wrench, tension_min, tension_max, out);
