@@ -57,7 +57,8 @@ int run_feasibility(const Arguments& args, Context& ctx) {
       if (f.motion >= 0) {
         const auto& m = cases.motions[static_cast<std::size_t>(f.motion)];
         e["acceleration"] = {m.acceleration.x(), m.acceleration.y(), m.acceleration.z()};
-        e["angular_acceleration"] = {m.angular_acceleration.x(), m.angular_acceleration.y(), m.angular_acceleration.z()};
+        e["angular_acceleration"] = {m.angular_acceleration.x(), m.angular_acceleration.y(),
+                                     m.angular_acceleration.z()};
       } else {
         e["contact"] = compute::to_string(f.contact);
         e["other"] = f.other;
@@ -76,11 +77,12 @@ int run_feasibility(const Arguments& args, Context& ctx) {
   }
 
   auto& o = ctx.out;
-  o << "cell " << loaded->source << ", model " << to_string(*cable_model) << ", r = " << format_vector(*r, 3) << '\n';
-  o << report.case_count << " cases (" << report.pose_count << " poses x " << cases.motions.size() << " motions) in "
-    << std::fixed << std::setprecision(1) << seconds * 1e3 << " ms\n";
-  o << (report.feasible() ? "FEASIBLE" : "INFEASIBLE") << ": " << report.tension_failures << " cases fail the tension limits, "
-    << report.interference_failures << " poses interfere\n";
+  o << "cell " << loaded->source << ", model " << to_string(*cable_model) << ", r = " << format_vector(*r, 3)
+    << '\n';
+  o << report.case_count << " cases (" << report.pose_count << " poses x " << cases.motions.size()
+    << " motions) in " << std::fixed << std::setprecision(1) << seconds * 1e3 << " ms\n";
+  o << (report.feasible() ? "FEASIBLE" : "INFEASIBLE") << ": " << report.tension_failures
+    << " cases fail the tension limits, " << report.interference_failures << " poses interfere\n";
   o << "tension margin " << std::setprecision(1) << report.tension_margin << " N, clearance margin "
     << std::setprecision(4) << report.interference_margin << " m\n";
   if (!report.failures.empty()) {
@@ -88,13 +90,14 @@ int run_feasibility(const Arguments& args, Context& ctx) {
     for (const auto& f : report.failures) {
       const auto& pose = cases.poses[static_cast<std::size_t>(f.pose)];
       o << "  " << std::left << std::setw(13) << compute::to_string(f.kind) << std::right << " pose ("
-        << std::setprecision(2) << pose.position.x() << ", " << pose.position.y() << ", " << pose.position.z() << "; "
-        << pose.angles.x() * 57.29577951308232 << ", " << pose.angles.y() * 57.29577951308232 << ", "
+        << std::setprecision(2) << pose.position.x() << ", " << pose.position.y() << ", " << pose.position.z()
+        << "; " << pose.angles.x() * 57.29577951308232 << ", " << pose.angles.y() * 57.29577951308232 << ", "
         << pose.angles.z() * 57.29577951308232 << " deg)";
       if (f.motion >= 0) {
         const auto& m = cases.motions[static_cast<std::size_t>(f.motion)];
-        o << " a (" << m.acceleration.x() << ", " << m.acceleration.y() << ", " << m.acceleration.z() << ") α ("
-          << m.angular_acceleration.x() << ", " << m.angular_acceleration.y() << ", " << m.angular_acceleration.z() << ")";
+        o << " a (" << m.acceleration.x() << ", " << m.acceleration.y() << ", " << m.acceleration.z()
+          << ") α (" << m.angular_acceleration.x() << ", " << m.angular_acceleration.y() << ", "
+          << m.angular_acceleration.z() << ")";
       } else {
         o << ' ' << compute::to_string(f.contact);
       }
@@ -107,18 +110,19 @@ int run_feasibility(const Arguments& args, Context& ctx) {
 }  // namespace
 
 Command make_feasibility_command() {
-  return Command{"feasibility",
-                 "CELL.json [--r r1,...,rp] [options]",
-                 "Checks one configuration over the whole discretised performance set: wrench feasibility of every "
-                 "case and interference at every pose, with counts, failing cases and margins.",
-                 {example_option(),
-                  {"--r", "r1,...,rp", "the configuration (m); default: the cell's initial values"},
-                  {"--model", "straight|hefty|catenary", "cable model; default: the cell's"},
-                  {"--no-interference", "", "check the tension limits only"},
-                  {"--json", "", "print JSON (fields in docs/cli.md)"}},
-                 0,
-                 1,
-                 run_feasibility};
+  return Command{
+      "feasibility",
+      "CELL.json [--r r1,...,rp] [options]",
+      "Checks one configuration over the whole discretised performance set: wrench feasibility of every "
+      "case and interference at every pose, with counts, failing cases and margins.",
+      {example_option(),
+       {"--r", "r1,...,rp", "the configuration (m); default: the cell's initial values"},
+       {"--model", "straight|hefty|catenary", "cable model; default: the cell's"},
+       {"--no-interference", "", "check the tension limits only"},
+       {"--json", "", "print JSON (fields in docs/cli.md)"}},
+      0,
+      1,
+      run_feasibility};
 }
 
 }  // namespace cablecell::cli

@@ -1,8 +1,8 @@
 // `cablecell info CELL.json [--json]`: what a cell holds, in a page.
+#include "cablecell/model/cell_io.hpp"
 #include "cablecell/model/units.hpp"
 #include "cli/analysis_support.hpp"
 #include "cli/commands.hpp"
-#include "cablecell/model/cell_io.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,11 +1,11 @@
 // `cablecell tensions`: the tension distribution of one configuration at one pose.
-#include "cli/analysis_support.hpp"
-#include "cli/commands.hpp"
 #include "cablecell/compute/cable_models.hpp"
 #include "cablecell/compute/dynamics.hpp"
 #include "cablecell/compute/feasibility.hpp"
 #include "cablecell/compute/rotation.hpp"
 #include "cablecell/compute/wrench_matrix.hpp"
+#include "cli/analysis_support.hpp"
+#include "cli/commands.hpp"
 
 #include <iomanip>
 #include <numbers>
@@ -14,8 +14,8 @@
 namespace cablecell::cli {
 namespace {
 
-std::optional<compute::Vec3> vec3_option(const Arguments& args, std::string_view option, double scale, Context& ctx,
-                                         bool& ok) {
+std::optional<compute::Vec3> vec3_option(const Arguments& args, std::string_view option, double scale,
+                                         Context& ctx, bool& ok) {
   const auto text = args.value(option);
   if (!text) return compute::Vec3::Zero();
   const auto v = parse_numbers(option, *text, 3, ctx);
@@ -55,7 +55,8 @@ int run_tensions(const Arguments& args, Context& ctx) {
   const auto& chords = solved.chords;
   const auto& d = solved.distribution;
   const compute::WrenchMatrix w = compute::wrench_matrix(chords);
-  const compute::Vec6 f = compute::required_wrench(geometry.platform(), compute::rotation_matrix(pose.angles), motion);
+  const compute::Vec6 f =
+      compute::required_wrench(geometry.platform(), compute::rotation_matrix(pose.angles), motion);
   const compute::CableLoading loading = compute::cable_loading(geometry, chords, *cable_model);
   const int m = geometry.cable_count();
   compute::CableState state;
@@ -98,15 +99,17 @@ int run_tensions(const Arguments& args, Context& ctx) {
   }
 
   auto& o = ctx.out;
-  o << "cell " << loaded->source << ", model " << to_string(*cable_model) << ", r = " << format_vector(*r, 3) << '\n';
+  o << "cell " << loaded->source << ", model " << to_string(*cable_model) << ", r = " << format_vector(*r, 3)
+    << '\n';
   o << std::fixed << std::setprecision(3);
-  o << "pose (" << pv[0] << ", " << pv[1] << ", " << pv[2] << ") m, (" << pv[3] << ", " << pv[4] << ", " << pv[5]
-    << ") deg\n";
+  o << "pose (" << pv[0] << ", " << pv[1] << ", " << pv[2] << ") m, (" << pv[3] << ", " << pv[4] << ", "
+    << pv[5] << ") deg\n";
   o << (d.feasible() ? "feasible" : "NOT feasible") << " (" << compute::to_string(d.status) << "), margin "
     << std::setprecision(1) << d.margin << " N\n";
-  o << std::setprecision(1) << "required wrench  F = (" << f[0] << ", " << f[1] << ", " << f[2] << ") N, M = (" << f[3]
-    << ", " << f[4] << ", " << f[5] << ") N m\n\n";
-  o << "cable        tension N   at platform   at exit   chord m  unstrained m   exit point (world)        anchor (world)\n";
+  o << std::setprecision(1) << "required wrench  F = (" << f[0] << ", " << f[1] << ", " << f[2]
+    << ") N, M = (" << f[3] << ", " << f[4] << ", " << f[5] << ") N m\n\n";
+  o << "cable        tension N   at platform   at exit   chord m  unstrained m   exit point (world)        "
+       "anchor (world)\n";
   for (int i = 0; i < m; ++i) {
     o << std::left << std::setw(12) << geometry.cable_ids()[static_cast<std::size_t>(i)] << std::right;
     if (d.feasible()) {
@@ -117,9 +120,9 @@ int run_tensions(const Arguments& args, Context& ctx) {
     }
     o << std::setprecision(4) << std::setw(10) << chords.lengths[i] << std::setw(14)
       << (d.feasible() ? state.unstrained_length[i] : chords.lengths[i]);
-    o << std::setprecision(3) << "   (" << chords.exit_points(0, i) << ", " << chords.exit_points(1, i) << ", "
-      << chords.exit_points(2, i) << ")   (" << chords.anchors(0, i) << ", " << chords.anchors(1, i) << ", "
-      << chords.anchors(2, i) << ")";
+    o << std::setprecision(3) << "   (" << chords.exit_points(0, i) << ", " << chords.exit_points(1, i)
+      << ", " << chords.exit_points(2, i) << ")   (" << chords.anchors(0, i) << ", " << chords.anchors(1, i)
+      << ", " << chords.anchors(2, i) << ")";
     if (((d.conflict_mask >> i) & 1U) != 0) o << "  in conflict";
     o << '\n';
   }
@@ -134,23 +137,24 @@ int run_tensions(const Arguments& args, Context& ctx) {
 }  // namespace
 
 Command make_tensions_command() {
-  return Command{
-      "tensions",
-      "CELL.json --pose x,y,z,θx,θy,θz [--r r1,...,rp] [options]",
-      "The tension distribution of one configuration at one pose: feasible or not, the tension of every cable at "
-      "both ends, exit points and anchors in the world, chord and unstrained lengths, the wrench matrix and the "
-      "required wrench. Angles in degrees.",
-      {example_option(),
-       {"--r", "r1,...,rp", "the configuration (m); default: the cell's initial values"},
-       {"--pose", "x,y,z,θx,θy,θz", "platform pose (m, degrees)"},
-       {"--acc", "ax,ay,az", "linear acceleration (m/s²)"},
-       {"--alpha", "αx,αy,αz", "angular acceleration (rad/s²)"},
-       {"--omega", "ωx,ωy,ωz", "angular velocity (rad/s)"},
-       {"--model", "straight|hefty|catenary", "cable model; default: the cell's"},
-       {"--json", "", "print JSON (fields in docs/cli.md)"}},
-      0,
-      1,
-      run_tensions};
+  return Command{"tensions",
+                 "CELL.json --pose x,y,z,θx,θy,θz [--r r1,...,rp] [options]",
+                 "The tension distribution of one configuration at one pose: feasible or not, the tension of "
+                 "every cable at "
+                 "both ends, exit points and anchors in the world, chord and unstrained lengths, the wrench "
+                 "matrix and the "
+                 "required wrench. Angles in degrees.",
+                 {example_option(),
+                  {"--r", "r1,...,rp", "the configuration (m); default: the cell's initial values"},
+                  {"--pose", "x,y,z,θx,θy,θz", "platform pose (m, degrees)"},
+                  {"--acc", "ax,ay,az", "linear acceleration (m/s²)"},
+                  {"--alpha", "αx,αy,αz", "angular acceleration (rad/s²)"},
+                  {"--omega", "ωx,ωy,ωz", "angular velocity (rad/s)"},
+                  {"--model", "straight|hefty|catenary", "cable model; default: the cell's"},
+                  {"--json", "", "print JSON (fields in docs/cli.md)"}},
+                 0,
+                 1,
+                 run_tensions};
 }
 
 }  // namespace cablecell::cli

@@ -10,9 +10,12 @@ namespace cablecell::compute {
 
 const char* to_string(BoundsStatus status) {
   switch (status) {
-    case BoundsStatus::Certified: return "certified";
-    case BoundsStatus::NoFeasiblePoint: return "no-feasible-configuration";
-    case BoundsStatus::Cancelled: return "cancelled";
+    case BoundsStatus::Certified:
+      return "certified";
+    case BoundsStatus::NoFeasiblePoint:
+      return "no-feasible-configuration";
+    case BoundsStatus::Cancelled:
+      return "cancelled";
   }
   return "?";
 }
@@ -20,7 +23,9 @@ const char* to_string(BoundsStatus status) {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 std::string format(const ParameterVector& r) {
   std::ostringstream s;

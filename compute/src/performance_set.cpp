@@ -41,7 +41,8 @@ PerformanceCases discretise(const model::PerformanceSet& s) {
         for (const double bx : values(s.alpha_x)) {
           for (const double by : values(s.alpha_y)) {
             for (const double bz : values(s.alpha_z)) {
-              cases.motions.push_back(Motion{Vec3(ax, ay, az), s.angular_velocity, Vec3(bx, by, bz), s.external_wrench});
+              cases.motions.push_back(
+                  Motion{Vec3(ax, ay, az), s.angular_velocity, Vec3(bx, by, bz), s.external_wrench});
             }
           }
         }

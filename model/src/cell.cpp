@@ -29,18 +29,24 @@ std::pair<const MobileBase*, const ExitPoint*> Cell::find_exit_point(std::string
 
 const char* to_string(CableModel model) {
   switch (model) {
-    case CableModel::Straight: return "straight";
-    case CableModel::Hefty: return "hefty";
-    case CableModel::Catenary: return "catenary";
+    case CableModel::Straight:
+      return "straight";
+    case CableModel::Hefty:
+      return "hefty";
+    case CableModel::Catenary:
+      return "catenary";
   }
   return "hefty";
 }
 
 const char* to_string(EnergyMode mode) {
   switch (mode) {
-    case EnergyMode::Absolute: return "absolute";
-    case EnergyMode::Motoring: return "motoring";
-    case EnergyMode::Regenerative: return "regenerative";
+    case EnergyMode::Absolute:
+      return "absolute";
+    case EnergyMode::Motoring:
+      return "motoring";
+    case EnergyMode::Regenerative:
+      return "regenerative";
   }
   return "absolute";
 }
@@ -48,8 +54,8 @@ const char* to_string(EnergyMode mode) {
 std::size_t Cell::performance_case_count() const {
   const auto& p = performance;
   std::size_t n = 1;
-  for (const Range* r : {&p.x, &p.y, &p.z, &p.theta_x, &p.theta_y, &p.theta_z, &p.acc_x, &p.acc_y,
-                         &p.acc_z, &p.alpha_x, &p.alpha_y, &p.alpha_z}) {
+  for (const Range* r : {&p.x, &p.y, &p.z, &p.theta_x, &p.theta_y, &p.theta_z, &p.acc_x, &p.acc_y, &p.acc_z,
+                         &p.alpha_x, &p.alpha_y, &p.alpha_z}) {
     n *= count(*r);
   }
   return n;

@@ -1,5 +1,5 @@
-#include "cablecell/model/names.hpp"
 #include "cablecell/model/cell_io.hpp"
+#include "cablecell/model/names.hpp"
 
 #include "cablecell/model/units.hpp"
 #include "cablecell/model/validation.hpp"

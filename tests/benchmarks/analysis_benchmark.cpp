@@ -63,7 +63,8 @@ void BM_OfflineOptimum(benchmark::State& state) {
   const auto b = find_bounds(s.evaluator, BoundsOptions{}, progress);
   const auto poses = boundary_poses(s.cell.performance);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(optimise_offline(s.geometry, poses, b.lower, b.upper, OfflineOptions{}, progress));
+    benchmark::DoNotOptimize(
+        optimise_offline(s.geometry, poses, b.lower, b.upper, OfflineOptions{}, progress));
   }
 }
 BENCHMARK(BM_OfflineOptimum)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);

@@ -11,7 +11,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   const auto loaded = cablecell::model::cell_from_json_text(text);
   if (loaded.ok()) {
-    const auto again = cablecell::model::cell_from_json_text(cablecell::model::cell_to_json_text(*loaded.value));
+    const auto again =
+        cablecell::model::cell_from_json_text(cablecell::model::cell_to_json_text(*loaded.value));
     if (!again.ok()) std::abort();
   } else if (loaded.problems.empty()) {
     std::abort();  // a refusal must say why

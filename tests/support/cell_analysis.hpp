@@ -8,7 +8,9 @@ namespace cablecell::testing {
 
 struct CellAnalysis {
   explicit CellAnalysis(const model::Cell& c)
-      : cell(c), geometry(cell), interference(cell, geometry),
+      : cell(c),
+        geometry(cell),
+        interference(cell, geometry),
         evaluator(geometry, interference, compute::discretise(cell.performance)) {}
   CellAnalysis(const CellAnalysis&) = delete;
   CellAnalysis& operator=(const CellAnalysis&) = delete;

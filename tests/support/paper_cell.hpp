@@ -16,7 +16,8 @@ inline model::Cell paper_cell(bool movable_cranes = false) {
   using namespace model;
   Cell c;
   c.id = movable_cranes ? "paper-2014-movable-cranes" : "paper-2014";
-  c.name = movable_cranes ? "Paper cell, movable cranes (Nguyen et al. 2014)" : "Paper cell (Nguyen et al. 2014)";
+  c.name =
+      movable_cranes ? "Paper cell, movable cranes (Nguyen et al. 2014)" : "Paper cell (Nguyen et al. 2014)";
   c.building.min_corner = Vec3(-11, -8, -0.1);
   c.building.size = Vec3(22, 14, 6.4);
 
@@ -49,11 +50,12 @@ inline model::Cell paper_cell(bool movable_cranes = false) {
     m.travel_min = at_minus_x ? 0.0 : 14.0;
     m.travel_max = at_minus_x ? 8.0 : 22.0;
     const double inward = at_minus_x ? 1.0 : -1.0;
-    m.exit_points = {ExitPoint{id + "-outer", Vec3::Zero()}, ExitPoint{id + "-inner", Vec3(2.0 * inward, 0, 0)}};
+    m.exit_points = {ExitPoint{id + "-outer", Vec3::Zero()},
+                     ExitPoint{id + "-inner", Vec3(2.0 * inward, 0, 0)}};
     return m;
   };
-  c.bases = {base("base-1", "crane-a", true), base("base-2", "crane-a", false), base("base-3", "crane-b", false),
-             base("base-4", "crane-b", true)};
+  c.bases = {base("base-1", "crane-a", true), base("base-2", "crane-a", false),
+             base("base-3", "crane-b", false), base("base-4", "crane-b", true)};
 
   auto parameter = [](std::string id, std::string target, bool at_minus_x, std::string group) {
     Parameter p;
@@ -63,7 +65,8 @@ inline model::Cell paper_cell(bool movable_cranes = false) {
     p.upper = 8;
     p.initial = 3;  // a feasible configuration: the designer opens on it
     p.coupling_group = std::move(group);
-    p.drives = {Drive{Drive::Target::Base, std::move(target), at_minus_x ? 0.0 : 22.0, at_minus_x ? 1.0 : -1.0}};
+    p.drives = {
+        Drive{Drive::Target::Base, std::move(target), at_minus_x ? 0.0 : 22.0, at_minus_x ? 1.0 : -1.0}};
     return p;
   };
   c.parameters = {parameter("r1", "base-1", true, "minus-x"), parameter("r2", "base-2", false, "plus-x"),
@@ -92,14 +95,22 @@ inline model::Cell paper_cell(bool movable_cranes = false) {
   c.platform.shape = BoxShape{Vec3(0, 0, 1), Vec3(2, 2, 2), Vec3::Zero()};
   const Vec3 b1(-0.96, 1.29, -0.01), b2(0.28, -1.29, 2.07), b3(1.28, 0.43, 2.01), b4(-1.22, -0.99, -0.03);
   auto half_turn = [](const Vec3& v) { return Vec3(-v.x(), -v.y(), v.z()); };
-  c.platform.anchors = {{"B1", b1}, {"B2", b2}, {"B3", b3}, {"B4", b4},
-                        {"B5", half_turn(b1)}, {"B6", half_turn(b2)}, {"B7", half_turn(b3)}, {"B8", half_turn(b4)}};
+  c.platform.anchors = {{"B1", b1},
+                        {"B2", b2},
+                        {"B3", b3},
+                        {"B4", b4},
+                        {"B5", half_turn(b1)},
+                        {"B6", half_turn(b2)},
+                        {"B7", half_turn(b3)},
+                        {"B8", half_turn(b4)}};
 
-  c.cable_types = {CableType{"steel-7.5", "Steel cable 7.5 mm", 150e9, 4.3937e-5, 3.3955, 0.0075, 100.0, 31000.0}};
+  c.cable_types = {
+      CableType{"steel-7.5", "Steel cable 7.5 mm", 150e9, 4.3937e-5, 3.3955, 0.0075, 100.0, 31000.0}};
   const char* exits[8] = {"base-1-outer", "base-1-inner", "base-2-outer", "base-2-inner",
                           "base-3-outer", "base-3-inner", "base-4-outer", "base-4-inner"};
   for (int i = 0; i < 8; ++i) {
-    c.cables.push_back(Cable{"cable-" + std::to_string(i + 1), exits[i], "B" + std::to_string(i + 1), "steel-7.5"});
+    c.cables.push_back(
+        Cable{"cable-" + std::to_string(i + 1), exits[i], "B" + std::to_string(i + 1), "steel-7.5"});
   }
 
   auto& p = c.performance;
@@ -120,7 +131,8 @@ inline model::Cell paper_cell(bool movable_cranes = false) {
     v << x, y, z, deg(ax), deg(ay), deg(az);
     return v;
   };
-  t.via_points = {via(-4, 1, 0, 0, 0, 0), via(1, -5, 2, 0, -5, 30), via(0, -2, 2.5, 0, -5, 70), via(4, 3, 0.5, 0, 0, 0)};
+  t.via_points = {via(-4, 1, 0, 0, 0, 0), via(1, -5, 2, 0, -5, 30), via(0, -2, 2.5, 0, -5, 70),
+                  via(4, 3, 0.5, 0, 0, 0)};
   t.max_acceleration = Vec6::Constant(0.7);
   t.time_to_max_velocity = 0.5;
   t.smoothing_time = 0.1;

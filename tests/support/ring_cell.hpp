@@ -14,13 +14,13 @@
 namespace cablecell::testing {
 
 struct RingCellSpec {
-  double height = 5.0;          // H: exit points above the anchors (m)
-  double anchor_radius = 0.5;   // a
-  double twist = 0.3;           // δ (rad)
+  double height = 5.0;         // H: exit points above the anchors (m)
+  double anchor_radius = 0.5;  // a
+  double twist = 0.3;          // δ (rad)
   double mass = 1000.0;
   double tension_min = 10.0;
   double tension_max = 2000.0;
-  double radius_min = 1.0;      // parameter limits for ρ
+  double radius_min = 1.0;  // parameter limits for ρ
   double radius_max = 20.0;
 };
 
@@ -54,7 +54,8 @@ inline model::Cell ring_cell(const RingCellSpec& s = {}) {
     c.bases.push_back(base);
     radius.drives.push_back(Drive{Drive::Target::Base, base.id, 0.0, 1.0});
     const double phi = psi + (i % 2 == 0 ? s.twist : -s.twist);
-    c.platform.anchors.push_back(Anchor{"B" + n, Vec3(s.anchor_radius * std::cos(phi), s.anchor_radius * std::sin(phi), 0)});
+    c.platform.anchors.push_back(
+        Anchor{"B" + n, Vec3(s.anchor_radius * std::cos(phi), s.anchor_radius * std::sin(phi), 0)});
     c.cables.push_back(Cable{"cable-" + n, "exit-" + n, "B" + n, "rope"});
   }
   c.parameters = {radius};
@@ -75,7 +76,7 @@ inline model::Cell ring_cell(const RingCellSpec& s = {}) {
 inline double ring_cell_radius_limit(const RingCellSpec& s) {
   const double g = model::kGravity;
   const double chord = 8.0 * s.tension_max * s.height / (s.mass * g);  // L at sin φ = m g / (8 τ_max)
-  const double d2 = chord * chord - s.height * s.height;                // horizontal distance squared
+  const double d2 = chord * chord - s.height * s.height;               // horizontal distance squared
   // d² = ρ² + a² - 2 ρ a cos δ  →  ρ = a cos δ + sqrt(d² - a² sin² δ)
   const double a = s.anchor_radius;
   return a * std::cos(s.twist) + std::sqrt(d2 - a * a * std::sin(s.twist) * std::sin(s.twist));

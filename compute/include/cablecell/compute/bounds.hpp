@@ -21,9 +21,9 @@ const char* to_string(BoundsStatus status);
 
 struct BoundsOptions {
   model::CableModel cable_model = model::CableModel::Hefty;
-  double step = 0.1;          // dr: the stride of the search (m)
-  double tolerance = 0.001;   // bisection tolerance on each bound (m)
-  bool use_coupling = true;   // the paper's heuristic: move coupled parameters together
+  double step = 0.1;         // dr: the stride of the search (m)
+  double tolerance = 0.001;  // bisection tolerance on each bound (m)
+  bool use_coupling = true;  // the paper's heuristic: move coupled parameters together
   int certification_samples = 64;
   std::uint64_t seed = 2014;  // for the certification samples
 };
@@ -36,8 +36,8 @@ struct BoundsResult {
   // The extreme feasible configurations the search reached (paper eq. 8) before certification;
   // the certified box [lower, upper] lies between them.
   ParameterVector search_lower, search_upper;
-  bool shrunk = false;    // certification found failing points and shrank the box
-  int evaluations = 0;    // full feasibility checks
+  bool shrunk = false;  // certification found failing points and shrank the box
+  int evaluations = 0;  // full feasibility checks
   int certification_points = 0;
   double seconds_upper = 0;  // time to find r_max
   double seconds_total = 0;

@@ -21,17 +21,17 @@ struct OfflineOptions {
 
 struct OfflineResult {
   bool ok = false;
-  std::string message;           // why not, when !ok
-  ParameterVector r_opt;         // minimiser of F over B_r
-  double criterion = 0;          // F(r_opt), eq. 12
-  std::vector<Pose> poses;       // the boundary (equilibrium) poses
-  std::vector<double> f_opt;     // f(r_opt) at each pose (sum of tensions, N)
-  std::vector<double> f_star;    // f(r_k*) at each pose
+  std::string message;                  // why not, when !ok
+  ParameterVector r_opt;                // minimiser of F over B_r
+  double criterion = 0;                 // F(r_opt), eq. 12
+  std::vector<Pose> poses;              // the boundary (equilibrium) poses
+  std::vector<double> f_opt;            // f(r_opt) at each pose (sum of tensions, N)
+  std::vector<double> f_star;           // f(r_k*) at each pose
   std::vector<ParameterVector> r_star;  // per-pose optimum r_k*
-  double f_sum_opt = 0;          // Σ_k f(r_opt)
-  bool on_upper_bounds = false;  // r_opt == r_max within `tolerance` (paper eq. 20)
-  double distance_to_upper = 0;  // max_k |r_opt,k - r_max,k|
-  ParameterVector cross_check_r;   // BOBYQA's answer
+  double f_sum_opt = 0;                 // Σ_k f(r_opt)
+  bool on_upper_bounds = false;         // r_opt == r_max within `tolerance` (paper eq. 20)
+  double distance_to_upper = 0;         // max_k |r_opt,k - r_max,k|
+  ParameterVector cross_check_r;        // BOBYQA's answer
   double cross_check_criterion = 0;
   std::string optimiser_status;  // NLopt's result code for step 2
   int evaluations = 0;           // criterion evaluations, all steps

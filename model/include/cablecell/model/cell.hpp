@@ -74,7 +74,7 @@ struct Building {
 struct Crane {
   std::string id;
   std::string name;
-  Vec3 bridge_origin = Vec3::Zero();  // world position of the bridge's start at p = 0
+  Vec3 bridge_origin = Vec3::Zero();      // world position of the bridge's start at p = 0
   Vec3 bridge_direction = Vec3::UnitX();  // unit, along the bridge
   Vec3 rail_direction = Vec3::UnitY();    // unit, the direction the bridge travels; ⟂ bridge
   double bridge_length = 22.0;
@@ -97,8 +97,8 @@ struct ExitPoint {
 struct MobileBase {
   std::string id;
   std::string name;
-  std::string crane;  // id of the crane it rides on
-  double position = 0.0;   // s when no parameter drives the base
+  std::string crane;        // id of the crane it rides on
+  double position = 0.0;    // s when no parameter drives the base
   double travel_min = 0.0;  // end stops of s on the bridge
   double travel_max = 0.0;
   std::vector<ExitPoint> exit_points;
@@ -124,7 +124,7 @@ struct Parameter {
   std::string name;
   double lower = 0.0;  // limits of r (m)
   double upper = 0.0;
-  double initial = 0.0;  // the value shown when the cell is opened
+  double initial = 0.0;        // the value shown when the cell is opened
   std::string coupling_group;  // parameters in one group move together in the bound heuristic
   std::vector<Drive> drives;
   bool operator==(const Parameter&) const = default;
@@ -141,9 +141,9 @@ struct Anchor {
 struct Platform {
   std::string id = "platform";
   std::string name;
-  double mass = 1.0;                       // kg
-  Vec3 center_of_mass = Vec3::Zero();      // O_pC in the platform frame (the paper's d before R)
-  Mat3 inertia = Mat3::Identity();         // about the centre of mass, platform frame (kg m²)
+  double mass = 1.0;                   // kg
+  Vec3 center_of_mass = Vec3::Zero();  // O_pC in the platform frame (the paper's d before R)
+  Mat3 inertia = Mat3::Identity();     // about the centre of mass, platform frame (kg m²)
   std::vector<Anchor> anchors;
   std::variant<BoxShape, MeshShape> shape = BoxShape{};  // collision shape, platform frame
   bool operator==(const Platform&) const = default;
@@ -152,12 +152,12 @@ struct Platform {
 struct CableType {
   std::string id;
   std::string name;
-  double young_modulus = 150e9;         // E, Pa
-  double area = 4.3937e-5;              // A0, m²
-  double weight_per_length = 3.3955;    // w, N/m
-  double diameter = 0.0075;             // m
-  double tension_min = 100.0;           // N, checked at the platform end
-  double tension_max = 31000.0;         // N, checked at the exit point (winch) end
+  double young_modulus = 150e9;       // E, Pa
+  double area = 4.3937e-5;            // A0, m²
+  double weight_per_length = 3.3955;  // w, N/m
+  double diameter = 0.0075;           // m
+  double tension_min = 100.0;         // N, checked at the platform end
+  double tension_max = 31000.0;       // N, checked at the exit point (winch) end
   bool operator==(const CableType&) const = default;
 };
 
@@ -184,10 +184,10 @@ struct Range {
 
 // The required performance: every combination of the discretised values must be feasible.
 struct PerformanceSet {
-  Range x, y, z;                    // platform position (m)
-  Range theta_x, theta_y, theta_z;  // orientation (rad), R = Rz·Ry·Rx
-  Range acc_x, acc_y, acc_z;        // linear acceleration (m/s²)
-  Range alpha_x, alpha_y, alpha_z;  // angular acceleration (rad/s²)
+  Range x, y, z;                         // platform position (m)
+  Range theta_x, theta_y, theta_z;       // orientation (rad), R = Rz·Ry·Rx
+  Range acc_x, acc_y, acc_z;             // linear acceleration (m/s²)
+  Range alpha_x, alpha_y, alpha_z;       // angular acceleration (rad/s²)
   Vec3 angular_velocity = Vec3::Zero();  // rad/s, the same for every case
   Vec6 external_wrench = Vec6::Zero();   // (F, M) applied to the platform at O_p, world frame
   bool operator==(const PerformanceSet&) const = default;
@@ -204,7 +204,7 @@ struct Trajectory {
   double time_to_max_velocity = 0.5;            // s; v_max = a_max · this (paper's t_vmax)
   double smoothing_time = 0.1;                  // s; ramp of the acceleration steps (0: none)
   double sample_time = 0.01;                    // s
-  bool blend = false;  // false: stop at every via point
+  bool blend = false;                           // false: stop at every via point
   bool operator==(const Trajectory&) const = default;
 };
 
@@ -213,10 +213,10 @@ enum class EnergyMode { Absolute, Motoring, Regenerative };
 
 struct AnalysisSettings {
   CableModel cable_model = CableModel::Hefty;
-  double bound_step = 0.1;          // dr of the bound search (m)
-  double bound_tolerance = 0.001;   // bisection tolerance on the bounds (m)
-  double online_step = 0.005;       // Δr per sample (m)
-  int online_iterations = 3;        // optimiser iterations per online sample
+  double bound_step = 0.1;         // dr of the bound search (m)
+  double bound_tolerance = 0.001;  // bisection tolerance on the bounds (m)
+  double online_step = 0.005;      // Δr per sample (m)
+  int online_iterations = 3;       // optimiser iterations per online sample
   int offline_max_evaluations = 2000;
   double cable_clearance = 0.0;     // extra distance between cables beyond their radii (m)
   double obstacle_clearance = 0.0;  // extra distance to obstacles and the platform (m)

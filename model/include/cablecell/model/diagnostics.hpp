@@ -9,9 +9,9 @@
 namespace cablecell::model {
 
 struct Problem {
-  std::string pointer;   // JSON pointer, e.g. "/platform/mass"
-  std::string value;     // the offending value as text ("" when missing)
-  std::string message;   // what was expected, in words
+  std::string pointer;                          // JSON pointer, e.g. "/platform/mass"
+  std::string value;                            // the offending value as text ("" when missing)
+  std::string message;                          // what was expected, in words
   [[nodiscard]] std::string to_string() const;  // "/platform/mass: -3 — must be > 0"
 };
 
