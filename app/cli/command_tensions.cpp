@@ -140,10 +140,8 @@ Command make_tensions_command() {
   return Command{"tensions",
                  "CELL.json --pose x,y,z,θx,θy,θz [--r r1,...,rp] [options]",
                  "The tension distribution of one configuration at one pose: feasible or not, the tension of "
-                 "every cable at "
-                 "both ends, exit points and anchors in the world, chord and unstrained lengths, the wrench "
-                 "matrix and the "
-                 "required wrench. Angles in degrees.",
+                 "every cable at both ends, exit points and anchors in the world, chord and unstrained "
+                 "lengths, the wrench matrix and the required wrench. Angles in degrees.",
                  {example_option(),
                   {"--r", "r1,...,rp", "the configuration (m); default: the cell's initial values"},
                   {"--pose", "x,y,z,θx,θy,θz", "platform pose (m, degrees)"},
