@@ -15,6 +15,10 @@ OptionSpec example_option() {
   return {"--example", "NAME", "use a bundled example cell instead of CELL.json"};
 }
 
+OptionSpec configuration_option() {
+  return {"--r", "r1,...,rp", "the configuration (m); default: the cell's initial values"};
+}
+
 std::optional<LoadedCell> cell_from_arguments(const Arguments& args, Context& ctx) {
   if (const auto name = args.value("--example")) {
     if (!args.positional.empty()) {

@@ -28,6 +28,8 @@ struct LoadedCell {
 // CELL.json from the first positional argument, or the embedded example named by --example.
 std::optional<LoadedCell> cell_from_arguments(const Arguments& args, Context& ctx);
 OptionSpec example_option();
+// --r, for the commands that take one configuration.
+OptionSpec configuration_option();
 
 // The compute objects every analysis command needs, built once from the cell. Not movable:
 // the evaluator refers to the geometry and the interference checker.

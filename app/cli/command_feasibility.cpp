@@ -116,7 +116,7 @@ Command make_feasibility_command() {
       "Checks one configuration over the whole discretised performance set: wrench feasibility of every "
       "case and interference at every pose, with counts, failing cases and margins.",
       {example_option(),
-       {"--r", "r1,...,rp", "the configuration (m); default: the cell's initial values"},
+       configuration_option(),
        {"--model", "straight|hefty|catenary", "cable model; default: the cell's"},
        {"--no-interference", "", "check the tension limits only"},
        {"--json", "", "print JSON (fields in docs/cli.md)"}},

@@ -143,7 +143,7 @@ Command make_tensions_command() {
                  "every cable at both ends, exit points and anchors in the world, chord and unstrained "
                  "lengths, the wrench matrix and the required wrench. Angles in degrees.",
                  {example_option(),
-                  {"--r", "r1,...,rp", "the configuration (m); default: the cell's initial values"},
+                  configuration_option(),
                   {"--pose", "x,y,z,θx,θy,θz", "platform pose (m, degrees)"},
                   {"--acc", "ax,ay,az", "linear acceleration (m/s²)"},
                   {"--alpha", "αx,αy,αz", "angular acceleration (rad/s²)"},
