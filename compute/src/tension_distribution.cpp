@@ -217,6 +217,7 @@ void build_lines(const Vec2* rows, int m, LineSet& set) {
     order[static_cast<std::size_t>(-(before[0] + before[1]))] = i;
   }
   set.count = 2 * n;
+  set.cable_lines = 0;
   const auto box_slot = static_cast<std::int8_t>(2 * m);
   for (int k = 0; k < n; ++k) {
     const Item& it = items[static_cast<std::size_t>(order[static_cast<std::size_t>(k)])];
@@ -227,6 +228,7 @@ void build_lines(const Vec2* rows, int m, LineSet& set) {
     const std::int8_t second = it.cable < 0 ? box_slot : (it.upper ? below : above);
     set.lines[static_cast<std::size_t>(k)] = BoundLine{it.direction, cable, first, it.upper};
     set.lines[static_cast<std::size_t>(k + n)] = BoundLine{-it.direction, cable, second, !it.upper};
+    if (it.cable >= 0) set.cable_lines |= (std::uint64_t{1} << k) | (std::uint64_t{1} << (k + n));
   }
 }
 
@@ -311,19 +313,11 @@ inline Vec2 meet(const BoundLine& a, double ca, const BoundLine& b, double cb) {
               (a.normal.x() * cb - b.normal.x() * ca) * inverse);
 }
 
-// The edge walk: lines in angular order, each new line trims the chain of edges from both ends
-// (half-plane intersection with presorted normals). O(number of lines) per wrench.
-bool walk(const LineSet& set, const double* offset, const Extent& extent, WalkResult& out) {
-  const double eps = 1e-12 * extent.box;
-  // Only the lines that can cut the polygon (they keep their angular order); the two strips of
-  // the parallelogram always stay, so what is left is still bounded.
-  const double reach = extent.radius * (1 + 1e-9) + eps;
-  std::array<int, kMaxLines> near;
-  int near_count = 0;
-  for (int k = 0; k < set.count; ++k) {
-    near[static_cast<std::size_t>(near_count)] = k;
-    near_count += static_cast<int>(offset[k] <= reach);
-  }
+// The edge walk over the lines near[0 .. near_count) (increasing indices: angular order), within
+// eps: each new line trims the chain of edges from both ends (half-plane intersection with
+// presorted normals). O(number of lines) per wrench.
+bool walk_lines(const LineSet& set, const int* near, int near_count, const double* offset, double eps,
+                WalkResult& out) {
   std::array<int, kMaxLines> dq;
   // corner[j]: where chain lines dq[j] and dq[j + 1] meet, computed once when dq[j + 1] is pushed
   // (each is tested against several later lines).
@@ -333,7 +327,7 @@ bool walk(const LineSet& set, const double* offset, const Extent& extent, WalkRe
   auto outside = [&](int k, const Vec2& p) { return line(k).normal.dot(p) > offset[k] + eps; };
   auto at = [](auto& array, int j) -> auto& { return array[static_cast<std::size_t>(j)]; };
   for (int index = 0; index < near_count; ++index) {
-    const int k = near[static_cast<std::size_t>(index)];
+    const int k = near[index];
     while (tail - head > 1 && outside(k, at(corner, tail - 2))) --tail;
     while (tail - head > 1 && outside(k, at(corner, head))) ++head;
     if (tail - head > 0) {
@@ -366,6 +360,21 @@ bool walk(const LineSet& set, const double* offset, const Extent& extent, WalkRe
   const int last = at(dq, tail - 1), first = at(dq, head);
   at(out.vertex, out.count - 1) = meet(line(last), offset[last], line(first), offset[first]);
   return true;
+}
+
+// The edge walk over every line that can cut the polygon.
+bool walk(const LineSet& set, const double* offset, const Extent& extent, WalkResult& out) {
+  const double eps = 1e-12 * extent.box;
+  // Only the lines that can cut the polygon (they keep their angular order); the two strips of
+  // the parallelogram always stay, so what is left is still bounded.
+  const double reach = extent.radius * (1 + 1e-9) + eps;
+  std::array<int, kMaxLines> near;
+  int near_count = 0;
+  for (int k = 0; k < set.count; ++k) {
+    near[static_cast<std::size_t>(near_count)] = k;
+    near_count += static_cast<int>(offset[k] <= reach);
+  }
+  return walk_lines(set, near.data(), near_count, offset, eps, out);
 }
 
 }  // namespace
@@ -422,6 +431,40 @@ struct HintAccess {
     ++hint.misses_;
     return false;
   }
+  // After a miss, the walk over fewer lines: the most recent cycle's edges and the cable lines that
+  // cut its polygon (those failing their check). Its polygon contains the feasible one, and is that
+  // polygon when no other line cuts it; the cycle found is proven like a remembered one, so the
+  // answer is still the walk's. A proven cycle becomes the most recent. False (and the full walk
+  // decides) when there is no cycle to start from or the proof fails.
+  static bool repair(PolygonHint& hint, std::uint64_t solver, const LineSet& set, const double* slot,
+                     const double* offset, double eps, WalkResult& out) {
+    if (hint.solver_ != solver || hint.cycles_ == 0) return false;
+    const Cycle& recent = hint.cycle_[static_cast<std::size_t>(hint.order_[0])];
+    std::uint32_t lines = recent.edges;
+    const PolygonHint::Check* check = recent.check.data();
+    for (int j = 0; j < recent.count; ++j) {
+      const PolygonHint::Corner& k = recent.corner[static_cast<std::size_t>(j)];
+      const double ca = slot[k.slot_a], cb = slot[k.slot_b];
+      const Lanes v = (Lanes{ca, ca} * load_lanes(k.from_a) + Lanes{cb, cb} * load_lanes(k.from_b)) *
+                      Lanes{k.inverse, k.inverse};
+      for (const PolygonHint::Check* const end = check + k.checks; check != end; ++check) {
+        if (!(lane_sum(load_lanes(check->normal) * v) <= slot[check->slot] + eps)) lines |= bit(check->line);
+      }
+    }
+    std::array<int, kMaxLines> near;
+    int near_count = 0;
+    for (; lines != 0; lines &= lines - 1)
+      near[static_cast<std::size_t>(near_count++)] = __builtin_ctz(lines);
+    WalkResult walked;
+    if (!walk_lines(set, near.data(), near_count, offset, eps, walked)) return false;
+    if (!build(set, walked.edge.data(), walked.count, spare(hint)) || !polygon(spare(hint), slot, eps, out)) {
+      drop_spare(hint);
+      return false;
+    }
+    install(hint);
+    ++hint.repairs_;
+    return true;
+  }
   // Remembers a walk's cycle as the most recent, in place of the least recent.
   static void keep(PolygonHint& hint, std::uint64_t solver, const LineSet& set, const WalkResult& w) {
     adopt(hint, solver);
@@ -461,8 +504,9 @@ struct HintAccess {
   // left of the one before by less than π (a positive crossing), once around.
   static bool build(const LineSet& set, const int* edge, int count, Cycle& cycle) {
     auto line = [&](int k) -> const BoundLine& { return set.lines[static_cast<std::size_t>(k)]; };
-    if (count < 3 || count > PolygonHint::kLines) return false;
+    if (count < 3 || count > PolygonHint::kLines || set.count > PolygonHint::kLines) return false;
     cycle.binding_mask = 0;
+    cycle.edges = 0;
     for (int j = 0; j < count; ++j) {
       const int a_line = edge[j], b_line = edge[j + 1 < count ? j + 1 : 0];
       if (j + 1 < count && !(a_line < b_line)) return false;
@@ -471,6 +515,7 @@ struct HintAccess {
       const double crossing = cross2(a.normal, b.normal);
       if (a.cable < 0 || !(crossing > 0)) return false;
       cycle.binding_mask |= bit(a.cable);
+      cycle.edges |= bit(a_line);
       cycle.corner[static_cast<std::size_t>(j)] = PolygonHint::Corner{{b.normal.y(), -b.normal.x()},
                                                                       {-a.normal.y(), a.normal.x()},
                                                                       1.0 / crossing,
@@ -481,25 +526,25 @@ struct HintAccess {
     cycle.count = static_cast<std::int8_t>(count);
     // Each cable line that is no edge is checked at the vertex whose edges bracket it in angle;
     // lines before the first edge or after the last are bracketed by the closing vertex. Listed by
-    // vertex, the order the checks run in: in line order the vertices only grow, except for the
-    // closing vertex's lines, which go last.
-    std::array<PolygonHint::Check, 2 * 8> closing;
-    int next = 0, vertex = count - 1, checks = 0, closing_count = 0;
-    for (int k = 0; k < set.count; ++k) {
-      const bool is_edge = next < count && edge[next] == k;
-      while (next < count && edge[next] <= k) vertex = next++;
-      if (is_edge || line(k).cable < 0) continue;
-      const PolygonHint::Check check{{line(k).normal.x(), line(k).normal.y()}, line(k).source};
-      if (vertex == count - 1) {
-        closing[static_cast<std::size_t>(closing_count++)] = check;
-      } else {
-        cycle.check[static_cast<std::size_t>(checks++)] = check;
-        ++cycle.corner[static_cast<std::size_t>(vertex)].checks;
+    // vertex, the order the checks run in, the closing vertex's last.
+    const auto others = static_cast<std::uint32_t>(set.cable_lines) & ~cycle.edges;
+    int checks = 0;
+    auto add = [&](std::uint32_t lines) {
+      const int first = checks;
+      for (; lines != 0; lines &= lines - 1) {
+        const int k = __builtin_ctz(lines);
+        cycle.check[static_cast<std::size_t>(checks++)] = PolygonHint::Check{
+            {line(k).normal.x(), line(k).normal.y()}, line(k).source, static_cast<std::int8_t>(k)};
       }
-    }
-    for (int q = 0; q < closing_count; ++q)
-      cycle.check[static_cast<std::size_t>(checks++)] = closing[static_cast<std::size_t>(q)];
-    cycle.corner[static_cast<std::size_t>(count - 1)].checks = static_cast<std::int8_t>(closing_count);
+      return static_cast<std::int8_t>(checks - first);
+    };
+    auto above = [](int k) { return ~((std::uint32_t{2} << k) - 1); };  // the lines after line k
+    auto below = [](int k) { return (std::uint32_t{1} << k) - 1; };     // the lines before line k
+    for (int j = 0; j + 1 < count; ++j)
+      cycle.corner[static_cast<std::size_t>(j)].checks = add(others & above(edge[j]) & below(edge[j + 1]));
+    const std::int8_t before_first = add(others & below(edge[0]));
+    cycle.corner[static_cast<std::size_t>(count - 1)].checks =
+        static_cast<std::int8_t>(before_first + add(others & above(edge[count - 1])));
     cycle.checks = static_cast<std::int8_t>(checks);
     return true;
   }
@@ -513,13 +558,16 @@ namespace {
 // walk is needed and fill_slots() left it out.
 bool hinted_walk(const LineSet& set, std::uint64_t solver, const double* lower, const double* upper,
                  const double* slot, Extent& extent, PolygonHint* hint, WalkResult& w, bool tried = false) {
+  std::array<double, kMaxLines> offset{};
   if (hint != nullptr) {
     const double eps = 1e-12 * extent.box;  // walk()'s tolerance
     if (!tried && detail::HintAccess::polygon(*hint, solver, slot, eps, w)) return true;
+    gather_offsets(set, slot, offset.data());
+    if (detail::HintAccess::repair(*hint, solver, set, slot, offset.data(), eps, w)) return true;
     extent.radius = parallelogram_radius(set, lower, upper, 0.0);
+  } else {
+    gather_offsets(set, slot, offset.data());
   }
-  std::array<double, kMaxLines> offset{};
-  gather_offsets(set, slot, offset.data());
   const bool found = walk(set, offset.data(), extent, w);
   if (!found) return false;
   w.binding_mask = 0;

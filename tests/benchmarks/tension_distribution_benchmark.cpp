@@ -170,12 +170,13 @@ void BM_PoseSequence(benchmark::State& state) {
   std::size_t k = 0;
   PolygonHint hint;
   PolygonHint* const use = Warm ? &hint : nullptr;
-  std::uint64_t hits = 0, solves = 0;
+  std::uint64_t hits = 0, solves = 0, repairs = 0;
   for (auto _ : state) {
     const Case& c = f.cases[k];
     if (k % 64 == 0) {
       hits += hint.hits();
       solves += hint.hits() + hint.misses();
+      repairs += hint.repairs();
       hint = PolygonHint();
     }
     const TensionSolver& solver = solvers[static_cast<std::size_t>(c.pose)];
@@ -186,9 +187,13 @@ void BM_PoseSequence(benchmark::State& state) {
     }
     k = (k + 1) % f.cases.size();
   }
-  if (Warm)
+  if (Warm) {
     state.counters["hit_rate"] =
         static_cast<double>(hits) / static_cast<double>(std::max<std::uint64_t>(solves, 1));
+    // The misses decided by the shorter walk from the most recent cycle.
+    state.counters["repair_rate"] =
+        static_cast<double>(repairs) / static_cast<double>(std::max<std::uint64_t>(solves - hits, 1));
+  }
 }
 BENCHMARK(BM_PoseSequence<false, true>)->Name("BM_SolvePerWrenchHinted");
 BENCHMARK(BM_PoseSequence<true, true>)->Name("BM_SummarisePerWrenchHinted");

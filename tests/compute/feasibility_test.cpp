@@ -111,7 +111,7 @@ TEST(Feasibility, ReportShortcutsMatchRequiredWrenchAndSolveBitForBit) {
   testing::CellAnalysis s(testing::paper_cell());
   const auto& cases = s.evaluator.cases();
   int infeasible = 0, compared = 0;
-  std::uint64_t hits = 0;
+  std::uint64_t hits = 0, misses = 0, repairs = 0;
   for (const double v : {3.0, 7.5, 9.0}) {
     const ParameterVector r = testing::parameters({v, v, v, v});
     for (const Pose& pose : cases.poses) {
@@ -145,12 +145,20 @@ TEST(Feasibility, ReportShortcutsMatchRequiredWrenchAndSolveBitForBit) {
         infeasible += d.feasible() ? 0 : 1;
         ++compared;
       }
-      if (v == 3.0) hits += summary_hint.hits();  // every case feasible there
+      if (v == 3.0) {  // every case feasible there
+        hits += summary_hint.hits();
+        misses += summary_hint.misses();
+        repairs += summary_hint.repairs();
+      }
     }
   }
   EXPECT_EQ(compared, 3 * 9216);
   // The warm start decides most feasible cases: the walk runs only for polygons not seen lately.
   EXPECT_GT(hits, 9 * 9216 / 10) << hits;
+  // Most misses are decided by the shorter walk from the pose's most recent cycle (453 of 597); a
+  // pose's first wrench, with an empty hint, always needs the whole walk.
+  EXPECT_GT(repairs, misses / 2) << repairs << " of " << misses;
+  EXPECT_LE(repairs, misses - cases.poses.size());
   EXPECT_GT(infeasible, 0);  // the fall-backs to solve() were exercised too
 }
 

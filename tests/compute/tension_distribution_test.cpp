@@ -305,7 +305,7 @@ TEST(TensionSolver, PolygonHintGivesTheColdAnswer) {
   std::uniform_real_distribution<double> u(-1.0, 1.0), v(0.0, 1.0);
   PolygonHint foreign;
   int compared = 0, feasible = 0, exact = 0;
-  std::uint64_t hits = 0;
+  std::uint64_t hits = 0, misses = 0, repairs = 0;
   for (int cell = 0; cell < 300; ++cell) {
     RandomCase base = random_case(rng, 8, 1.0);
     TensionSolver solver;
@@ -338,11 +338,17 @@ TEST(TensionSolver, PolygonHintGivesTheColdAnswer) {
       ++compared;
     }
     hits += hint.hits();
+    misses += hint.misses();
+    repairs += hint.repairs();
     foreign = hint;
   }
   EXPECT_GT(feasible, compared / 2);
   EXPECT_LT(feasible, compared);
   EXPECT_GT(hits, static_cast<std::uint64_t>(feasible));  // both warm calls per case mostly hit
+  // Some misses were decided by the shorter walk from the most recent cycle, the rest by the whole
+  // walk, and both were compared above (398 of 14 888 here: an infeasible case misses on every call
+  // and has no polygon to repair).
+  EXPECT_GT(repairs, misses / 100) << repairs << " of " << misses;
   EXPECT_GT(exact, compared * 99 / 100) << exact << " of " << compared;  // unless a line grazes a vertex
 }
 

@@ -83,13 +83,16 @@ struct BoundLines {
   double box_gain = 0;                     // || [n_a; n_b]⁻¹ ||_∞
   std::array<double, 4> box_inverse{};     // [n_a; n_b]⁻¹, row-major
   std::array<double, kMaxCables> scale{};  // 1 / |n_i| of each cable (0 when constant)
+  std::uint64_t cable_lines = 0;           // bit k: line k bounds a cable's tension (not the box)
 };
 }  // namespace detail
 
 // Warm start for the m = n + 2 walk at one pose: the edge cycles of the last few polygons found,
 // most recent first. The next wrench's polygon usually has one of them (on the paper cell's
 // acceleration cases: the previous one 61 % of the time, one of the last four 92 %), and proving
-// that takes one dot product per bound line instead of a walk. A cycle keeps what the proof needs
+// that takes one dot product per bound line instead of a walk. When none does, the walk first runs
+// over the most recent cycle's edges and the lines that cut its polygon (three misses in four on
+// the paper cell), and a cycle found that way is proven the same way. A cycle keeps what the proof needs
 // of the pose's lines (normals, the reciprocals of their crossings), so it only holds for the
 // factorisation it came from: given to another solver, or after factor(), the hint starts empty.
 // The answer never depends on the hint: edges that do not form the polygon are rejected and the
@@ -102,6 +105,9 @@ class PolygonHint {
   // How many solves a remembered cycle decided (hits) and how many needed the walk (misses).
   [[nodiscard]] std::uint32_t hits() const { return hits_; }
   [[nodiscard]] std::uint32_t misses() const { return misses_; }
+  // Of the misses, how many a shorter walk decided: over the most recent cycle's edges and the
+  // lines that cut its polygon, instead of every line.
+  [[nodiscard]] std::uint32_t repairs() const { return repairs_; }
 
  private:
   friend struct detail::HintAccess;
@@ -120,11 +126,13 @@ class PolygonHint {
   struct Check {
     alignas(16) double normal[2];
     std::int8_t slot;
+    std::int8_t line;  // its index in the pose's lines
   };
   struct Cycle {
     std::array<Corner, kLines> corner;
     std::array<Check, 2 * 8> check;  // by vertex: tested as soon as their vertex is known
     std::uint32_t binding_mask;      // the cables whose lines are edges
+    std::uint32_t edges;             // bit k: line k is an edge
     std::int8_t count;               // edges (>= 3)
     std::int8_t checks;              // entries of check
   };
@@ -134,6 +142,7 @@ class PolygonHint {
   std::uint64_t solver_ = 0;  // TensionSolver::factor() call the cycles belong to
   std::uint32_t hits_ = 0;
   std::uint32_t misses_ = 0;
+  std::uint32_t repairs_ = 0;
 };
 
 // W factored once per pose, then solved for many wrenches (the 64 acceleration cases of a pose).
