@@ -13,7 +13,8 @@ namespace cablecell::testing {
 
 class QtApplicationEnvironment : public ::testing::Environment {
  public:
-  explicit QtApplicationEnvironment(QString application_name) : application_name_(std::move(application_name)) {}
+  explicit QtApplicationEnvironment(QString application_name)
+      : application_name_(std::move(application_name)) {}
   void SetUp() override {
     QStandardPaths::setTestModeEnabled(true);
     QApplication::setOrganizationName(QStringLiteral("CablecellTests"));

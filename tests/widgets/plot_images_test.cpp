@@ -47,8 +47,8 @@ TEST(PlotImages, ReportPlotsRenderAsTheyLookInABrowser) {
     const double pixels = static_cast<double>(image.width()) * image.height();
     EXPECT_GT(static_cast<double>(white) / pixels, 0.7) << name;  // the page and the plot box are white
     EXPECT_LT(static_cast<double>(dark) / pixels, 0.05) << name;  // text, ticks and frames only
-    EXPECT_GT(dark, 2000) << name;           // ... but they are there
-    EXPECT_GT(first_series, 1000) << name;   // the first curve is drawn in its colour
+    EXPECT_GT(dark, 2000) << name;                                // ... but they are there
+    EXPECT_GT(first_series, 1000) << name;                        // the first curve is drawn in its colour
   }
   std::string error;
   EXPECT_FALSE(svg_to_png("<svg", std::filesystem::path(dir.filePath("bad.png").toStdString()), &error));
