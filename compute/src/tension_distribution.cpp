@@ -553,9 +553,10 @@ struct HintAccess {
 
 namespace {
 
-// The walk's polygon for the offsets by slot (fill_slots()), from the hint when one of its cycles
-// still forms it (unless `tried`: the caller has tried them). The radius is computed here when the
-// walk is needed and fill_slots() left it out.
+// The walk's polygon for the offsets by slot (fill_slots()). With a hint: from one of its cycles
+// when one still forms it (unless `tried`: the caller has tried them), else from the shorter walk
+// of HintAccess::repair(), else from the whole walk, whose cycle the hint keeps. The radius is
+// computed here when the whole walk is needed and fill_slots() left it out.
 bool hinted_walk(const LineSet& set, std::uint64_t solver, const double* lower, const double* upper,
                  const double* slot, Extent& extent, PolygonHint* hint, WalkResult& w, bool tried = false) {
   std::array<double, kMaxLines> offset{};
@@ -616,7 +617,7 @@ struct PlaneView {
 template <int M>
 TensionDistribution polygon_solve(const LineSet& set, const CableVector& particular, PlaneView basis,
                                   const CableVector& tmin, const CableVector& tmax,
-                                  PolygonHint* hint = nullptr, std::uint64_t solver = 0, bool tried = false) {
+                                  PolygonHint* hint = nullptr, std::uint64_t solver = 0) {
   const int m = M > 0 ? M : static_cast<int>(particular.size());
   const double tol = kTensionTolerance * limit_scale(tmin, tmax);
   std::array<double, kMaxCables> lower, upper;
@@ -637,7 +638,7 @@ TensionDistribution polygon_solve(const LineSet& set, const CableVector& particu
 
   std::array<double, 2 * kMaxCables + 1> slot;
   if (fill_slots(set, lower.data(), upper.data(), m, 0.0, slot.data(), extent, hint == nullptr) &&
-      hinted_walk(set, solver, lower.data(), upper.data(), slot.data(), extent, hint, w, tried)) {
+      hinted_walk(set, solver, lower.data(), upper.data(), slot.data(), extent, hint, w)) {
     double area = 0;
     const Vec2 c = detail::area_centroid(w.vertex.data(), w.count, area);
     tension_at(c);
@@ -741,12 +742,12 @@ void particular_solution(const double* pinv, int runtime_m, const Vec6& f, doubl
   }
 }
 
-// solve()'s first path for 8 cables with a hint: a remembered cycle forms the polygon and its
-// centroid meets the limits. The same arithmetic as fill_slots(), hinted_walk() and
-// polygon_solve(), two cables at a time, so the answer is theirs bit for bit. Returns false (the
-// hint has counted a miss, `tried`) when no cycle forms the polygon or the centroid misses the
-// limits, and before trying (`tried` false) when a cable is constant or an input is unusable:
-// polygon_solve() then decides, without trying the cycles again.
+// solve()'s first path for 8 cables with a hint: the polygon from a remembered cycle or, after a
+// miss, from the walk (hinted_walk(), which keeps the new cycle), and a centroid that meets the
+// limits. The same arithmetic as fill_slots() and polygon_solve(), two cables at a time, so the
+// answer is theirs bit for bit. Returns false when the polygon is empty or its centroid misses
+// the limits (`tried`: the hint has counted the miss), and before trying (`tried` false) when a
+// cable is constant or an input is unusable: polygon_solve() then decides, without the hint.
 struct HintedAnswer {
   bool tried = false;  // the hint's cycles were tried (and counted)
   WalkResult w;
@@ -794,7 +795,12 @@ bool hinted_eight_cables(const LineSet& set, std::uint64_t solver, const double*
   slot[2 * m] = box;
   out.tried = true;
   const double eps = 1e-12 * box;  // walk()'s tolerance
-  if (!detail::HintAccess::polygon(hint, solver, slot.data(), eps, out.w)) return false;
+  if (!detail::HintAccess::polygon(hint, solver, slot.data(), eps, out.w)) {
+    Extent extent;  // the radius is computed by hinted_walk() if the whole walk runs
+    extent.box = box;
+    if (!hinted_walk(set, solver, lower.data(), upper.data(), slot.data(), extent, &hint, out.w, true))
+      return false;
+  }
   const Vec2 c = detail::area_centroid(out.w.vertex.data(), out.w.count, out.area);
   const Lanes cx{c.x(), c.x()}, cy{c.y(), c.y()};
   Lanes margin{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
@@ -811,13 +817,13 @@ bool hinted_eight_cables(const LineSet& set, std::uint64_t solver, const double*
   return !(out.margin < -tolerance);
 }
 
-// The 8-cable solve after the hinted path: τ_p, then the walk (the hint's cycles unless `tried`).
+// The 8-cable solve when the hinted path did not answer: τ_p, then the walk.
 TensionDistribution walked_eight_cables(const LineSet& set, std::uint64_t solver, const double* pinv,
                                         const double* basis, const Vec6& f, const CableVector& tmin,
-                                        const CableVector& tmax, PolygonHint* hint, bool tried) {
+                                        const CableVector& tmax, PolygonHint* hint) {
   CableVector particular(8);
   particular_solution<8>(pinv, 8, f, particular.data());
-  return polygon_solve<8>(set, particular, PlaneView{basis, 8}, tmin, tmax, hint, solver, tried);
+  return polygon_solve<8>(set, particular, PlaneView{basis, 8}, tmin, tmax, hint, solver);
 }
 
 // Built in place in the caller's return value (a prvalue: no copy of the 700-byte result).
@@ -1858,15 +1864,16 @@ bool TensionSolver::factor(const WrenchMatrix& w) {
 
 TensionDistribution TensionSolver::solve(const Vec6& wrench, const CableVector& tension_min,
                                          const CableVector& tension_max, PolygonHint* hint) const {
-  // m = 8 (the only cable count with a 2-D null space) from a remembered polygon; it checks the
-  // inputs itself and leaves anything it does not decide to the code below.
-  bool tried = false;
+  // m = 8 (the only cable count with a 2-D null space) from a remembered polygon or the walk; it
+  // checks the inputs itself and leaves anything it does not decide to the code below (with the
+  // hint only if it did not use it: the answer is the same without).
+  PolygonHint* walk_hint = hint;
   if (null_dimension_ == 2 && full_rank_ && hint != nullptr) {
     HintedAnswer answer;
     if (hinted_eight_cables(lines_, id_, pseudo_inverse_.data(), null_basis_.data(), wrench, tension_min,
                             tension_max, *hint, answer))
       return feasible_distribution(answer);
-    tried = answer.tried;
+    if (answer.tried) walk_hint = nullptr;
   }
   check_inputs(cable_count_, wrench, tension_min, tension_max);
   if (!full_rank_) {
@@ -1878,7 +1885,7 @@ TensionDistribution TensionSolver::solve(const Vec6& wrench, const CableVector& 
   }
   if (null_dimension_ == 2) {
     return walked_eight_cables(lines_, id_, pseudo_inverse_.data(), null_basis_.data(), wrench, tension_min,
-                               tension_max, hint, tried);
+                               tension_max, walk_hint);
   }
   CableVector particular(cable_count_);
   particular_solution<0>(pseudo_inverse_.data(), cable_count_, wrench, particular.data());
@@ -1899,7 +1906,8 @@ TensionSummary TensionSolver::summarise(const Vec6& wrench, const CableVector& t
       return TensionSummary{TensionStatus::Feasible, 0, answer.margin};
     check_inputs(cable_count_, wrench, tension_min, tension_max);
     const TensionDistribution d = walked_eight_cables(lines_, id_, pseudo_inverse_.data(), null_basis_.data(),
-                                                      wrench, tension_min, tension_max, hint, answer.tried);
+                                                      wrench, tension_min, tension_max,
+                                                      answer.tried ? nullptr : hint);
     return TensionSummary{d.status, d.conflict_mask, d.margin};
   }
   check_inputs(cable_count_, wrench, tension_min, tension_max);
