@@ -1905,9 +1905,9 @@ TensionSummary TensionSolver::summarise(const Vec6& wrench, const CableVector& t
                             tension_max, *hint, answer))
       return TensionSummary{TensionStatus::Feasible, 0, answer.margin};
     check_inputs(cable_count_, wrench, tension_min, tension_max);
-    const TensionDistribution d = walked_eight_cables(lines_, id_, pseudo_inverse_.data(), null_basis_.data(),
-                                                      wrench, tension_min, tension_max,
-                                                      answer.tried ? nullptr : hint);
+    const TensionDistribution d =
+        walked_eight_cables(lines_, id_, pseudo_inverse_.data(), null_basis_.data(), wrench, tension_min,
+                            tension_max, answer.tried ? nullptr : hint);
     return TensionSummary{d.status, d.conflict_mask, d.margin};
   }
   check_inputs(cable_count_, wrench, tension_min, tension_max);
