@@ -390,6 +390,16 @@ struct HintAccess {
   // polygon is bounded; the edges' own lines hold by construction and the box lines lie outside
   // every strip. Then the polygon is the intersection of all the half-planes, which is what the
   // walk computes. Vertices are computed as meet() does, so a hit is bit for bit the walk's answer.
+  // Vertex k of a cycle: meet()'s arithmetic, two lanes at a time.
+  static Lanes vertex(const PolygonHint::Corner& k, const double* slot) {
+    const double ca = slot[k.slot_a], cb = slot[k.slot_b];
+    return (Lanes{ca, ca} * load_lanes(k.from_a) + Lanes{cb, cb} * load_lanes(k.from_b)) *
+           Lanes{k.inverse, k.inverse};
+  }
+  // The check's line holds at vertex v within the walk's tolerance (false for NaN).
+  static bool holds(const PolygonHint::Check& check, Lanes v, const double* slot, double eps) {
+    return lane_sum(load_lanes(check.normal) * v) <= slot[check.slot] + eps;
+  }
   static bool polygon(const Cycle& cycle, const double* slot, double eps, WalkResult& out) {
     const int c = cycle.count;
     // Vertex by vertex, each edge and check as soon as its vertices are known: a wrong cycle
@@ -398,13 +408,11 @@ struct HintAccess {
     Lanes previous{};
     for (int j = 0; j < c; ++j) {
       const PolygonHint::Corner& k = cycle.corner[static_cast<std::size_t>(j)];
-      const double ca = slot[k.slot_a], cb = slot[k.slot_b];
-      const Lanes v = (Lanes{ca, ca} * load_lanes(k.from_a) + Lanes{cb, cb} * load_lanes(k.from_b)) *
-                      Lanes{k.inverse, k.inverse};
+      const Lanes v = vertex(k, slot);
       store_lanes(v, out.vertex[static_cast<std::size_t>(j)]);
       if (j > 0 && !(lane_sum(load_lanes(k.from_b) * (v - previous)) >= -eps)) return false;  // along edge j
       for (const PolygonHint::Check* const end = check + k.checks; check != end; ++check) {
-        if (!(lane_sum(load_lanes(check->normal) * v) <= slot[check->slot] + eps)) return false;
+        if (!holds(*check, v, slot, eps)) return false;
       }
       previous = v;
     }
@@ -444,11 +452,9 @@ struct HintAccess {
     const PolygonHint::Check* check = recent.check.data();
     for (int j = 0; j < recent.count; ++j) {
       const PolygonHint::Corner& k = recent.corner[static_cast<std::size_t>(j)];
-      const double ca = slot[k.slot_a], cb = slot[k.slot_b];
-      const Lanes v = (Lanes{ca, ca} * load_lanes(k.from_a) + Lanes{cb, cb} * load_lanes(k.from_b)) *
-                      Lanes{k.inverse, k.inverse};
+      const Lanes v = vertex(k, slot);
       for (const PolygonHint::Check* const end = check + k.checks; check != end; ++check) {
-        if (!(lane_sum(load_lanes(check->normal) * v) <= slot[check->slot] + eps)) lines |= bit(check->line);
+        if (!holds(*check, v, slot, eps)) lines |= bit(check->line);
       }
     }
     std::array<int, kMaxLines> near;
