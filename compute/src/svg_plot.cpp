@@ -174,6 +174,7 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
   }
   target = std::max(target, 1);
   const double raw = (hi - lo) / target;
+  if (!std::isfinite(raw)) return {lo, hi};  // a range wider than the largest double
   const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
   double step = magnitude;
   for (const double f : {1.0, 2.0, 2.5, 5.0, 10.0}) {
@@ -188,6 +189,7 @@ std::vector<double> nice_ticks(double lo, double hi, int target) {
     if (std::abs(t) < step * 1e-9) t = 0;  // no "-0" or 1e-17 labels
     ticks.push_back(t);
   }
+  if (ticks.empty()) ticks.push_back(first);
   if (ticks.size() < 2) ticks.push_back(ticks.back() + step);
   return ticks;
 }

@@ -23,8 +23,9 @@ struct LinePlot {
   std::vector<PlotSeries> series;
 };
 
-// Ticks at 1, 2 or 5 × 10^k covering [lo, hi] with about `target` intervals; the first tick is
-// <= lo and the last >= hi. lo == hi is widened so that the axis is never empty.
+// Ticks at multiples of 1, 2, 2.5 or 5 × 10^k covering [lo, hi] with at most about `target`
+// intervals; the first tick is <= lo and the last >= hi. lo == hi is widened so that the axis is
+// never empty; non-finite ends give {0, 1}, a range wider than the largest double {lo, hi}.
 std::vector<double> nice_ticks(double lo, double hi, int target = 6);
 
 // Tick label: the shortest of %g-style text that tells neighbouring ticks apart.
