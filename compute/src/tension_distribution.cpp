@@ -551,7 +551,6 @@ struct HintAccess {
     const std::int8_t before_first = add(others & below(edge[0]));
     cycle.corner[static_cast<std::size_t>(count - 1)].checks =
         static_cast<std::int8_t>(before_first + add(others & above(edge[count - 1])));
-    cycle.checks = static_cast<std::int8_t>(checks);
     return true;
   }
 };

@@ -134,7 +134,6 @@ class PolygonHint {
     std::uint32_t binding_mask;      // the cables whose lines are edges
     std::uint32_t edges;             // bit k: line k is an edge
     std::int8_t count;               // edges (>= 3)
-    std::int8_t checks;              // entries of check
   };
   std::array<Cycle, kCycles> cycle_{};
   std::array<std::int8_t, kCycles> order_{0, 1, 2, 3};  // slots of cycle_, most recent first
