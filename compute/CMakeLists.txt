@@ -7,3 +7,6 @@ target_include_directories(cablecell_compute PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(cablecell_compute PUBLIC cablecell_model PRIVATE NLopt::nlopt fcl TBB::tbb Threads::Threads)
 set_target_properties(cablecell_compute PROPERTIES POSITION_INDEPENDENT_CODE ON)
 cablecell_warnings(cablecell_compute)
+# Several paths promise the same bits (warm and cold solves, one wrench or four in vector lanes):
+# a build for a CPU with FMA must not fuse a * b + c in some of them and not in others.
+target_compile_options(cablecell_compute PRIVATE -ffp-contract=off)

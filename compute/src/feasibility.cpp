@@ -6,8 +6,10 @@
 #include "cablecell/compute/wrench_matrix.hpp"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <limits>
+#include <span>
 
 namespace cablecell::compute {
 
@@ -107,30 +109,43 @@ FeasibilityReport FeasibilityEvaluator::evaluate(const ParameterVector& r, const
     TensionSolver solver;
     const bool full_rank = solver.factor(wrench_matrix(chords));
     PolygonHint hint;  // the pose's acceleration cases mostly share a few polygons
-    for (std::size_t k = 0; k < motion_count; ++k) {
-      const Vec6 f = required(cases_.motions[k]) - loading.weight_wrench;
-      FailingCase failure;
-      failure.pose = static_cast<int>(p);
-      failure.motion = static_cast<int>(k);
-      if (!full_rank) {
-        failure.kind = FailureKind::RankDeficient;
-        failure.margin = -std::numeric_limits<double>::infinity();
-      } else if (options.first_failure_only) {
-        if (solver.feasible(f, loading.chord_min, loading.chord_max)) continue;
-        failure.kind = FailureKind::Tension;
-      } else {
-        const TensionSummary d = solver.summarise(f, loading.chord_min, loading.chord_max, &hint);
-        out.tension_margin = std::min(out.tension_margin, d.margin);
-        if (d.feasible()) continue;
-        failure.kind = FailureKind::Tension;
-        failure.cables = d.conflict_mask;
-        failure.margin = d.margin;
+    // The full report summarises the motions a block at a time (four wrenches per vector, see
+    // TensionSolver::summarise()); the quick answer stops at the first failure, one by one.
+    constexpr std::size_t kBlock = 64;
+    std::array<Vec6, kBlock> wrench;
+    std::array<TensionSummary, kBlock> summary;
+    for (std::size_t k0 = 0; k0 < motion_count; k0 += kBlock) {
+      const std::size_t block = std::min(kBlock, motion_count - k0);
+      for (std::size_t j = 0; j < block; ++j)
+        wrench[j] = required(cases_.motions[k0 + j]) - loading.weight_wrench;
+      if (full_rank && !options.first_failure_only) {
+        solver.summarise(std::span<const Vec6>(wrench.data(), block), loading.chord_min, loading.chord_max,
+                         std::span<TensionSummary>(summary.data(), block), &hint);
       }
-      ++out.tension_failures;
-      if (out.failures.size() < options.max_listed) out.failures.push_back(failure);
-      if (options.first_failure_only) {
-        failed = true;
-        return;
+      for (std::size_t j = 0; j < block; ++j) {
+        FailingCase failure;
+        failure.pose = static_cast<int>(p);
+        failure.motion = static_cast<int>(k0 + j);
+        if (!full_rank) {
+          failure.kind = FailureKind::RankDeficient;
+          failure.margin = -std::numeric_limits<double>::infinity();
+        } else if (options.first_failure_only) {
+          if (solver.feasible(wrench[j], loading.chord_min, loading.chord_max)) continue;
+          failure.kind = FailureKind::Tension;
+        } else {
+          const TensionSummary& d = summary[j];
+          out.tension_margin = std::min(out.tension_margin, d.margin);
+          if (d.feasible()) continue;
+          failure.kind = FailureKind::Tension;
+          failure.cables = d.conflict_mask;
+          failure.margin = d.margin;
+        }
+        ++out.tension_failures;
+        if (out.failures.size() < options.max_listed) out.failures.push_back(failure);
+        if (options.first_failure_only) {
+          failed = true;
+          return;
+        }
       }
     }
     if (options.check_interference) {

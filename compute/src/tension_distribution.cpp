@@ -10,8 +10,10 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <span>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 namespace cablecell::compute {
 
@@ -383,6 +385,8 @@ namespace detail {
 // PolygonHint's private state for the walk below.
 struct HintAccess {
   using Cycle = PolygonHint::Cycle;
+  using Corner = PolygonHint::Corner;
+  using Check = PolygonHint::Check;
   // The polygon of a cycle's edges for these offsets (by slot), when it is the feasible polygon:
   // each edge has non-negative length and every cable line holds at the vertex farthest along
   // its normal (the vertex whose edges bracket it in angle), within the walk's tolerance. The
@@ -471,6 +475,34 @@ struct HintAccess {
     ++hint.repairs_;
     return true;
   }
+  // The remembered cycles for this factorisation, most recent first (for many wrenches at once).
+  static int cycles(PolygonHint& hint, std::uint64_t solver,
+                    std::array<const Cycle*, PolygonHint::kCycles>& out) {
+    if (hint.solver_ != solver) hint.cycles_ = 0;
+    for (int q = 0; q < hint.cycles_; ++q)
+      out[static_cast<std::size_t>(q)] =
+          &hint.cycle_[static_cast<std::size_t>(hint.order_[static_cast<std::size_t>(q)])];
+    return hint.cycles_;
+  }
+  // Where a remembered cycle is kept (0 .. kCycles - 1).
+  static int slot(const PolygonHint& hint, const Cycle* cycle) {
+    return static_cast<int>(cycle - hint.cycle_.data());
+  }
+  // One wrench none of the remembered cycles decided (tried elsewhere): a miss.
+  static void miss(PolygonHint& hint, std::uint64_t solver) {
+    if (hint.solver_ != solver) hint.cycles_ = 0;
+    ++hint.misses_;
+  }
+  // One wrench decided by this remembered cycle elsewhere: a hit, and the cycle becomes the most recent.
+  static void credit(PolygonHint& hint, const Cycle* cycle) {
+    const auto at = static_cast<std::int8_t>(cycle - hint.cycle_.data());
+    int q = 0;
+    while (q + 1 < hint.cycles_ && hint.order_[static_cast<std::size_t>(q)] != at) ++q;
+    for (int r = q; r > 0; --r)
+      hint.order_[static_cast<std::size_t>(r)] = hint.order_[static_cast<std::size_t>(r - 1)];
+    hint.order_[0] = at;
+    ++hint.hits_;
+  }
   // Remembers a walk's cycle as the most recent, in place of the least recent.
   static void keep(PolygonHint& hint, std::uint64_t solver, const LineSet& set, const WalkResult& w) {
     adopt(hint, solver);
@@ -491,7 +523,9 @@ struct HintAccess {
   // The slot the next cycle is built in: a free one, else the least recent.
   static Cycle& spare(PolygonHint& hint) {
     const int at = hint.order_[static_cast<std::size_t>(std::min(hint.cycles_, PolygonHint::kCycles - 1))];
-    return hint.cycle_[static_cast<std::size_t>(at)];
+    Cycle& cycle = hint.cycle_[static_cast<std::size_t>(at)];
+    cycle.serial = ++hint.builds_;
+    return cycle;
   }
   // The spare holds no usable cycle: when it was the least recent one, it no longer counts.
   static void drop_spare(PolygonHint& hint) {
@@ -564,7 +598,7 @@ namespace {
 // computed here when the whole walk is needed and fill_slots() left it out.
 bool hinted_walk(const LineSet& set, std::uint64_t solver, const double* lower, const double* upper,
                  const double* slot, Extent& extent, PolygonHint* hint, WalkResult& w, bool tried = false) {
-  std::array<double, kMaxLines> offset{};
+  std::array<double, kMaxLines> offset;  // gathered before any use
   if (hint != nullptr) {
     const double eps = 1e-12 * extent.box;  // walk()'s tolerance
     if (!tried && detail::HintAccess::polygon(*hint, solver, slot, eps, w)) return true;
@@ -753,6 +787,8 @@ void particular_solution(const double* pinv, int runtime_m, const Vec6& f, doubl
 // answer is theirs bit for bit. Returns false when the polygon is empty or its centroid misses
 // the limits (`tried`: the hint has counted the miss), and before trying (`tried` false) when a
 // cable is constant or an input is unusable: polygon_solve() then decides, without the hint.
+// `missed`: the caller has tried the hint's cycles itself (the lanes of summarise() for many
+// wrenches) and none formed the polygon, so the walk runs at once and the miss is counted here.
 struct HintedAnswer {
   bool tried = false;  // the hint's cycles were tried (and counted)
   WalkResult w;
@@ -761,9 +797,14 @@ struct HintedAnswer {
   double margin = 0;
 };
 
+bool hinted_polygon(const LineSet& set, std::uint64_t solver, const double* basis, const double* particular,
+                    const double* lower, const double* upper, const double* slot, double tolerance,
+                    const CableVector& tmin, const CableVector& tmax, PolygonHint& hint, HintedAnswer& out,
+                    bool missed);
+
 bool hinted_eight_cables(const LineSet& set, std::uint64_t solver, const double* pinv, const double* basis,
                          const Vec6& f, const CableVector& tmin, const CableVector& tmax, PolygonHint& hint,
-                         HintedAnswer& out) {
+                         HintedAnswer& out, bool missed = false) {
   constexpr int m = 8;
   if (set.constant != 0 || set.box_a < 0 || tmin.size() != m || tmax.size() != m) return false;
   alignas(16) std::array<double, m> particular;
@@ -796,23 +837,33 @@ bool hinted_eight_cables(const LineSet& set, std::uint64_t solver, const double*
     reach = std::max({reach, std::abs(lower[static_cast<std::size_t>(i)] - 0.0),
                       std::abs(upper[static_cast<std::size_t>(i)] + 0.0)});
   }
-  const double box = walk_box(set.box_gain, reach);
-  slot[2 * m] = box;
+  slot[2 * m] = walk_box(set.box_gain, reach);
+  return hinted_polygon(set, solver, basis, particular.data(), lower.data(), upper.data(), slot.data(),
+                        tolerance, tmin, tmax, hint, out, missed);
+}
+
+// hinted_eight_cables() once τ_p, the offsets by slot (the box in the last) and the tolerance are known.
+bool hinted_polygon(const LineSet& set, std::uint64_t solver, const double* basis, const double* particular,
+                    const double* lower, const double* upper, const double* slot, double tolerance,
+                    const CableVector& tmin, const CableVector& tmax, PolygonHint& hint, HintedAnswer& out,
+                    bool missed) {
+  constexpr int m = 8;
+  const double box = slot[2 * m];
   out.tried = true;
   const double eps = 1e-12 * box;  // walk()'s tolerance
-  if (!detail::HintAccess::polygon(hint, solver, slot.data(), eps, out.w)) {
+  if (missed) detail::HintAccess::miss(hint, solver);
+  if (missed || !detail::HintAccess::polygon(hint, solver, slot, eps, out.w)) {
     Extent extent;  // the radius is computed by hinted_walk() if the whole walk runs
     extent.box = box;
-    if (!hinted_walk(set, solver, lower.data(), upper.data(), slot.data(), extent, &hint, out.w, true))
-      return false;
+    if (!hinted_walk(set, solver, lower, upper, slot, extent, &hint, out.w, true)) return false;
   }
   const Vec2 c = detail::area_centroid(out.w.vertex.data(), out.w.count, out.area);
   const Lanes cx{c.x(), c.x()}, cy{c.y(), c.y()};
   Lanes margin{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   for (int j = 0; j < m; j += 2) {
     const Lanes lo = load_lanes(&tmin[j]), hi = load_lanes(&tmax[j]);
-    const Lanes tau = load_lanes(&particular[static_cast<std::size_t>(j)]) +
-                      (load_lanes(basis + j) * cx + load_lanes(basis + m + j) * cy);
+    const Lanes tau =
+        load_lanes(particular + j) + (load_lanes(basis + j) * cx + load_lanes(basis + m + j) * cy);
     store_lanes(tau, &out.tension[static_cast<std::size_t>(j)]);
     const Lanes below = tau - lo, above = hi - tau;
     const Lanes slack = above < below ? above : below;  // std::min(below, above)
@@ -842,6 +893,348 @@ TensionDistribution feasible_distribution(const HintedAnswer& answer) {
   result.area = answer.area;
   result.binding_mask = answer.w.binding_mask;
   return result;
+}
+
+// ------------------------------------------------- many wrenches at one pose, four at a time
+
+// Quads never cross a call between the two builds below (the helpers are inlined, the kernels
+// take pointers), so GCC's note that AVX changes how they would be passed does not apply. GCC
+// gives it when the file ends, so it is off for the whole file.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+// Four wrenches in the four lanes of one vector. Each lane does hinted_eight_cables()'s
+// arithmetic for its wrench in the same order (τ_p as Eigen's product sums it, column by column),
+// so each answer is that path's to the bit, and one vector operation does a step of a cycle's
+// proof for four wrenches. The kernels are built twice, for AVX2 (one instruction per operation)
+// and for the x86-64 baseline (two SSE2 instructions), and quad_kernels() picks one set at start.
+using Quad = double __attribute__((vector_size(32)));
+using QuadMask = std::int64_t __attribute__((vector_size(32)));
+constexpr int kQuad = 4;
+// Loads of a vector from any double (the vectors' own alignment is their size).
+using UnalignedQuad = double __attribute__((vector_size(32), aligned(8), may_alias));
+using UnalignedLanes = double __attribute__((vector_size(16), aligned(8), may_alias));
+constexpr std::size_t kCorners = std::tuple_size_v<decltype(detail::HintAccess::Cycle::corner)>;
+constexpr std::size_t kChecks = std::tuple_size_v<decltype(detail::HintAccess::Cycle::check)>;
+
+inline Quad splat(double x) { return Quad{x, x, x, x}; }
+inline Quad quad_abs(Quad x) {
+  return std::bit_cast<Quad>(std::bit_cast<QuadMask>(x) &
+                             QuadMask{INT64_MAX, INT64_MAX, INT64_MAX, INT64_MAX});
+}
+// The lanes of a mask as bits 0-3, and a mask from such bits.
+struct BaselineIsa {
+  static int bits(QuadMask m) { return static_cast<int>((m[0] & 1) | (m[1] & 2) | (m[2] & 4) | (m[3] & 8)); }
+};
+#if defined(__x86_64__)
+struct Avx2Isa {
+  [[gnu::target("avx2")]] static int bits(QuadMask m) {
+    return __builtin_ia32_movmskpd256(std::bit_cast<Quad>(m));
+  }
+};
+#endif
+// clang-format off
+const std::array<QuadMask, 16> kLaneMasks{
+    QuadMask{0, 0, 0, 0},
+    QuadMask{-1, 0, 0, 0},
+    QuadMask{0, -1, 0, 0},
+    QuadMask{-1, -1, 0, 0},
+    QuadMask{0, 0, -1, 0},
+    QuadMask{-1, 0, -1, 0},
+    QuadMask{0, -1, -1, 0},
+    QuadMask{-1, -1, -1, 0},
+    QuadMask{0, 0, 0, -1},
+    QuadMask{-1, 0, 0, -1},
+    QuadMask{0, -1, 0, -1},
+    QuadMask{-1, -1, 0, -1},
+    QuadMask{0, 0, -1, -1},
+    QuadMask{-1, 0, -1, -1},
+    QuadMask{0, -1, -1, -1},
+    QuadMask{-1, -1, -1, -1},
+};
+// clang-format on
+
+// A remembered cycle with its constants already in every lane (made once per batch, used by
+// every group of four).
+struct QuadCycle {
+  struct Corner {
+    Quad from_a[2], from_b[2], inverse;
+    int slot_a, slot_b, checks;
+  };
+  struct Check {
+    Quad normal[2];
+    int slot;
+  };
+  std::array<Corner, kCorners> corner;
+  std::array<Check, kChecks> check;
+  int count = 0;
+  const detail::HintAccess::Cycle* source = nullptr;  // the hint's cycle it was made from
+  std::uint32_t serial = 0;                           // and that cycle's build
+};
+
+[[gnu::always_inline]] inline void quad_expand(const detail::HintAccess::Cycle& cycle, QuadCycle& out) {
+  out.count = cycle.count;
+  int checks = 0;
+  for (int j = 0; j < cycle.count; ++j) {
+    const detail::HintAccess::Corner& k = cycle.corner[static_cast<std::size_t>(j)];
+    QuadCycle::Corner& q = out.corner[static_cast<std::size_t>(j)];
+    q.from_a[0] = splat(k.from_a[0]);
+    q.from_a[1] = splat(k.from_a[1]);
+    q.from_b[0] = splat(k.from_b[0]);
+    q.from_b[1] = splat(k.from_b[1]);
+    q.inverse = splat(k.inverse);
+    q.slot_a = k.slot_a;
+    q.slot_b = k.slot_b;
+    q.checks = k.checks;
+    checks += k.checks;
+  }
+  for (int c = 0; c < checks; ++c) {
+    const detail::HintAccess::Check& k = cycle.check[static_cast<std::size_t>(c)];
+    QuadCycle::Check& q = out.check[static_cast<std::size_t>(c)];
+    q.normal[0] = splat(k.normal[0]);
+    q.normal[1] = splat(k.normal[1]);
+    q.slot = k.slot;
+  }
+  out.source = &cycle;
+  out.serial = cycle.serial;
+}
+
+// What every group of a batch shares: the pose's W⁺, N, limits and scales in every lane.
+struct QuadJob {
+  std::array<Quad, 8 * 6> pinv;  // column-major, as W⁺
+  std::array<Quad, 8 * 2> basis;
+  std::array<Quad, 8> tmin, tmax, scale;
+  Quad two_gain;  // 2 box_gain, as walk_box() multiplies
+  double tolerance = 0;
+  int box_a = -1, box_b = -1;
+};
+
+// How a lane stands after the vector work.
+enum class Lane : std::uint8_t {
+  Open,     // no cycle tried so far forms its polygon
+  Decided,  // margin holds the answer; `by` formed the polygon
+  Cold,     // `by` formed the polygon but its centroid misses the limits: the walk without hint
+  Scalar,   // left to summarise() with the hint (a degenerate polygon, an input not finite)
+  Unused    // past the end of the batch
+};
+
+// One group of four wrenches.
+struct QuadLanes {
+  std::array<Quad, 8> particular;
+  std::array<Quad, 2 * 8 + 1> slot;  // fill_slots()'s layout
+  Quad eps;
+  int open = 0;  // bit l: lane l is still Open
+  std::array<Lane, kQuad> state;
+  Quad margin;  // of the Decided lanes
+  std::array<const detail::HintAccess::Cycle*, kQuad> by;
+};
+
+// hinted_eight_cables() up to the proof, for four lanes.
+template <class Isa>
+[[gnu::always_inline]] inline void quad_prepare(const QuadJob& job, const double* const* wrench, int lanes,
+                                                QuadLanes& g) {
+  constexpr int m = 8;
+  // The four wrenches transposed in registers (built lane by lane, the compiler went through
+  // memory, and a 32-byte load of two 16-byte stores stalls).
+  std::array<Quad, kQuad> head;   // components 0-3 of each wrench
+  std::array<Lanes, kQuad> tail;  // components 4-5
+  for (int l = 0; l < kQuad; ++l) {
+    head[static_cast<std::size_t>(l)] = *reinterpret_cast<const UnalignedQuad*>(wrench[l]);
+    tail[static_cast<std::size_t>(l)] = *reinterpret_cast<const UnalignedLanes*>(wrench[l] + 4);
+  }
+  const Quad even01 = __builtin_shufflevector(head[0], head[1], 0, 4, 2, 6);
+  const Quad odd01 = __builtin_shufflevector(head[0], head[1], 1, 5, 3, 7);
+  const Quad even23 = __builtin_shufflevector(head[2], head[3], 0, 4, 2, 6);
+  const Quad odd23 = __builtin_shufflevector(head[2], head[3], 1, 5, 3, 7);
+  const Lanes low01 = __builtin_shufflevector(tail[0], tail[1], 0, 2);
+  const Lanes high01 = __builtin_shufflevector(tail[0], tail[1], 1, 3);
+  const Lanes low23 = __builtin_shufflevector(tail[2], tail[3], 0, 2);
+  const Lanes high23 = __builtin_shufflevector(tail[2], tail[3], 1, 3);
+  const std::array<Quad, 6> f{__builtin_shufflevector(even01, even23, 0, 1, 4, 5),
+                              __builtin_shufflevector(odd01, odd23, 0, 1, 4, 5),
+                              __builtin_shufflevector(even01, even23, 2, 3, 6, 7),
+                              __builtin_shufflevector(odd01, odd23, 2, 3, 6, 7),
+                              __builtin_shufflevector(low01, low23, 0, 1, 2, 3),
+                              __builtin_shufflevector(high01, high23, 0, 1, 2, 3)};
+  Quad probe{}, reach{};
+  for (int i = 0; i < m; ++i) {
+    const auto at = static_cast<std::size_t>(i);
+    Quad p = f[0] * job.pinv[at];
+    for (int c = 1; c < 6; ++c)
+      p = p + f[static_cast<std::size_t>(c)] * job.pinv[at + static_cast<std::size_t>(c * m)];
+    g.particular[at] = p;
+    const Quad lo = job.tmin[at] - p, up = job.tmax[at] - p;
+    probe += lo * 0.0 + up * 0.0;  // NaN unless τ_p and the limits are finite
+    g.slot[at] = (up + 0.0) * job.scale[at];
+    g.slot[at + m] = (0.0 - lo) * job.scale[at];
+    if (i == job.box_a || i == job.box_b) {
+      const Quad a = quad_abs(lo - 0.0), b = quad_abs(up + 0.0);
+      reach = reach < a ? a : reach;
+      reach = reach < b ? b : reach;
+    }
+  }
+  const Quad box = job.two_gain * reach + 1.0;  // walk_box()
+  g.slot[2 * m] = box;
+  g.eps = 1e-12 * box;
+  g.open = Isa::bits(probe == 0.0) & ((1 << lanes) - 1);
+  for (int l = 0; l < kQuad; ++l) {
+    const auto at = static_cast<std::size_t>(l);
+    g.state[at] = l >= lanes ? Lane::Unused : ((g.open >> l) & 1) != 0 ? Lane::Open : Lane::Scalar;
+    g.by[at] = nullptr;
+  }
+}
+
+// HintAccess::polygon() and the rest of hinted_eight_cables() for the open lanes of a group.
+template <class Isa>
+[[gnu::always_inline]] inline void quad_attempt(const QuadJob& job, const QuadCycle& cycle, QuadLanes& g) {
+  constexpr int m = 8;
+  std::array<Quad, kCorners> vx, vy;
+  const Quad eps = g.eps, below = -eps;
+  QuadMask ok = kLaneMasks[static_cast<std::size_t>(g.open)];
+  const QuadCycle::Check* check = cycle.check.data();
+  Quad px{}, py{};
+  for (int j = 0; j < cycle.count; ++j) {
+    const QuadCycle::Corner& k = cycle.corner[static_cast<std::size_t>(j)];
+    const Quad ca = g.slot[static_cast<std::size_t>(k.slot_a)],
+               cb = g.slot[static_cast<std::size_t>(k.slot_b)];
+    const Quad x = (ca * k.from_a[0] + cb * k.from_b[0]) * k.inverse;
+    const Quad y = (ca * k.from_a[1] + cb * k.from_b[1]) * k.inverse;
+    vx[static_cast<std::size_t>(j)] = x;
+    vy[static_cast<std::size_t>(j)] = y;
+    if (j > 0) ok &= k.from_b[0] * (x - px) + k.from_b[1] * (y - py) >= below;  // edge j
+    for (const QuadCycle::Check* const end = check + k.checks; check != end; ++check)
+      ok &=
+          check->normal[0] * x + check->normal[1] * y <= g.slot[static_cast<std::size_t>(check->slot)] + eps;
+    if (Isa::bits(ok) == 0) return;
+    px = x;
+    py = y;
+  }
+  const QuadCycle::Corner& first = cycle.corner[0];
+  ok &= first.from_b[0] * (vx[0] - px) + first.from_b[1] * (vy[0] - py) >= below;  // edge 0
+  const int proven = Isa::bits(ok);
+  if (proven == 0) return;
+  g.open &= ~proven;
+  // detail::area_centroid(), its first case: a polygon plainly not degenerate.
+  const int count = cycle.count;
+  const Quad ox = vx[0], oy = vy[0];
+  Quad twice{}, mx{}, my{}, lx{}, ly{};
+  Quad fx = ox - ox, fy = oy - oy;
+  for (int k = 0; k < count; ++k) {
+    const auto next = static_cast<std::size_t>(k + 1 < count ? k + 1 : 0);
+    const Quad tx = vx[next] - ox, ty = vy[next] - oy;
+    const Quad c = fx * ty - fy * tx;
+    twice += c;
+    mx += c * (fx + tx);
+    my += c * (fy + ty);
+    lx += quad_abs(tx - fx);
+    ly += quad_abs(ty - fy);
+    fx = tx;
+    fy = ty;
+  }
+  const Quad l1 = lx + ly;
+  const QuadMask plain = (twice > 1e-13 * l1 * l1) & (twice > 0.0);
+  const Quad cx = ox + mx / (3.0 * twice), cy = oy + my / (3.0 * twice);
+  // The margin with hinted_eight_cables()'s two accumulators (even and odd cables).
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  Quad even = splat(inf), odd = splat(inf);
+  for (int i = 0; i < m; ++i) {
+    const auto at = static_cast<std::size_t>(i);
+    const Quad tau = g.particular[at] + (job.basis[at] * cx + job.basis[at + m] * cy);
+    const Quad low = tau - job.tmin[at], high = job.tmax[at] - tau;
+    const Quad slack = high < low ? high : low;
+    Quad& margin = (i % 2 == 0) ? even : odd;
+    margin = slack < margin ? slack : margin;
+  }
+  const Quad margin = odd < even ? odd : even;  // std::min(even, odd)
+  const int flat = ~Isa::bits(plain), outside = Isa::bits(margin < -job.tolerance);
+  g.margin = ok != 0 ? margin : g.margin;
+  for (int l = 0; l < kQuad; ++l) {
+    if (((proven >> l) & 1) == 0) continue;
+    const auto at = static_cast<std::size_t>(l);
+    g.by[at] = cycle.source;
+    g.state[at] = ((flat >> l) & 1) != 0      ? Lane::Scalar
+                  : ((outside >> l) & 1) != 0 ? Lane::Cold
+                                              : Lane::Decided;
+  }
+}
+
+[[gnu::always_inline]] inline void quad_job(const double* pinv, const double* basis, const LineSet& set,
+                                            const double* tmin, const double* tmax, QuadJob& job) {
+  constexpr int m = 8;
+  for (int k = 0; k < 6 * m; ++k) job.pinv[static_cast<std::size_t>(k)] = splat(pinv[k]);
+  for (int k = 0; k < 2 * m; ++k) job.basis[static_cast<std::size_t>(k)] = splat(basis[k]);
+  double largest = 1.0;  // limit_scale(); its NaN cases are caught by each lane's probe
+  for (int i = 0; i < m; ++i) {
+    const auto at = static_cast<std::size_t>(i);
+    job.tmin[at] = splat(tmin[i]);
+    job.tmax[at] = splat(tmax[i]);
+    job.scale[at] = splat(set.scale[at]);
+    largest = std::max({largest, std::abs(tmin[i]), std::abs(tmax[i])});
+  }
+  job.two_gain = splat(2.0 * set.box_gain);
+  job.tolerance = kTensionTolerance * largest;
+  job.box_a = set.box_a;
+  job.box_b = set.box_b;
+}
+
+// Every function that writes or reads the vectors is built for one instruction set: a 32-byte
+// load of what two 16-byte stores wrote stalls.
+struct QuadKernels {
+  void (*job)(const double*, const double*, const LineSet&, const double*, const double*, QuadJob&);
+  void (*expand)(const detail::HintAccess::Cycle&, QuadCycle&);
+  void (*prepare)(const QuadJob&, const double* const*, int, QuadLanes&);
+  void (*attempt)(const QuadJob&, const QuadCycle&, QuadLanes&);
+  // attempt() with each cycle in turn until no lane is open.
+  void (*attempts)(const QuadJob&, const QuadCycle* const*, int, QuadLanes&);
+};
+#if defined(__x86_64__)
+[[gnu::target("avx2")]] void quad_job_avx2(const double* pinv, const double* basis, const LineSet& set,
+                                           const double* tmin, const double* tmax, QuadJob& job) {
+  quad_job(pinv, basis, set, tmin, tmax, job);
+}
+[[gnu::target("avx2")]] void quad_expand_avx2(const detail::HintAccess::Cycle& cycle, QuadCycle& out) {
+  quad_expand(cycle, out);
+}
+[[gnu::target("avx2")]] void quad_prepare_avx2(const QuadJob& job, const double* const* wrench, int lanes,
+                                               QuadLanes& g) {
+  quad_prepare<Avx2Isa>(job, wrench, lanes, g);
+}
+[[gnu::target("avx2")]] void quad_attempt_avx2(const QuadJob& job, const QuadCycle& cycle, QuadLanes& g) {
+  quad_attempt<Avx2Isa>(job, cycle, g);
+}
+[[gnu::target("avx2")]] void quad_attempts_avx2(const QuadJob& job, const QuadCycle* const* cycle, int count,
+                                                QuadLanes& g) {
+  for (int q = 0; q < count && g.open != 0; ++q) quad_attempt<Avx2Isa>(job, *cycle[q], g);
+}
+#endif
+void quad_job_baseline(const double* pinv, const double* basis, const LineSet& set, const double* tmin,
+                       const double* tmax, QuadJob& job) {
+  quad_job(pinv, basis, set, tmin, tmax, job);
+}
+void quad_expand_baseline(const detail::HintAccess::Cycle& cycle, QuadCycle& out) { quad_expand(cycle, out); }
+void quad_prepare_baseline(const QuadJob& job, const double* const* wrench, int lanes, QuadLanes& g) {
+  quad_prepare<BaselineIsa>(job, wrench, lanes, g);
+}
+void quad_attempt_baseline(const QuadJob& job, const QuadCycle& cycle, QuadLanes& g) {
+  quad_attempt<BaselineIsa>(job, cycle, g);
+}
+void quad_attempts_baseline(const QuadJob& job, const QuadCycle* const* cycle, int count, QuadLanes& g) {
+  for (int q = 0; q < count && g.open != 0; ++q) quad_attempt<BaselineIsa>(job, *cycle[q], g);
+}
+std::atomic<bool> force_baseline_kernels{false};
+
+const QuadKernels& quad_kernels() {
+  static const QuadKernels baseline{quad_job_baseline, quad_expand_baseline, quad_prepare_baseline,
+                                    quad_attempt_baseline, quad_attempts_baseline};
+  if (force_baseline_kernels.load(std::memory_order_relaxed)) return baseline;
+#if defined(__x86_64__)
+  static const QuadKernels chosen = __builtin_cpu_supports("avx2")
+                                        ? QuadKernels{quad_job_avx2, quad_expand_avx2, quad_prepare_avx2,
+                                                      quad_attempt_avx2, quad_attempts_avx2}
+                                        : baseline;
+  return chosen;
+#else
+  return baseline;
+#endif
 }
 
 // ------------------------------------------------------------------------ general method (QP)
@@ -1945,6 +2338,111 @@ TensionSummary TensionSolver::summarise(const Vec6& wrench, const CableVector& t
   return TensionSummary{TensionStatus::Feasible, 0, margin};
 }
 
+void TensionSolver::summarise(std::span<const Vec6> wrenches, const CableVector& tension_min,
+                              const CableVector& tension_max, std::span<TensionSummary> out,
+                              PolygonHint* hint) const {
+  if (out.size() != wrenches.size()) {
+    throw std::invalid_argument("tension summaries: " + std::to_string(out.size()) + " places for " +
+                                std::to_string(wrenches.size()) + " wrenches");
+  }
+  if (hint == nullptr) {
+    PolygonHint local;
+    summarise(wrenches, tension_min, tension_max, out, &local);
+    return;
+  }
+  PolygonHint& h = *hint;
+  const std::size_t n = wrenches.size();
+  constexpr int m = 8;
+  // Only what hinted_eight_cables() serves goes to the lanes; the rest one by one.
+  if (null_dimension_ != 2 || !full_rank_ || lines_.constant != 0 || lines_.box_a < 0 ||
+      tension_min.size() != m || tension_max.size() != m) {
+    for (std::size_t k = 0; k < n; ++k) out[k] = summarise(wrenches[k], tension_min, tension_max, &h);
+    return;
+  }
+  const QuadKernels& kernels = quad_kernels();
+  QuadJob job;
+  kernels.job(pseudo_inverse_.data(), null_basis_.data(), lines_, tension_min.data(), tension_max.data(),
+              job);
+  // The hint's cycles in every lane, made when first tried and remade when their slot is rebuilt.
+  std::array<QuadCycle, PolygonHint::kCycles> made;
+  std::array<const detail::HintAccess::Cycle*, PolygonHint::kCycles> cycle{};
+  auto lanes_of = [&](const detail::HintAccess::Cycle* c) -> const QuadCycle& {
+    QuadCycle& q = made[static_cast<std::size_t>(detail::HintAccess::slot(h, c))];
+    if (q.source != c || q.serial != c->serial) kernels.expand(*c, q);
+    return q;
+  };
+  auto summary = [](const TensionDistribution& d) {
+    return TensionSummary{d.status, d.conflict_mask, d.margin};
+  };
+  QuadLanes g;
+  // summarise() after a miss counted here, from lane l's τ_p and offsets: the walk (repaired or
+  // whole) straight away.
+  auto after_miss = [&](const Vec6& f, int l) {
+    alignas(16) std::array<double, m> particular, lower, upper;
+    alignas(16) std::array<double, 2 * m + 1> slot;
+    for (int i = 0; i < m; ++i) {
+      const auto at = static_cast<std::size_t>(i);
+      particular[at] = g.particular[at][l];
+      lower[at] = tension_min[i] - particular[at];
+      upper[at] = tension_max[i] - particular[at];
+    }
+    for (std::size_t i = 0; i < slot.size(); ++i) slot[i] = g.slot[i][l];
+    HintedAnswer answer;
+    if (hinted_polygon(lines_, id_, null_basis_.data(), particular.data(), lower.data(), upper.data(),
+                       slot.data(), job.tolerance, tension_min, tension_max, h, answer, true))
+      return TensionSummary{TensionStatus::Feasible, 0, answer.margin};
+    check_inputs(m, f, tension_min, tension_max);
+    return summary(walked_eight_cables(lines_, id_, pseudo_inverse_.data(), null_basis_.data(), f,
+                                       tension_min, tension_max, answer.tried ? nullptr : &h));
+  };
+  for (std::size_t k0 = 0; k0 < n; k0 += kQuad) {
+    const int lanes = static_cast<int>(std::min<std::size_t>(kQuad, n - k0));
+    std::array<const double*, kQuad> wrench;
+    for (int l = 0; l < kQuad; ++l)
+      wrench[static_cast<std::size_t>(l)] =
+          wrenches[k0 + static_cast<std::size_t>(std::min(l, lanes - 1))].data();
+    kernels.prepare(job, wrench.data(), lanes, g);
+    int cycles = detail::HintAccess::cycles(h, id_, cycle);
+    std::array<const QuadCycle*, PolygonHint::kCycles> quads;
+    for (int q = 0; q < cycles; ++q)
+      quads[static_cast<std::size_t>(q)] = &lanes_of(cycle[static_cast<std::size_t>(q)]);
+    if (g.open != 0) kernels.attempts(job, quads.data(), cycles, g);
+    // Lane by lane in order, as one summarise() after another: a cycle a miss finds is tried at
+    // once on the lanes after it.
+    for (int l = 0; l < lanes; ++l) {
+      const auto at = static_cast<std::size_t>(l);
+      const std::size_t k = k0 + at;
+      switch (g.state[at]) {
+        case Lane::Decided:
+          detail::HintAccess::credit(h, g.by[at]);
+          out[k] = TensionSummary{TensionStatus::Feasible, 0, g.margin[l]};
+          break;
+        case Lane::Cold:  // hinted_eight_cables() would return false after the hit: the cold walk
+          detail::HintAccess::credit(h, g.by[at]);
+          check_inputs(m, wrenches[k], tension_min, tension_max);
+          out[k] = summary(walked_eight_cables(lines_, id_, pseudo_inverse_.data(), null_basis_.data(),
+                                               wrenches[k], tension_min, tension_max, nullptr));
+          break;
+        case Lane::Scalar:
+          out[k] = summarise(wrenches[k], tension_min, tension_max, &h);
+          break;
+        case Lane::Open: {
+          g.open &= ~(1 << l);
+          const detail::HintAccess::Cycle* front = cycles > 0 ? cycle[0] : nullptr;
+          const std::uint32_t serial = front != nullptr ? front->serial : 0;
+          out[k] = after_miss(wrenches[k], l);
+          cycles = detail::HintAccess::cycles(h, id_, cycle);
+          if (cycles > 0 && (cycle[0] != front || cycle[0]->serial != serial) && g.open != 0)
+            kernels.attempt(job, lanes_of(cycle[0]), g);
+          break;
+        }
+        case Lane::Unused:
+          break;
+      }
+    }
+  }
+}
+
 bool TensionSolver::feasible(const Vec6& wrench, const CableVector& tension_min,
                              const CableVector& tension_max) const {
   if (null_dimension_ != 2 || !full_rank_) return solve(wrench, tension_min, tension_max).feasible();
@@ -1969,6 +2467,12 @@ bool TensionSolver::feasible(const Vec6& wrench, const CableVector& tension_min,
   return line_offsets(lines_, lower.data(), upper.data(), m, tol, offset.data(), extent) &&
          walk(lines_, offset.data(), extent, w);
 }
+
+void detail::use_baseline_vector_kernels(bool baseline) {
+  force_baseline_kernels.store(baseline, std::memory_order_relaxed);
+}
+
+bool detail::avx2_vector_kernels() { return quad_kernels().prepare != quad_prepare_baseline; }
 
 bool detail::single_wrench_eight_cables(const WrenchMatrix& w, const Vec6& wrench,
                                         const CableVector& tension_min, const CableVector& tension_max,

@@ -12,7 +12,9 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
 #include <random>
+#include <span>
 #include <vector>
 
 namespace {
@@ -199,6 +201,43 @@ BENCHMARK(BM_PoseSequence<false, true>)->Name("BM_SolvePerWrenchHinted");
 BENCHMARK(BM_PoseSequence<true, true>)->Name("BM_SummarisePerWrenchHinted");
 BENCHMARK(BM_PoseSequence<false, false>)->Name("BM_SolvePerWrenchSequence");
 BENCHMARK(BM_PoseSequence<true, false>)->Name("BM_SummarisePerWrenchSequence");
+
+// The 64 acceleration cases of each pose in one call (TensionSolver::summarise() of a span), a
+// fresh hint per pose; the time per case is the "per_case" counter. Order 0: the fixture's (the
+// linear acceleration's x sign changes fastest); 1: the feasibility report's (discretise(): the
+// angular acceleration's z sign fastest).
+void BM_SummarisePerWrenchBatch(benchmark::State& state) {
+  const Fixture& f = fixture();
+  std::vector<TensionSolver> solvers(f.w.size());
+  for (std::size_t k = 0; k < f.w.size(); ++k) solvers[k].factor(f.w[k]);
+  std::vector<Vec6> wrenches;
+  for (std::size_t k = 0; k < f.cases.size(); ++k) {
+    std::size_t c = k % 64;
+    if (state.range(0) == 1) {  // six bits reversed
+      std::size_t r = 0;
+      for (int b = 0; b < 6; ++b) r |= ((c >> b) & 1U) << (5 - b);
+      c = r;
+    }
+    wrenches.push_back(f.cases[k - k % 64 + c].wrench);
+  }
+  std::array<TensionSummary, 64> out;
+  std::size_t pose = 0;
+  std::uint64_t hits = 0, solves = 0;
+  for (auto _ : state) {
+    PolygonHint hint;
+    solvers[pose].summarise(std::span<const Vec6>(wrenches).subspan(64 * pose, 64), f.tmin, f.tmax, out,
+                            &hint);
+    benchmark::DoNotOptimize(out);
+    hits += hint.hits();
+    solves += 64;
+    pose = (pose + 1) % f.w.size();
+  }
+  state.counters["per_case"] =
+      benchmark::Counter(64, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["hit_rate"] =
+      static_cast<double>(hits) / static_cast<double>(std::max<std::uint64_t>(solves, 1));
+}
+BENCHMARK(BM_SummarisePerWrenchBatch)->Arg(0)->Arg(1)->ArgName("order");
 
 // Yes/no only.
 void BM_FeasiblePerWrench(benchmark::State& state) {

@@ -105,13 +105,14 @@ TEST(Feasibility, PaperCellWithBasesPushedTogetherFailsAndTheReportIsThreadCount
 }
 
 // The report's shortcuts (the pose's part of the required wrench hoisted, summarise() instead
-// of solve(), the walk warm-started from the pose's previous polygons) give the same bits as the
-// plain calls on every case, feasible or not.
+// of solve(), the walk warm-started from the pose's previous polygons, the pose's wrenches
+// summarised together four per vector) give the same bits as the plain calls on every case,
+// feasible or not.
 TEST(Feasibility, ReportShortcutsMatchRequiredWrenchAndSolveBitForBit) {
   testing::CellAnalysis s(testing::paper_cell());
   const auto& cases = s.evaluator.cases();
   int infeasible = 0, compared = 0;
-  std::uint64_t hits = 0, misses = 0, repairs = 0;
+  std::uint64_t hits = 0, misses = 0, repairs = 0, batch_hits = 0, batch_misses = 0;
   for (const double v : {3.0, 7.5, 9.0}) {
     const ParameterVector r = testing::parameters({v, v, v, v});
     for (const Pose& pose : cases.poses) {
@@ -122,6 +123,8 @@ TEST(Feasibility, ReportShortcutsMatchRequiredWrenchAndSolveBitForBit) {
       TensionSolver solver;
       solver.factor(wrench_matrix(chords));
       PolygonHint summary_hint, solve_hint;
+      std::vector<Vec6> wrenches;
+      std::vector<TensionSummary> expected_summaries;
       for (const Motion& motion : cases.motions) {
         const Vec6 expected = required_wrench(s.geometry.platform(), rotation, motion);
         const Vec6 hoisted = pose_wrench(motion);
@@ -144,6 +147,21 @@ TEST(Feasibility, ReportShortcutsMatchRequiredWrenchAndSolveBitForBit) {
         for (int i = 0; i < 8; ++i) ASSERT_EQ(e.tension[i], d.tension[i]) << i;
         infeasible += d.feasible() ? 0 : 1;
         ++compared;
+        wrenches.push_back(f);
+        expected_summaries.push_back(summary);
+      }
+      // The pose's wrenches together, four at a time in vector lanes.
+      std::vector<TensionSummary> batch(wrenches.size());
+      PolygonHint batch_hint;
+      solver.summarise(wrenches, loading.chord_min, loading.chord_max, batch, &batch_hint);
+      for (std::size_t k = 0; k < wrenches.size(); ++k) {
+        ASSERT_EQ(batch[k].status, expected_summaries[k].status) << k;
+        ASSERT_EQ(batch[k].conflict_mask, expected_summaries[k].conflict_mask) << k;
+        ASSERT_EQ(batch[k].margin, expected_summaries[k].margin) << k;
+      }
+      if (v == 3.0) {
+        batch_hits += batch_hint.hits();
+        batch_misses += batch_hint.misses();
       }
       if (v == 3.0) {  // every case feasible there
         hits += summary_hint.hits();
@@ -160,6 +178,9 @@ TEST(Feasibility, ReportShortcutsMatchRequiredWrenchAndSolveBitForBit) {
   EXPECT_GT(repairs, misses / 2) << repairs << " of " << misses;
   EXPECT_LE(repairs, misses - cases.poses.size());
   EXPECT_GT(infeasible, 0);  // the fall-backs to solve() were exercised too
+  // Four at a time, the remembered polygons decide as many (8632 hits and 584 misses here).
+  EXPECT_GT(batch_hits, 9 * 9216 / 10) << batch_hits;
+  EXPECT_LT(batch_misses, misses + 100) << batch_misses << " against " << misses;
 }
 
 TEST(Feasibility, SolvePoseBalancesTheRequiredWrench) {

@@ -11,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include <cstdlib>
 #include <new>
 
@@ -78,6 +80,7 @@ TEST(NoHeapAllocation, TensionDistributionPathsOnThePaperCell) {
       const Mat3 rotation = rotation_matrix(pose.angles);
       TensionSolver solver;
       PolygonHint hint;
+      std::array<Vec6, 64> wrenches;
       for (int k = 0; k < 64; ++k) {
         Motion motion;
         for (int a = 0; a < 3; ++a) {
@@ -85,6 +88,7 @@ TEST(NoHeapAllocation, TensionDistributionPathsOnThePaperCell) {
           motion.angular_acceleration[a] = (k >> (a + 3)) & 1 ? 0.7 : -0.7;
         }
         const Vec6 f = required_wrench(geometry.platform(), rotation, motion);
+        wrenches[static_cast<std::size_t>(k)] = f;
         bool is_feasible = false;
         const long n = allocations_in([&] {
           const WrenchMatrix w = wrench_matrix(chords);
@@ -101,6 +105,19 @@ TEST(NoHeapAllocation, TensionDistributionPathsOnThePaperCell) {
         EXPECT_EQ(n, 0) << "pose x " << x << " z " << z << " case " << k;
         (is_feasible ? feasible : infeasible) += 1;
       }
+      // The pose's 64 wrenches together, four per vector (with and without a hint).
+      std::array<TensionSummary, 64> together, alone;
+      PolygonHint batch_hint;
+      const long n = allocations_in([&] {
+        solver.summarise(wrenches, tmin, tmax, together, &batch_hint);
+        solver.summarise(wrenches, tmin, tmax, alone);
+      });
+      EXPECT_EQ(n, 0) << "pose x " << x << " z " << z << " batch";
+      for (std::size_t k = 0; k < wrenches.size(); ++k) {
+        EXPECT_EQ(together[k].status, solver.summarise(wrenches[k], tmin, tmax).status) << k;
+        EXPECT_EQ(alone[k].margin, together[k].margin) << k;
+      }
+      EXPECT_GT(batch_hint.hits(), 16U);  // the lanes ran (29 of 64 at least here: many cases are infeasible)
     }
   }
   // Both the plain path and the least-violation bisection were covered.

@@ -14,6 +14,8 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace cablecell::compute {
@@ -350,6 +352,130 @@ TEST(TensionSolver, PolygonHintGivesTheColdAnswer) {
   // and has no polygon to repair).
   EXPECT_GT(repairs, misses / 100) << repairs << " of " << misses;
   EXPECT_GT(exact, compared * 99 / 100) << exact << " of " << compared;  // unless a line grazes a vertex
+}
+
+// Many wrenches at once (four per vector) give summarise()'s answers: random cells and limits
+// (slivers, sharp corners), batches of every length mod 4, wrenches that keep, change or empty the
+// polygon, and a hint left over from another cell. The AVX2 and the baseline kernels give the same
+// bits; against the cold summarise() the margins agree to the tolerance, and to the bit unless a
+// line grazes a vertex (as for PolygonHintGivesTheColdAnswer).
+TEST(TensionSolver, SummariesOfManyWrenchesAreTheOneByOneSummaries) {
+  std::vector<std::vector<TensionSummary>> by_kernels[2];
+  std::uint64_t hits = 0, misses = 0;
+  for (const bool baseline : {false, true}) {
+    detail::use_baseline_vector_kernels(baseline);
+    EXPECT_EQ(detail::avx2_vector_kernels(), !baseline && __builtin_cpu_supports("avx2"));
+    std::mt19937 rng(29);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), v(0.0, 1.0);
+    PolygonHint foreign;
+    int compared = 0, feasible = 0, exact = 0;
+    for (int cell = 0; cell < 200; ++cell) {
+      RandomCase base = random_case(rng, 8, 1.0);
+      TensionSolver solver;
+      for (int draw = 0; draw < 100; ++draw) {
+        ASSERT_TRUE(solver.factor(base.w));
+        if (solver.feasible(base.wrench, base.tmin, base.tmax)) break;
+        base = random_case(rng, 8, 1.0);
+      }
+      CableVector tmin = base.tmin, tmax = base.tmax;
+      if (cell % 3 == 1) {
+        for (int i = 0; i < 8; ++i) tmin[i] = 100 + 4000 * v(rng), tmax[i] = tmin[i] + 2000 + 20000 * v(rng);
+      }
+      const int n = 1 + cell % 23 + (cell % 5 == 0 ? 41 : 0);
+      std::vector<Vec6> wrenches;
+      for (int k = 0; k < n; ++k) {
+        const double size = k % 8 == 7 ? 0.5 : 0.01;
+        Vec6 f = base.wrench;
+        for (int i = 0; i < 6; ++i) f[i] += size * std::abs(base.wrench[2]) * u(rng);
+        wrenches.push_back(f);
+      }
+      PolygonHint hint = cell % 2 == 0 ? foreign : PolygonHint();
+      std::vector<TensionSummary> out(wrenches.size());
+      solver.summarise(wrenches, tmin, tmax, out, &hint);
+      for (std::size_t k = 0; k < wrenches.size(); ++k) {
+        const TensionSummary cold = solver.summarise(wrenches[k], tmin, tmax);
+        ASSERT_EQ(out[k].status, cold.status) << "cell " << cell << " wrench " << k;
+        ASSERT_EQ(out[k].conflict_mask, cold.conflict_mask) << "cell " << cell << " wrench " << k;
+        EXPECT_NEAR(out[k].margin, cold.margin, 1e-9 * 31000) << "cell " << cell << " wrench " << k;
+        exact += out[k].margin == cold.margin ? 1 : 0;
+        feasible += cold.feasible() ? 1 : 0;
+        ++compared;
+      }
+      if (!baseline) {
+        hits += hint.hits();
+        misses += hint.misses();
+      }
+      by_kernels[baseline ? 1 : 0].push_back(out);
+      foreign = hint;
+    }
+    EXPECT_GT(feasible, compared / 2);
+    EXPECT_LT(feasible, compared);
+    EXPECT_GT(exact, compared * 99 / 100) << exact << " of " << compared;
+  }
+  detail::use_baseline_vector_kernels(false);
+  // Both kernels ran the same cells with the same hints: the same answers to the bit.
+  ASSERT_EQ(by_kernels[0].size(), by_kernels[1].size());
+  for (std::size_t c = 0; c < by_kernels[0].size(); ++c) {
+    for (std::size_t k = 0; k < by_kernels[0][c].size(); ++k) {
+      ASSERT_EQ(by_kernels[0][c][k].status, by_kernels[1][c][k].status) << c << " " << k;
+      ASSERT_EQ(by_kernels[0][c][k].margin, by_kernels[1][c][k].margin) << c << " " << k;
+    }
+  }
+  // Remembered polygons decided more wrenches than the walk did (3482 against 2482 here: every
+  // eighth wrench jumps, and an infeasible one misses every time).
+  EXPECT_GT(hits, misses) << hits << " hits, " << misses << " misses";
+}
+
+// What the lanes do not serve goes one by one, with the same answers and errors: 6 and 10 cables,
+// a wrench that is not finite (the same error as summarise()), and a span of the wrong length.
+TEST(TensionSolver, SummariesOfManyWrenchesOutsideTheLanes) {
+  std::mt19937 rng(31);
+  for (const int m : {6, 10}) {
+    const RandomCase c = random_case(rng, m, 0.3);
+    TensionSolver solver;
+    ASSERT_TRUE(solver.factor(c.w));
+    std::vector<Vec6> wrenches(9, c.wrench);
+    for (std::size_t k = 0; k < wrenches.size(); ++k) wrenches[k][2] *= 1.0 + 0.05 * static_cast<double>(k);
+    std::vector<TensionSummary> out(wrenches.size());
+    solver.summarise(wrenches, c.tmin, c.tmax, out);
+    for (std::size_t k = 0; k < wrenches.size(); ++k) {
+      const TensionSummary one = solver.summarise(wrenches[k], c.tmin, c.tmax);
+      EXPECT_EQ(out[k].status, one.status) << m << " " << k;
+      EXPECT_EQ(out[k].margin, one.margin) << m << " " << k;
+    }
+  }
+  const RandomCase c = random_case(rng, 8, 0.3);
+  TensionSolver solver;
+  ASSERT_TRUE(solver.factor(c.w));
+  std::vector<Vec6> wrenches(6, c.wrench);
+  std::vector<TensionSummary> out(6);
+  wrenches[5][3] = std::numeric_limits<double>::quiet_NaN();
+  std::string single, batch;
+  try {
+    (void)solver.summarise(wrenches[5], c.tmin, c.tmax);
+  } catch (const std::invalid_argument& e) {
+    single = e.what();
+  }
+  try {
+    solver.summarise(wrenches, c.tmin, c.tmax, out);
+  } catch (const std::invalid_argument& e) {
+    batch = e.what();
+  }
+  EXPECT_FALSE(single.empty());
+  EXPECT_EQ(batch, single);
+  // The five finite wrenches before it were answered.
+  const TensionSummary first = solver.summarise(wrenches[0], c.tmin, c.tmax);
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_EQ(out[static_cast<std::size_t>(k)].status, first.status) << k;
+    EXPECT_EQ(out[static_cast<std::size_t>(k)].margin, first.margin) << k;
+  }
+  std::vector<TensionSummary> short_out(5);
+  try {
+    solver.summarise(wrenches, c.tmin, c.tmax, short_out);
+    ADD_FAILURE() << "no error for 5 places and 6 wrenches";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "tension summaries: 5 places for 6 wrenches");
+  }
 }
 
 // distribute_tensions() has its own 8-cable path for a single wrench (elimination of [W | f],

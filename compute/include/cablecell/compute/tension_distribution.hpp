@@ -14,6 +14,7 @@
 
 #include <array>
 #include <cstdint>
+#include <span>
 
 namespace cablecell::compute {
 
@@ -134,6 +135,7 @@ class PolygonHint {
     std::uint32_t binding_mask;      // the cables whose lines are edges
     std::uint32_t edges;             // bit k: line k is an edge
     std::int8_t count;               // edges (>= 3)
+    std::uint32_t serial;            // which build of this slot (copies of a cycle can tell)
   };
   std::array<Cycle, kCycles> cycle_{};
   std::array<std::int8_t, kCycles> order_{0, 1, 2, 3};  // slots of cycle_, most recent first
@@ -142,6 +144,7 @@ class PolygonHint {
   std::uint32_t hits_ = 0;
   std::uint32_t misses_ = 0;
   std::uint32_t repairs_ = 0;
+  std::uint32_t builds_ = 0;
 };
 
 // W factored once per pose, then solved for many wrenches (the 64 acceleration cases of a pose).
@@ -159,6 +162,14 @@ class TensionSolver {
   // the polygon (the full feasibility report solves 9216 cases per configuration).
   [[nodiscard]] TensionSummary summarise(const Vec6& wrench, const CableVector& tension_min,
                                          const CableVector& tension_max, PolygonHint* hint = nullptr) const;
+  // summarise() for many wrenches at this pose (the 64 acceleration cases): out[k] is
+  // summarise(wrenches[k], ...)'s answer, bit for bit. Four wrenches at a time share each
+  // remembered polygon's proof, in the lanes of one vector; whatever they do not settle goes to
+  // summarise() in order, with the hint (a local one when `hint` is null). std::invalid_argument
+  // as summarise() (out is then partly filled), or when out.size() != wrenches.size().
+  void summarise(std::span<const Vec6> wrenches, const CableVector& tension_min,
+                 const CableVector& tension_max, std::span<TensionSummary> out,
+                 PolygonHint* hint = nullptr) const;
   // Only whether a feasible τ exists (faster: no centroid). Same answer as solve().feasible().
   [[nodiscard]] bool feasible(const Vec6& wrench, const CableVector& tension_min,
                               const CableVector& tension_max) const;
@@ -229,6 +240,12 @@ TensionDistribution nearest_distribution(
     const CableVector& particular,
     const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCables, kMaxCables>& basis,
     const CableVector& tension_min, const CableVector& tension_max);
+
+// TensionSolver::summarise() of many wrenches runs vector kernels built for AVX2 where the CPU
+// has it, else for the x86-64 baseline. Both give the same bits; tests run the baseline ones on
+// any CPU with this switch (it applies to later calls, in every thread).
+void use_baseline_vector_kernels(bool baseline);
+[[nodiscard]] bool avx2_vector_kernels();  // whether summarise() runs the AVX2 build now
 
 // distribute_tensions()'s own path for one wrench at 8 cables: true when it answered (a polygon
 // plainly not degenerate whose centroid meets the limits) and `out` holds the answer; false leaves
