@@ -14,6 +14,8 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <type_traits>
+#include <utility>
 
 namespace cablecell::compute {
 
@@ -917,17 +919,19 @@ constexpr std::size_t kCorners = std::tuple_size_v<decltype(detail::HintAccess::
 constexpr std::size_t kChecks = std::tuple_size_v<decltype(detail::HintAccess::Cycle::check)>;
 
 inline Quad splat(double x) { return Quad{x, x, x, x}; }
-inline Quad quad_abs(Quad x) {
+inline Quad quad_abs(const Quad& x) {
   return std::bit_cast<Quad>(std::bit_cast<QuadMask>(x) &
                              QuadMask{INT64_MAX, INT64_MAX, INT64_MAX, INT64_MAX});
 }
 // The lanes of a mask as bits 0-3, and a mask from such bits.
 struct BaselineIsa {
-  static int bits(QuadMask m) { return static_cast<int>((m[0] & 1) | (m[1] & 2) | (m[2] & 4) | (m[3] & 8)); }
+  static int bits(const QuadMask& m) {
+    return static_cast<int>((m[0] & 1) | (m[1] & 2) | (m[2] & 4) | (m[3] & 8));
+  }
 };
 #if defined(__x86_64__)
 struct Avx2Isa {
-  [[gnu::target("avx2")]] static int bits(QuadMask m) {
+  [[gnu::target("avx2")]] static int bits(const QuadMask& m) {
     return __builtin_ia32_movmskpd256(std::bit_cast<Quad>(m));
   }
 };
@@ -967,6 +971,7 @@ struct QuadCycle {
   std::array<Corner, kCorners> corner;
   std::array<Check, kChecks> check;
   int count = 0;
+  std::uint32_t binding_mask = 0;
   const detail::HintAccess::Cycle* source = nullptr;  // the hint's cycle it was made from
   std::uint32_t serial = 0;                           // and that cycle's build
 };
@@ -994,6 +999,7 @@ struct QuadCycle {
     q.normal[1] = splat(k.normal[1]);
     q.slot = k.slot;
   }
+  out.binding_mask = cycle.binding_mask;
   out.source = &cycle;
   out.serial = cycle.serial;
 }
@@ -1025,7 +1031,16 @@ struct QuadLanes {
   int open = 0;  // bit l: lane l is still Open
   std::array<Lane, kQuad> state;
   Quad margin;  // of the Decided lanes
+  // The cycle that formed a Decided or Cold lane's polygon: valid until a miss rebuilds a slot, so
+  // it is credited at once; the binding mask is kept apart.
   std::array<const detail::HintAccess::Cycle*, kQuad> by;
+  std::array<std::uint32_t, kQuad> binding;
+  int credited = 0;  // bit l: lane l's hit is counted
+  // The whole distribution of the Decided lanes (solve()'s; not kept for summarise()).
+  std::array<Quad, 8> tension;
+  Quad area;
+  std::array<Quad, kCorners> vx, vy;  // a lane's first count[l] vertices
+  std::array<int, kQuad> count;
 };
 
 // hinted_eight_cables() up to the proof, for four lanes.
@@ -1081,10 +1096,11 @@ template <class Isa>
     g.state[at] = l >= lanes ? Lane::Unused : ((g.open >> l) & 1) != 0 ? Lane::Open : Lane::Scalar;
     g.by[at] = nullptr;
   }
+  g.credited = 0;
 }
 
 // HintAccess::polygon() and the rest of hinted_eight_cables() for the open lanes of a group.
-template <class Isa>
+template <class Isa, bool Whole>
 [[gnu::always_inline]] inline void quad_attempt(const QuadJob& job, const QuadCycle& cycle, QuadLanes& g) {
   constexpr int m = 8;
   std::array<Quad, kCorners> vx, vy;
@@ -1139,6 +1155,7 @@ template <class Isa>
   for (int i = 0; i < m; ++i) {
     const auto at = static_cast<std::size_t>(i);
     const Quad tau = g.particular[at] + (job.basis[at] * cx + job.basis[at + m] * cy);
+    if constexpr (Whole) g.tension[at] = ok != 0 ? tau : g.tension[at];
     const Quad low = tau - job.tmin[at], high = job.tmax[at] - tau;
     const Quad slack = high < low ? high : low;
     Quad& margin = (i % 2 == 0) ? even : odd;
@@ -1147,10 +1164,20 @@ template <class Isa>
   const Quad margin = odd < even ? odd : even;  // std::min(even, odd)
   const int flat = ~Isa::bits(plain), outside = Isa::bits(margin < -job.tolerance);
   g.margin = ok != 0 ? margin : g.margin;
+  if constexpr (Whole) {
+    g.area = ok != 0 ? 0.5 * twice : g.area;
+    for (int j = 0; j < count; ++j) {
+      const auto at = static_cast<std::size_t>(j);
+      g.vx[at] = ok != 0 ? vx[at] : g.vx[at];
+      g.vy[at] = ok != 0 ? vy[at] : g.vy[at];
+    }
+  }
   for (int l = 0; l < kQuad; ++l) {
     if (((proven >> l) & 1) == 0) continue;
     const auto at = static_cast<std::size_t>(l);
     g.by[at] = cycle.source;
+    g.binding[at] = cycle.binding_mask;
+    g.count[at] = count;
     g.state[at] = ((flat >> l) & 1) != 0      ? Lane::Scalar
                   : ((outside >> l) & 1) != 0 ? Lane::Cold
                                               : Lane::Decided;
@@ -1182,9 +1209,10 @@ struct QuadKernels {
   void (*job)(const double*, const double*, const LineSet&, const double*, const double*, QuadJob&);
   void (*expand)(const detail::HintAccess::Cycle&, QuadCycle&);
   void (*prepare)(const QuadJob&, const double* const*, int, QuadLanes&);
-  void (*attempt)(const QuadJob&, const QuadCycle&, QuadLanes&);
-  // attempt() with each cycle in turn until no lane is open.
-  void (*attempts)(const QuadJob&, const QuadCycle* const*, int, QuadLanes&);
+  // One cycle on the open lanes, and each cycle in turn until no lane is open; [1] keeps the
+  // whole distribution of the lanes it decides.
+  std::array<void (*)(const QuadJob&, const QuadCycle&, QuadLanes&), 2> attempt;
+  std::array<void (*)(const QuadJob&, const QuadCycle* const*, int, QuadLanes&), 2> attempts;
 };
 #if defined(__x86_64__)
 [[gnu::target("avx2")]] void quad_job_avx2(const double* pinv, const double* basis, const LineSet& set,
@@ -1198,12 +1226,14 @@ struct QuadKernels {
                                                QuadLanes& g) {
   quad_prepare<Avx2Isa>(job, wrench, lanes, g);
 }
+template <bool Whole>
 [[gnu::target("avx2")]] void quad_attempt_avx2(const QuadJob& job, const QuadCycle& cycle, QuadLanes& g) {
-  quad_attempt<Avx2Isa>(job, cycle, g);
+  quad_attempt<Avx2Isa, Whole>(job, cycle, g);
 }
+template <bool Whole>
 [[gnu::target("avx2")]] void quad_attempts_avx2(const QuadJob& job, const QuadCycle* const* cycle, int count,
                                                 QuadLanes& g) {
-  for (int q = 0; q < count && g.open != 0; ++q) quad_attempt<Avx2Isa>(job, *cycle[q], g);
+  for (int q = 0; q < count && g.open != 0; ++q) quad_attempt<Avx2Isa, Whole>(job, *cycle[q], g);
 }
 #endif
 void quad_job_baseline(const double* pinv, const double* basis, const LineSet& set, const double* tmin,
@@ -1214,22 +1244,30 @@ void quad_expand_baseline(const detail::HintAccess::Cycle& cycle, QuadCycle& out
 void quad_prepare_baseline(const QuadJob& job, const double* const* wrench, int lanes, QuadLanes& g) {
   quad_prepare<BaselineIsa>(job, wrench, lanes, g);
 }
+template <bool Whole>
 void quad_attempt_baseline(const QuadJob& job, const QuadCycle& cycle, QuadLanes& g) {
-  quad_attempt<BaselineIsa>(job, cycle, g);
+  quad_attempt<BaselineIsa, Whole>(job, cycle, g);
 }
+template <bool Whole>
 void quad_attempts_baseline(const QuadJob& job, const QuadCycle* const* cycle, int count, QuadLanes& g) {
-  for (int q = 0; q < count && g.open != 0; ++q) quad_attempt<BaselineIsa>(job, *cycle[q], g);
+  for (int q = 0; q < count && g.open != 0; ++q) quad_attempt<BaselineIsa, Whole>(job, *cycle[q], g);
 }
 std::atomic<bool> force_baseline_kernels{false};
 
 const QuadKernels& quad_kernels() {
-  static const QuadKernels baseline{quad_job_baseline, quad_expand_baseline, quad_prepare_baseline,
-                                    quad_attempt_baseline, quad_attempts_baseline};
+  static const QuadKernels baseline{quad_job_baseline,
+                                    quad_expand_baseline,
+                                    quad_prepare_baseline,
+                                    {quad_attempt_baseline<false>, quad_attempt_baseline<true>},
+                                    {quad_attempts_baseline<false>, quad_attempts_baseline<true>}};
   if (force_baseline_kernels.load(std::memory_order_relaxed)) return baseline;
 #if defined(__x86_64__)
   static const QuadKernels chosen = __builtin_cpu_supports("avx2")
-                                        ? QuadKernels{quad_job_avx2, quad_expand_avx2, quad_prepare_avx2,
-                                                      quad_attempt_avx2, quad_attempts_avx2}
+                                        ? QuadKernels{quad_job_avx2,
+                                                      quad_expand_avx2,
+                                                      quad_prepare_avx2,
+                                                      {quad_attempt_avx2<false>, quad_attempt_avx2<true>},
+                                                      {quad_attempts_avx2<false>, quad_attempts_avx2<true>}}
                                         : baseline;
   return chosen;
 #else
@@ -2338,31 +2376,35 @@ TensionSummary TensionSolver::summarise(const Vec6& wrench, const CableVector& t
   return TensionSummary{TensionStatus::Feasible, 0, margin};
 }
 
-void TensionSolver::summarise(std::span<const Vec6> wrenches, const CableVector& tension_min,
-                              const CableVector& tension_max, std::span<TensionSummary> out,
-                              PolygonHint* hint) const {
-  if (out.size() != wrenches.size()) {
-    throw std::invalid_argument("tension summaries: " + std::to_string(out.size()) + " places for " +
-                                std::to_string(wrenches.size()) + " wrenches");
-  }
-  if (hint == nullptr) {
-    PolygonHint local;
-    summarise(wrenches, tension_min, tension_max, out, &local);
-    return;
-  }
-  PolygonHint& h = *hint;
-  const std::size_t n = wrenches.size();
+namespace {
+
+// TensionSolver::solve() (Out = TensionDistribution) or summarise() (TensionSummary) of many
+// wrenches at one 8-cable pose, four at a time in the lanes; what the lanes leave goes one by one.
+template <class Out>
+void many_eight_cables(const TensionSolver& solver, const LineSet& lines, std::uint64_t id,
+                       const double* pinv, const double* basis, std::span<const Vec6> wrenches,
+                       const CableVector& tension_min, const CableVector& tension_max, std::span<Out> out,
+                       PolygonHint& h) {
+  constexpr bool whole = std::is_same_v<Out, TensionDistribution>;
   constexpr int m = 8;
-  // Only what hinted_eight_cables() serves goes to the lanes; the rest one by one.
-  if (null_dimension_ != 2 || !full_rank_ || lines_.constant != 0 || lines_.box_a < 0 ||
-      tension_min.size() != m || tension_max.size() != m) {
-    for (std::size_t k = 0; k < n; ++k) out[k] = summarise(wrenches[k], tension_min, tension_max, &h);
-    return;
-  }
+  const std::size_t n = wrenches.size();
+  auto one = [&](const Vec6& f, PolygonHint* hint) -> Out {
+    if constexpr (whole) {
+      return solver.solve(f, tension_min, tension_max, hint);
+    } else {
+      return solver.summarise(f, tension_min, tension_max, hint);
+    }
+  };
+  auto from = [](TensionDistribution&& d) -> Out {
+    if constexpr (whole) {
+      return std::move(d);
+    } else {
+      return TensionSummary{d.status, d.conflict_mask, d.margin};
+    }
+  };
   const QuadKernels& kernels = quad_kernels();
   QuadJob job;
-  kernels.job(pseudo_inverse_.data(), null_basis_.data(), lines_, tension_min.data(), tension_max.data(),
-              job);
+  kernels.job(pinv, basis, lines, tension_min.data(), tension_max.data(), job);
   // The hint's cycles in every lane, made when first tried and remade when their slot is rebuilt.
   std::array<QuadCycle, PolygonHint::kCycles> made;
   std::array<const detail::HintAccess::Cycle*, PolygonHint::kCycles> cycle{};
@@ -2371,15 +2413,12 @@ void TensionSolver::summarise(std::span<const Vec6> wrenches, const CableVector&
     if (q.source != c || q.serial != c->serial) kernels.expand(*c, q);
     return q;
   };
-  auto summary = [](const TensionDistribution& d) {
-    return TensionSummary{d.status, d.conflict_mask, d.margin};
-  };
   QuadLanes g;
-  // summarise() after a miss counted here, from lane l's τ_p and offsets: the walk (repaired or
-  // whole) straight away.
-  auto after_miss = [&](const Vec6& f, int l) {
+  // One summarise() or solve() after a miss counted here, from lane l's τ_p and offsets: the walk
+  // (repaired or whole) straight away.
+  auto after_miss = [&](const Vec6& f, int l) -> Out {
     alignas(16) std::array<double, m> particular, lower, upper;
-    alignas(16) std::array<double, 2 * m + 1> slot;
+    alignas(16) std::array<double, std::tuple_size_v<decltype(g.slot)>> slot;
     for (int i = 0; i < m; ++i) {
       const auto at = static_cast<std::size_t>(i);
       particular[at] = g.particular[at][l];
@@ -2388,12 +2427,50 @@ void TensionSolver::summarise(std::span<const Vec6> wrenches, const CableVector&
     }
     for (std::size_t i = 0; i < slot.size(); ++i) slot[i] = g.slot[i][l];
     HintedAnswer answer;
-    if (hinted_polygon(lines_, id_, null_basis_.data(), particular.data(), lower.data(), upper.data(),
-                       slot.data(), job.tolerance, tension_min, tension_max, h, answer, true))
-      return TensionSummary{TensionStatus::Feasible, 0, answer.margin};
+    if (hinted_polygon(lines, id, basis, particular.data(), lower.data(), upper.data(), slot.data(),
+                       job.tolerance, tension_min, tension_max, h, answer, true)) {
+      if constexpr (whole) {
+        return feasible_distribution(answer);
+      } else {
+        return TensionSummary{TensionStatus::Feasible, 0, answer.margin};
+      }
+    }
     check_inputs(m, f, tension_min, tension_max);
-    return summary(walked_eight_cables(lines_, id_, pseudo_inverse_.data(), null_basis_.data(), f,
-                                       tension_min, tension_max, answer.tried ? nullptr : &h));
+    return from(walked_eight_cables(lines, id, pinv, basis, f, tension_min, tension_max,
+                                    answer.tried ? nullptr : &h));
+  };
+  // A lane its cycle decided, as hinted_eight_cables() and feasible_distribution() give it
+  // (written in place: a distribution is 700 bytes).
+  auto decided = [&](int l, Out& d) {
+    const auto at = static_cast<std::size_t>(l);
+    if constexpr (whole) {
+      d.status = TensionStatus::Feasible;
+      d.tension.resize(m);
+      for (int i = 0; i < m; ++i) d.tension[i] = g.tension[static_cast<std::size_t>(i)][l];
+      d.vertex_count = g.count[at];
+      for (int j = 0; j < d.vertex_count; ++j) {
+        const auto v = static_cast<std::size_t>(j);
+        d.vertices[v] = Vec2(g.vx[v][l], g.vy[v][l]);
+      }
+      std::memset(static_cast<void*>(d.vertices.data() + d.vertex_count), 0,  // as a new distribution's
+                  (d.vertices.size() - static_cast<std::size_t>(d.vertex_count)) * sizeof(Vec2));
+      d.area = g.area[l];
+      d.binding_mask = g.binding[at];
+      d.conflict_mask = 0;
+      d.margin = g.margin[l];
+    } else {
+      d = TensionSummary{TensionStatus::Feasible, 0, g.margin[l]};
+    }
+  };
+  // Hits counted in lane order as soon as the lanes are decided, while their cycles still stand.
+  auto credit = [&](int lanes) {
+    for (int l = 0; l < lanes; ++l) {
+      const auto at = static_cast<std::size_t>(l);
+      if (((g.credited >> l) & 1) != 0 || (g.state[at] != Lane::Decided && g.state[at] != Lane::Cold))
+        continue;
+      detail::HintAccess::credit(h, g.by[at]);
+      g.credited |= 1 << l;
+    }
   };
   for (std::size_t k0 = 0; k0 < n; k0 += kQuad) {
     const int lanes = static_cast<int>(std::min<std::size_t>(kQuad, n - k0));
@@ -2402,38 +2479,39 @@ void TensionSolver::summarise(std::span<const Vec6> wrenches, const CableVector&
       wrench[static_cast<std::size_t>(l)] =
           wrenches[k0 + static_cast<std::size_t>(std::min(l, lanes - 1))].data();
     kernels.prepare(job, wrench.data(), lanes, g);
-    int cycles = detail::HintAccess::cycles(h, id_, cycle);
+    int cycles = detail::HintAccess::cycles(h, id, cycle);
     std::array<const QuadCycle*, PolygonHint::kCycles> quads;
     for (int q = 0; q < cycles; ++q)
       quads[static_cast<std::size_t>(q)] = &lanes_of(cycle[static_cast<std::size_t>(q)]);
-    if (g.open != 0) kernels.attempts(job, quads.data(), cycles, g);
-    // Lane by lane in order, as one summarise() after another: a cycle a miss finds is tried at
-    // once on the lanes after it.
+    if (g.open != 0) kernels.attempts[whole](job, quads.data(), cycles, g);
+    credit(lanes);
+    // Lane by lane in order, as one call after another: a cycle a miss finds is tried at once on
+    // the lanes after it.
     for (int l = 0; l < lanes; ++l) {
       const auto at = static_cast<std::size_t>(l);
       const std::size_t k = k0 + at;
       switch (g.state[at]) {
         case Lane::Decided:
-          detail::HintAccess::credit(h, g.by[at]);
-          out[k] = TensionSummary{TensionStatus::Feasible, 0, g.margin[l]};
+          decided(l, out[k]);
           break;
         case Lane::Cold:  // hinted_eight_cables() would return false after the hit: the cold walk
-          detail::HintAccess::credit(h, g.by[at]);
           check_inputs(m, wrenches[k], tension_min, tension_max);
-          out[k] = summary(walked_eight_cables(lines_, id_, pseudo_inverse_.data(), null_basis_.data(),
-                                               wrenches[k], tension_min, tension_max, nullptr));
+          out[k] = from(
+              walked_eight_cables(lines, id, pinv, basis, wrenches[k], tension_min, tension_max, nullptr));
           break;
         case Lane::Scalar:
-          out[k] = summarise(wrenches[k], tension_min, tension_max, &h);
+          out[k] = one(wrenches[k], &h);
           break;
         case Lane::Open: {
           g.open &= ~(1 << l);
           const detail::HintAccess::Cycle* front = cycles > 0 ? cycle[0] : nullptr;
           const std::uint32_t serial = front != nullptr ? front->serial : 0;
           out[k] = after_miss(wrenches[k], l);
-          cycles = detail::HintAccess::cycles(h, id_, cycle);
-          if (cycles > 0 && (cycle[0] != front || cycle[0]->serial != serial) && g.open != 0)
-            kernels.attempt(job, lanes_of(cycle[0]), g);
+          cycles = detail::HintAccess::cycles(h, id, cycle);
+          if (cycles > 0 && (cycle[0] != front || cycle[0]->serial != serial) && g.open != 0) {
+            kernels.attempt[whole](job, lanes_of(cycle[0]), g);
+            credit(lanes);
+          }
           break;
         }
         case Lane::Unused:
@@ -2441,6 +2519,50 @@ void TensionSolver::summarise(std::span<const Vec6> wrenches, const CableVector&
       }
     }
   }
+}
+
+}  // namespace
+
+template <class Out>
+void TensionSolver::many(std::span<const Vec6> wrenches, const CableVector& tension_min,
+                         const CableVector& tension_max, std::span<Out> out, PolygonHint* hint) const {
+  if (out.size() != wrenches.size()) {
+    throw std::invalid_argument(
+        "tension " + std::string(std::is_same_v<Out, TensionSummary> ? "summaries" : "distributions") + ": " +
+        std::to_string(out.size()) + " places for " + std::to_string(wrenches.size()) + " wrenches");
+  }
+  if (hint == nullptr) {
+    PolygonHint local;
+    many(wrenches, tension_min, tension_max, out, &local);
+    return;
+  }
+  constexpr int m = 8;
+  // Only what hinted_eight_cables() serves goes to the lanes; the rest one by one.
+  if (null_dimension_ != 2 || !full_rank_ || lines_.constant != 0 || lines_.box_a < 0 ||
+      tension_min.size() != m || tension_max.size() != m) {
+    for (std::size_t k = 0; k < wrenches.size(); ++k) {
+      if constexpr (std::is_same_v<Out, TensionSummary>) {
+        out[k] = summarise(wrenches[k], tension_min, tension_max, hint);
+      } else {
+        out[k] = solve(wrenches[k], tension_min, tension_max, hint);
+      }
+    }
+    return;
+  }
+  many_eight_cables<Out>(*this, lines_, id_, pseudo_inverse_.data(), null_basis_.data(), wrenches,
+                         tension_min, tension_max, out, *hint);
+}
+
+void TensionSolver::summarise(std::span<const Vec6> wrenches, const CableVector& tension_min,
+                              const CableVector& tension_max, std::span<TensionSummary> out,
+                              PolygonHint* hint) const {
+  many(wrenches, tension_min, tension_max, out, hint);
+}
+
+void TensionSolver::solve(std::span<const Vec6> wrenches, const CableVector& tension_min,
+                          const CableVector& tension_max, std::span<TensionDistribution> out,
+                          PolygonHint* hint) const {
+  many(wrenches, tension_min, tension_max, out, hint);
 }
 
 bool TensionSolver::feasible(const Vec6& wrench, const CableVector& tension_min,

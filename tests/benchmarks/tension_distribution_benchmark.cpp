@@ -202,11 +202,12 @@ BENCHMARK(BM_PoseSequence<true, true>)->Name("BM_SummarisePerWrenchHinted");
 BENCHMARK(BM_PoseSequence<false, false>)->Name("BM_SolvePerWrenchSequence");
 BENCHMARK(BM_PoseSequence<true, false>)->Name("BM_SummarisePerWrenchSequence");
 
-// The 64 acceleration cases of each pose in one call (TensionSolver::summarise() of a span), a
-// fresh hint per pose; the time per case is the "per_case" counter. Order 0: the fixture's (the
-// linear acceleration's x sign changes fastest); 1: the feasibility report's (discretise(): the
-// angular acceleration's z sign fastest).
-void BM_SummarisePerWrenchBatch(benchmark::State& state) {
+// The 64 acceleration cases of each pose in one call (TensionSolver::summarise() or solve() of a
+// span), a fresh hint per pose; the time per case is the "per_case" counter. Order 0: the
+// fixture's (the linear acceleration's x sign changes fastest); 1: the feasibility report's
+// (discretise(): the angular acceleration's z sign fastest).
+template <bool Summary>
+void BM_PerWrenchBatch(benchmark::State& state) {
   const Fixture& f = fixture();
   std::vector<TensionSolver> solvers(f.w.size());
   for (std::size_t k = 0; k < f.w.size(); ++k) solvers[k].factor(f.w[k]);
@@ -220,14 +221,21 @@ void BM_SummarisePerWrenchBatch(benchmark::State& state) {
     }
     wrenches.push_back(f.cases[k - k % 64 + c].wrench);
   }
-  std::array<TensionSummary, 64> out;
+  std::array<TensionSummary, 64> summaries;
+  std::vector<TensionDistribution> distributions(64);
   std::size_t pose = 0;
   std::uint64_t hits = 0, solves = 0;
   for (auto _ : state) {
     PolygonHint hint;
-    solvers[pose].summarise(std::span<const Vec6>(wrenches).subspan(64 * pose, 64), f.tmin, f.tmax, out,
-                            &hint);
-    benchmark::DoNotOptimize(out);
+    const auto these = std::span<const Vec6>(wrenches).subspan(64 * pose, 64);
+    if constexpr (Summary) {
+      solvers[pose].summarise(these, f.tmin, f.tmax, summaries, &hint);
+      benchmark::DoNotOptimize(summaries);
+    } else {
+      solvers[pose].solve(these, f.tmin, f.tmax, distributions, &hint);
+      benchmark::DoNotOptimize(distributions.data());
+      benchmark::ClobberMemory();
+    }
     hits += hint.hits();
     solves += 64;
     pose = (pose + 1) % f.w.size();
@@ -237,7 +245,8 @@ void BM_SummarisePerWrenchBatch(benchmark::State& state) {
   state.counters["hit_rate"] =
       static_cast<double>(hits) / static_cast<double>(std::max<std::uint64_t>(solves, 1));
 }
-BENCHMARK(BM_SummarisePerWrenchBatch)->Arg(0)->Arg(1)->ArgName("order");
+BENCHMARK(BM_PerWrenchBatch<true>)->Name("BM_SummarisePerWrenchBatch")->Arg(0)->Arg(1)->ArgName("order");
+BENCHMARK(BM_PerWrenchBatch<false>)->Name("BM_SolvePerWrenchBatch")->Arg(0)->Arg(1)->ArgName("order");
 
 // Yes/no only.
 void BM_FeasiblePerWrench(benchmark::State& state) {

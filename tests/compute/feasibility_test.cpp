@@ -125,6 +125,7 @@ TEST(Feasibility, ReportShortcutsMatchRequiredWrenchAndSolveBitForBit) {
       PolygonHint summary_hint, solve_hint;
       std::vector<Vec6> wrenches;
       std::vector<TensionSummary> expected_summaries;
+      std::vector<TensionDistribution> distributions_one_by_one;
       for (const Motion& motion : cases.motions) {
         const Vec6 expected = required_wrench(s.geometry.platform(), rotation, motion);
         const Vec6 hoisted = pose_wrench(motion);
@@ -149,6 +150,7 @@ TEST(Feasibility, ReportShortcutsMatchRequiredWrenchAndSolveBitForBit) {
         ++compared;
         wrenches.push_back(f);
         expected_summaries.push_back(summary);
+        distributions_one_by_one.push_back(d);
       }
       // The pose's wrenches together, four at a time in vector lanes.
       std::vector<TensionSummary> batch(wrenches.size());
@@ -158,6 +160,21 @@ TEST(Feasibility, ReportShortcutsMatchRequiredWrenchAndSolveBitForBit) {
         ASSERT_EQ(batch[k].status, expected_summaries[k].status) << k;
         ASSERT_EQ(batch[k].conflict_mask, expected_summaries[k].conflict_mask) << k;
         ASSERT_EQ(batch[k].margin, expected_summaries[k].margin) << k;
+      }
+      std::vector<TensionDistribution> distributions(wrenches.size());
+      solver.solve(wrenches, loading.chord_min, loading.chord_max, distributions);
+      for (std::size_t k = 0; k < wrenches.size(); ++k) {
+        const TensionDistribution& e = distributions[k];
+        const TensionDistribution& d = distributions_one_by_one[k];
+        ASSERT_EQ(e.status, d.status) << k;
+        ASSERT_EQ(e.margin, d.margin) << k;
+        ASSERT_EQ(e.conflict_mask, d.conflict_mask) << k;
+        ASSERT_EQ(e.binding_mask, d.binding_mask) << k;
+        ASSERT_EQ(e.area, d.area) << k;
+        ASSERT_EQ(e.vertex_count, d.vertex_count) << k;
+        for (int j = 0; j < d.vertex_count; ++j)
+          ASSERT_EQ(e.vertices[static_cast<std::size_t>(j)], d.vertices[static_cast<std::size_t>(j)]) << k;
+        for (int i = 0; i < 8; ++i) ASSERT_EQ(e.tension[i], d.tension[i]) << k << " " << i;
       }
       if (v == 3.0) {
         batch_hits += batch_hint.hits();

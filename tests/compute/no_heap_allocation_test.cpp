@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <vector>
 
 #include <cstdlib>
 #include <new>
@@ -107,15 +108,18 @@ TEST(NoHeapAllocation, TensionDistributionPathsOnThePaperCell) {
       }
       // The pose's 64 wrenches together, four per vector (with and without a hint).
       std::array<TensionSummary, 64> together, alone;
+      std::vector<TensionDistribution> whole(64);  // allocated here, outside the count
       PolygonHint batch_hint;
       const long n = allocations_in([&] {
         solver.summarise(wrenches, tmin, tmax, together, &batch_hint);
         solver.summarise(wrenches, tmin, tmax, alone);
+        solver.solve(wrenches, tmin, tmax, whole);
       });
       EXPECT_EQ(n, 0) << "pose x " << x << " z " << z << " batch";
       for (std::size_t k = 0; k < wrenches.size(); ++k) {
         EXPECT_EQ(together[k].status, solver.summarise(wrenches[k], tmin, tmax).status) << k;
         EXPECT_EQ(alone[k].margin, together[k].margin) << k;
+        EXPECT_EQ(whole[k].margin, together[k].margin) << k;
       }
       EXPECT_GT(batch_hint.hits(), 16U);  // the lanes ran (29 of 64 at least here: many cases are infeasible)
     }

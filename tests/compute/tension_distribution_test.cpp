@@ -361,6 +361,7 @@ TEST(TensionSolver, PolygonHintGivesTheColdAnswer) {
 // line grazes a vertex (as for PolygonHintGivesTheColdAnswer).
 TEST(TensionSolver, SummariesOfManyWrenchesAreTheOneByOneSummaries) {
   std::vector<std::vector<TensionSummary>> by_kernels[2];
+  std::vector<std::vector<TensionDistribution>> tensions[2];
   std::uint64_t hits = 0, misses = 0;
   for (const bool baseline : {false, true}) {
     detail::use_baseline_vector_kernels(baseline);
@@ -390,9 +391,18 @@ TEST(TensionSolver, SummariesOfManyWrenchesAreTheOneByOneSummaries) {
         wrenches.push_back(f);
       }
       PolygonHint hint = cell % 2 == 0 ? foreign : PolygonHint();
+      PolygonHint solve_hint = hint;
       std::vector<TensionSummary> out(wrenches.size());
+      std::vector<TensionDistribution> whole(wrenches.size());
       solver.summarise(wrenches, tmin, tmax, out, &hint);
+      solver.solve(wrenches, tmin, tmax, whole, &solve_hint);
       for (std::size_t k = 0; k < wrenches.size(); ++k) {
+        const TensionDistribution one = solver.solve(wrenches[k], tmin, tmax);
+        ASSERT_EQ(whole[k].status, one.status) << "cell " << cell << " wrench " << k;
+        ASSERT_EQ(whole[k].margin, out[k].margin) << "cell " << cell << " wrench " << k;
+        ASSERT_EQ(whole[k].vertex_count, one.vertex_count) << "cell " << cell << " wrench " << k;
+        EXPECT_EQ(whole[k].binding_mask, one.binding_mask) << "cell " << cell << " wrench " << k;
+        for (int i = 0; i < 8; ++i) EXPECT_NEAR(whole[k].tension[i], one.tension[i], 1e-9 * 31000) << k;
         const TensionSummary cold = solver.summarise(wrenches[k], tmin, tmax);
         ASSERT_EQ(out[k].status, cold.status) << "cell " << cell << " wrench " << k;
         ASSERT_EQ(out[k].conflict_mask, cold.conflict_mask) << "cell " << cell << " wrench " << k;
@@ -406,6 +416,7 @@ TEST(TensionSolver, SummariesOfManyWrenchesAreTheOneByOneSummaries) {
         misses += hint.misses();
       }
       by_kernels[baseline ? 1 : 0].push_back(out);
+      tensions[baseline ? 1 : 0].push_back(whole);
       foreign = hint;
     }
     EXPECT_GT(feasible, compared / 2);
@@ -419,6 +430,13 @@ TEST(TensionSolver, SummariesOfManyWrenchesAreTheOneByOneSummaries) {
     for (std::size_t k = 0; k < by_kernels[0][c].size(); ++k) {
       ASSERT_EQ(by_kernels[0][c][k].status, by_kernels[1][c][k].status) << c << " " << k;
       ASSERT_EQ(by_kernels[0][c][k].margin, by_kernels[1][c][k].margin) << c << " " << k;
+      const TensionDistribution &a = tensions[0][c][k], &b = tensions[1][c][k];
+      ASSERT_EQ(a.area, b.area) << c << " " << k;
+      ASSERT_EQ(a.vertex_count, b.vertex_count) << c << " " << k;
+      for (int j = 0; j < a.vertex_count; ++j)
+        ASSERT_EQ(a.vertices[static_cast<std::size_t>(j)], b.vertices[static_cast<std::size_t>(j)])
+            << c << " " << k;
+      for (int i = 0; i < 8; ++i) ASSERT_EQ(a.tension[i], b.tension[i]) << c << " " << k;
     }
   }
   // Remembered polygons decided more wrenches than the walk did (3482 against 2482 here: every
@@ -437,11 +455,16 @@ TEST(TensionSolver, SummariesOfManyWrenchesOutsideTheLanes) {
     std::vector<Vec6> wrenches(9, c.wrench);
     for (std::size_t k = 0; k < wrenches.size(); ++k) wrenches[k][2] *= 1.0 + 0.05 * static_cast<double>(k);
     std::vector<TensionSummary> out(wrenches.size());
+    std::vector<TensionDistribution> whole(wrenches.size());
     solver.summarise(wrenches, c.tmin, c.tmax, out);
+    solver.solve(wrenches, c.tmin, c.tmax, whole);
     for (std::size_t k = 0; k < wrenches.size(); ++k) {
       const TensionSummary one = solver.summarise(wrenches[k], c.tmin, c.tmax);
       EXPECT_EQ(out[k].status, one.status) << m << " " << k;
       EXPECT_EQ(out[k].margin, one.margin) << m << " " << k;
+      const TensionDistribution d = solver.solve(wrenches[k], c.tmin, c.tmax);
+      EXPECT_EQ(whole[k].status, d.status) << m << " " << k;
+      EXPECT_EQ(whole[k].tension, d.tension) << m << " " << k;
     }
   }
   const RandomCase c = random_case(rng, 8, 0.3);
@@ -475,6 +498,13 @@ TEST(TensionSolver, SummariesOfManyWrenchesOutsideTheLanes) {
     ADD_FAILURE() << "no error for 5 places and 6 wrenches";
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(), "tension summaries: 5 places for 6 wrenches");
+  }
+  std::vector<TensionDistribution> long_out(7);
+  try {
+    solver.solve(wrenches, c.tmin, c.tmax, long_out);
+    ADD_FAILURE() << "no error for 7 places and 6 wrenches";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "tension distributions: 7 places for 6 wrenches");
   }
 }
 

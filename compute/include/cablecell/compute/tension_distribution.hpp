@@ -170,6 +170,9 @@ class TensionSolver {
   void summarise(std::span<const Vec6> wrenches, const CableVector& tension_min,
                  const CableVector& tension_max, std::span<TensionSummary> out,
                  PolygonHint* hint = nullptr) const;
+  // solve() for many wrenches the same way: out[k] is solve(wrenches[k], ...)'s distribution.
+  void solve(std::span<const Vec6> wrenches, const CableVector& tension_min, const CableVector& tension_max,
+             std::span<TensionDistribution> out, PolygonHint* hint = nullptr) const;
   // Only whether a feasible τ exists (faster: no centroid). Same answer as solve().feasible().
   [[nodiscard]] bool feasible(const Vec6& wrench, const CableVector& tension_min,
                               const CableVector& tension_max) const;
@@ -195,6 +198,11 @@ class TensionSolver {
   int null_dimension_ = 0;
   bool full_rank_ = false;
   std::uint64_t id_ = 0;  // unique per factor() call: a PolygonHint's cycles hold for one only
+
+  // The two span overloads above (Out = TensionSummary or TensionDistribution).
+  template <class Out>
+  void many(std::span<const Vec6> wrenches, const CableVector& tension_min, const CableVector& tension_max,
+            std::span<Out> out, PolygonHint* hint) const;
 };
 
 // One call. For 8 cables a path of its own for a single wrench (one elimination of [W | f], the
