@@ -473,19 +473,18 @@ TEST(TensionSolver, SummariesOfManyWrenchesOutsideTheLanes) {
   std::vector<Vec6> wrenches(6, c.wrench);
   std::vector<TensionSummary> out(6);
   wrenches[5][3] = std::numeric_limits<double>::quiet_NaN();
-  std::string single, batch;
-  try {
-    (void)solver.summarise(wrenches[5], c.tmin, c.tmax);
-  } catch (const std::invalid_argument& e) {
-    single = e.what();
-  }
-  try {
-    solver.summarise(wrenches, c.tmin, c.tmax, out);
-  } catch (const std::invalid_argument& e) {
-    batch = e.what();
-  }
+  // The message of the std::invalid_argument a call throws ("" when it throws none).
+  auto error_of = [](auto&& call) -> std::string {
+    try {
+      call();
+    } catch (const std::invalid_argument& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string single = error_of([&] { (void)solver.summarise(wrenches[5], c.tmin, c.tmax); });
   EXPECT_FALSE(single.empty());
-  EXPECT_EQ(batch, single);
+  EXPECT_EQ(error_of([&] { solver.summarise(wrenches, c.tmin, c.tmax, out); }), single);
   // The five finite wrenches before it were answered.
   const TensionSummary first = solver.summarise(wrenches[0], c.tmin, c.tmax);
   for (int k = 0; k < 5; ++k) {
@@ -493,19 +492,11 @@ TEST(TensionSolver, SummariesOfManyWrenchesOutsideTheLanes) {
     EXPECT_EQ(out[static_cast<std::size_t>(k)].margin, first.margin) << k;
   }
   std::vector<TensionSummary> short_out(5);
-  try {
-    solver.summarise(wrenches, c.tmin, c.tmax, short_out);
-    ADD_FAILURE() << "no error for 5 places and 6 wrenches";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "tension summaries: 5 places for 6 wrenches");
-  }
+  EXPECT_EQ(error_of([&] { solver.summarise(wrenches, c.tmin, c.tmax, short_out); }),
+            "tension summaries: 5 places for 6 wrenches");
   std::vector<TensionDistribution> long_out(7);
-  try {
-    solver.solve(wrenches, c.tmin, c.tmax, long_out);
-    ADD_FAILURE() << "no error for 7 places and 6 wrenches";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_STREQ(e.what(), "tension distributions: 7 places for 6 wrenches");
-  }
+  EXPECT_EQ(error_of([&] { solver.solve(wrenches, c.tmin, c.tmax, long_out); }),
+            "tension distributions: 7 places for 6 wrenches");
 }
 
 // distribute_tensions() has its own 8-cable path for a single wrench (elimination of [W | f],
