@@ -919,9 +919,11 @@ constexpr std::size_t kCorners = std::tuple_size_v<decltype(detail::HintAccess::
 constexpr std::size_t kChecks = std::tuple_size_v<decltype(detail::HintAccess::Cycle::check)>;
 
 inline Quad splat(double x) { return Quad{x, x, x, x}; }
+// __builtin_bit_cast, not std::bit_cast: a call to a function built without AVX that takes or
+// returns a Quad would change the ABI inside the AVX2 kernels (Clang refuses it).
 inline Quad quad_abs(const Quad& x) {
-  return std::bit_cast<Quad>(std::bit_cast<QuadMask>(x) &
-                             QuadMask{INT64_MAX, INT64_MAX, INT64_MAX, INT64_MAX});
+  return __builtin_bit_cast(
+      Quad, __builtin_bit_cast(QuadMask, x) & QuadMask{INT64_MAX, INT64_MAX, INT64_MAX, INT64_MAX});
 }
 // The lanes of a mask as bits 0-3, and a mask from such bits.
 struct BaselineIsa {
@@ -932,7 +934,7 @@ struct BaselineIsa {
 #if defined(__x86_64__)
 struct Avx2Isa {
   [[gnu::target("avx2")]] static int bits(const QuadMask& m) {
-    return __builtin_ia32_movmskpd256(std::bit_cast<Quad>(m));
+    return __builtin_ia32_movmskpd256(__builtin_bit_cast(Quad, m));
   }
 };
 #endif
