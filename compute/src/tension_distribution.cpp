@@ -431,7 +431,7 @@ struct HintAccess {
   // Tries the remembered cycles, most recent first; a hit moves to the front.
   static bool polygon(PolygonHint& hint, std::uint64_t solver, const double* slot, double eps,
                       WalkResult& out) {
-    if (hint.solver_ != solver) hint.cycles_ = 0;
+    forget_other(hint, solver);
     for (int q = 0; q < hint.cycles_; ++q) {
       const int at = hint.order_[static_cast<std::size_t>(q)];
       if (polygon(hint.cycle_[static_cast<std::size_t>(at)], slot, eps, out)) {
@@ -480,7 +480,7 @@ struct HintAccess {
   // The remembered cycles for this factorisation, most recent first (for many wrenches at once).
   static int cycles(PolygonHint& hint, std::uint64_t solver,
                     std::array<const Cycle*, PolygonHint::kCycles>& out) {
-    if (hint.solver_ != solver) hint.cycles_ = 0;
+    forget_other(hint, solver);
     for (int q = 0; q < hint.cycles_; ++q)
       out[static_cast<std::size_t>(q)] =
           &hint.cycle_[static_cast<std::size_t>(hint.order_[static_cast<std::size_t>(q)])];
@@ -492,7 +492,7 @@ struct HintAccess {
   }
   // One wrench none of the remembered cycles decided (tried elsewhere): a miss.
   static void miss(PolygonHint& hint, std::uint64_t solver) {
-    if (hint.solver_ != solver) hint.cycles_ = 0;
+    forget_other(hint, solver);
     ++hint.misses_;
   }
   // One wrench decided by this remembered cycle elsewhere: a hit, and the cycle becomes the most recent.
@@ -518,8 +518,12 @@ struct HintAccess {
   }
 
  private:
-  static void adopt(PolygonHint& hint, std::uint64_t solver) {
+  // A hint last used by another factorisation (another pose) has no cycle for this one.
+  static void forget_other(PolygonHint& hint, std::uint64_t solver) {
     if (hint.solver_ != solver) hint.cycles_ = 0;
+  }
+  static void adopt(PolygonHint& hint, std::uint64_t solver) {
+    forget_other(hint, solver);
     hint.solver_ = solver;
   }
   // The slot the next cycle is built in: a free one, else the least recent.
@@ -1191,16 +1195,13 @@ template <class Isa, bool Whole>
   constexpr int m = 8;
   for (int k = 0; k < 6 * m; ++k) job.pinv[static_cast<std::size_t>(k)] = splat(pinv[k]);
   for (int k = 0; k < 2 * m; ++k) job.basis[static_cast<std::size_t>(k)] = splat(basis[k]);
-  double largest = 1.0;  // limit_scale(); its NaN cases are caught by each lane's probe
   for (int i = 0; i < m; ++i) {
     const auto at = static_cast<std::size_t>(i);
     job.tmin[at] = splat(tmin[i]);
     job.tmax[at] = splat(tmax[i]);
     job.scale[at] = splat(set.scale[at]);
-    largest = std::max({largest, std::abs(tmin[i]), std::abs(tmax[i])});
   }
   job.two_gain = splat(2.0 * set.box_gain);
-  job.tolerance = kTensionTolerance * largest;
   job.box_a = set.box_a;
   job.box_b = set.box_b;
 }
@@ -2380,6 +2381,17 @@ TensionSummary TensionSolver::summarise(const Vec6& wrench, const CableVector& t
 
 namespace {
 
+// TensionSolver::solve() (Out = TensionDistribution) or summarise() (TensionSummary) of one wrench.
+template <class Out>
+Out one_wrench(const TensionSolver& solver, const Vec6& wrench, const CableVector& tension_min,
+               const CableVector& tension_max, PolygonHint* hint) {
+  if constexpr (std::is_same_v<Out, TensionDistribution>) {
+    return solver.solve(wrench, tension_min, tension_max, hint);
+  } else {
+    return solver.summarise(wrench, tension_min, tension_max, hint);
+  }
+}
+
 // TensionSolver::solve() (Out = TensionDistribution) or summarise() (TensionSummary) of many
 // wrenches at one 8-cable pose, four at a time in the lanes; what the lanes leave goes one by one.
 template <class Out>
@@ -2390,13 +2402,6 @@ void many_eight_cables(const TensionSolver& solver, const LineSet& lines, std::u
   constexpr bool whole = std::is_same_v<Out, TensionDistribution>;
   constexpr int m = 8;
   const std::size_t n = wrenches.size();
-  auto one = [&](const Vec6& f, PolygonHint* hint) -> Out {
-    if constexpr (whole) {
-      return solver.solve(f, tension_min, tension_max, hint);
-    } else {
-      return solver.summarise(f, tension_min, tension_max, hint);
-    }
-  };
   auto from = [](TensionDistribution&& d) -> Out {
     if constexpr (whole) {
       return std::move(d);
@@ -2407,6 +2412,7 @@ void many_eight_cables(const TensionSolver& solver, const LineSet& lines, std::u
   const QuadKernels& kernels = quad_kernels();
   QuadJob job;
   kernels.job(pinv, basis, lines, tension_min.data(), tension_max.data(), job);
+  job.tolerance = kTensionTolerance * limit_scale(tension_min, tension_max);  // NaN limits: each lane's probe
   // The hint's cycles in every lane, made when first tried and remade when their slot is rebuilt.
   std::array<QuadCycle, PolygonHint::kCycles> made;
   std::array<const detail::HintAccess::Cycle*, PolygonHint::kCycles> cycle{};
@@ -2502,7 +2508,7 @@ void many_eight_cables(const TensionSolver& solver, const LineSet& lines, std::u
               walked_eight_cables(lines, id, pinv, basis, wrenches[k], tension_min, tension_max, nullptr));
           break;
         case Lane::Scalar:
-          out[k] = one(wrenches[k], &h);
+          out[k] = one_wrench<Out>(solver, wrenches[k], tension_min, tension_max, &h);
           break;
         case Lane::Open: {
           g.open &= ~(1 << l);
@@ -2542,13 +2548,8 @@ void TensionSolver::many(std::span<const Vec6> wrenches, const CableVector& tens
   // Only what hinted_eight_cables() serves goes to the lanes; the rest one by one.
   if (null_dimension_ != 2 || !full_rank_ || lines_.constant != 0 || lines_.box_a < 0 ||
       tension_min.size() != m || tension_max.size() != m) {
-    for (std::size_t k = 0; k < wrenches.size(); ++k) {
-      if constexpr (std::is_same_v<Out, TensionSummary>) {
-        out[k] = summarise(wrenches[k], tension_min, tension_max, hint);
-      } else {
-        out[k] = solve(wrenches[k], tension_min, tension_max, hint);
-      }
-    }
+    for (std::size_t k = 0; k < wrenches.size(); ++k)
+      out[k] = one_wrench<Out>(*this, wrenches[k], tension_min, tension_max, hint);
     return;
   }
   many_eight_cables<Out>(*this, lines_, id_, pseudo_inverse_.data(), null_basis_.data(), wrenches,
