@@ -2447,8 +2447,8 @@ void many_eight_cables(const TensionSolver& solver, const LineSet& lines, std::u
     return from(walked_eight_cables(lines, id, pinv, basis, f, tension_min, tension_max,
                                     answer.tried ? nullptr : &h));
   };
-  // A lane its cycle decided, as hinted_eight_cables() and feasible_distribution() give it
-  // (written in place: a distribution is 700 bytes).
+  // A lane its cycle decided, as hinted_eight_cables() and feasible_distribution() give it, written
+  // in place: a distribution is 512 bytes, and its vertices past vertex_count are left as they were.
   auto decided = [&](int l, Out& d) {
     const auto at = static_cast<std::size_t>(l);
     if constexpr (whole) {
@@ -2460,8 +2460,6 @@ void many_eight_cables(const TensionSolver& solver, const LineSet& lines, std::u
         const auto v = static_cast<std::size_t>(j);
         d.vertices[v] = Vec2(g.vx[v][l], g.vy[v][l]);
       }
-      std::memset(static_cast<void*>(d.vertices.data() + d.vertex_count), 0,  // as a new distribution's
-                  (d.vertices.size() - static_cast<std::size_t>(d.vertex_count)) * sizeof(Vec2));
       d.area = g.area[l];
       d.binding_mask = g.binding[at];
       d.conflict_mask = 0;

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
+#include <algorithm>
+#include <cmath>
 
 namespace cablecell::compute {
 namespace {
@@ -161,7 +163,16 @@ TEST(Feasibility, ReportShortcutsMatchRequiredWrenchAndSolveBitForBit) {
         ASSERT_EQ(batch[k].conflict_mask, expected_summaries[k].conflict_mask) << k;
         ASSERT_EQ(batch[k].margin, expected_summaries[k].margin) << k;
       }
-      std::vector<TensionDistribution> distributions(wrenches.size());
+      // Places holding another answer, as a caller's reused buffer does: every field is rewritten
+      // (the vertices past vertex_count are no part of the answer).
+      TensionDistribution stale;
+      stale.status = TensionStatus::RankDeficient;
+      stale.tension = CableVector::Constant(10, std::nan(""));
+      stale.vertices.fill(Vec2::Constant(std::nan("")));
+      stale.vertex_count = kMaxPolygonVertices;
+      stale.area = stale.margin = std::nan("");
+      stale.binding_mask = stale.conflict_mask = ~0U;
+      std::vector<TensionDistribution> distributions(wrenches.size(), stale);
       solver.solve(wrenches, loading.chord_min, loading.chord_max, distributions);
       for (std::size_t k = 0; k < wrenches.size(); ++k) {
         const TensionDistribution& e = distributions[k];
@@ -172,8 +183,8 @@ TEST(Feasibility, ReportShortcutsMatchRequiredWrenchAndSolveBitForBit) {
         ASSERT_EQ(e.binding_mask, d.binding_mask) << k;
         ASSERT_EQ(e.area, d.area) << k;
         ASSERT_EQ(e.vertex_count, d.vertex_count) << k;
-        for (int j = 0; j < d.vertex_count; ++j)
-          ASSERT_EQ(e.vertices[static_cast<std::size_t>(j)], d.vertices[static_cast<std::size_t>(j)]) << k;
+        ASSERT_TRUE(std::ranges::equal(e.polygon(), d.polygon())) << k;
+        ASSERT_EQ(e.tension.size(), d.tension.size()) << k;
         for (int i = 0; i < 8; ++i) ASSERT_EQ(e.tension[i], d.tension[i]) << k << " " << i;
       }
       if (v == 3.0) {

@@ -30,14 +30,20 @@ const char* to_string(TensionStatus status);
 // the largest limit: 1e-9 · max |limit| (31 µN for the paper's 31 kN cables).
 inline constexpr double kTensionTolerance = 1e-9;
 
+// The polygon exists for m = n + 2 = 8 cables only, and the walk makes each of its 2m strip lines
+// and 4 box lines an edge at most once.
+inline constexpr int kMaxPolygonVertices = 2 * 8 + 4;
+
 struct TensionDistribution {
   TensionStatus status = TensionStatus::Infeasible;
   // Feasible: the chosen τ. Infeasible: the least-violating τ (it maximises the smallest
   // distance to the limits, i.e. it misses them by `margin` at worst). RankDeficient: zeros.
   CableVector tension;
-  // Polygon of feasible λ in the null space (m = n + 2 only), counter-clockwise. Empty when
-  // Infeasible; one or two vertices when it degenerates to a point or a segment (area 0).
-  std::array<Vec2, 2 * kMaxCables> vertices{};
+  // Polygon of feasible λ in the null space (m = n + 2 only), counter-clockwise: the first
+  // vertex_count vertices (polygon()). Empty when Infeasible; one or two vertices when it
+  // degenerates to a point or a segment (area 0). The rest are no part of the answer: zero in a
+  // distribution solve() returns, left as they were by solve() of many wrenches.
+  std::array<Vec2, kMaxPolygonVertices> vertices{};
   int vertex_count = 0;
   double area = 0;  // polygon area in λ-space, N² (0 at the border of the workspace)
   // Feasible: bit i set when a limit of cable i is an edge of the polygon (m = n + 2) or is
@@ -51,6 +57,9 @@ struct TensionDistribution {
   // -infinity when RankDeficient.
   double margin = 0;
   [[nodiscard]] bool feasible() const { return status == TensionStatus::Feasible; }
+  [[nodiscard]] std::span<const Vec2> polygon() const {
+    return {vertices.data(), static_cast<std::size_t>(vertex_count)};
+  }
 };
 
 // What a feasibility sweep keeps of a distribution: no tensions, no polygon.
@@ -170,7 +179,8 @@ class TensionSolver {
   void summarise(std::span<const Vec6> wrenches, const CableVector& tension_min,
                  const CableVector& tension_max, std::span<TensionSummary> out,
                  PolygonHint* hint = nullptr) const;
-  // solve() for many wrenches the same way: out[k] is solve(wrenches[k], ...)'s distribution.
+  // solve() for many wrenches the same way: out[k] is solve(wrenches[k], ...)'s distribution, bit
+  // for bit, but for the vertices past its vertex_count (not written).
   void solve(std::span<const Vec6> wrenches, const CableVector& tension_min, const CableVector& tension_max,
              std::span<TensionDistribution> out, PolygonHint* hint = nullptr) const;
   // Only whether a feasible τ exists (faster: no centroid). Same answer as solve().feasible().
