@@ -435,9 +435,7 @@ struct HintAccess {
     for (int q = 0; q < hint.cycles_; ++q) {
       const int at = hint.order_[static_cast<std::size_t>(q)];
       if (polygon(hint.cycle_[static_cast<std::size_t>(at)], slot, eps, out)) {
-        for (int r = q; r > 0; --r)
-          hint.order_[static_cast<std::size_t>(r)] = hint.order_[static_cast<std::size_t>(r - 1)];
-        hint.order_[0] = static_cast<std::int8_t>(at);
+        to_front(hint, q);
         ++hint.hits_;
         return true;
       }
@@ -500,9 +498,7 @@ struct HintAccess {
     const auto at = static_cast<std::int8_t>(cycle - hint.cycle_.data());
     int q = 0;
     while (q + 1 < hint.cycles_ && hint.order_[static_cast<std::size_t>(q)] != at) ++q;
-    for (int r = q; r > 0; --r)
-      hint.order_[static_cast<std::size_t>(r)] = hint.order_[static_cast<std::size_t>(r - 1)];
-    hint.order_[0] = at;
+    to_front(hint, q);
     ++hint.hits_;
   }
   // Remembers a walk's cycle as the most recent, in place of the least recent.
@@ -540,8 +536,12 @@ struct HintAccess {
   // The spare becomes the most recent cycle.
   static void install(PolygonHint& hint) {
     hint.cycles_ = std::min(hint.cycles_ + 1, PolygonHint::kCycles);
-    const std::int8_t at = hint.order_[static_cast<std::size_t>(hint.cycles_ - 1)];
-    for (int r = hint.cycles_ - 1; r > 0; --r)
+    to_front(hint, hint.cycles_ - 1);
+  }
+  // The cycle at place q of the recency order becomes the most recent.
+  static void to_front(PolygonHint& hint, int q) {
+    const std::int8_t at = hint.order_[static_cast<std::size_t>(q)];
+    for (int r = q; r > 0; --r)
       hint.order_[static_cast<std::size_t>(r)] = hint.order_[static_cast<std::size_t>(r - 1)];
     hint.order_[0] = at;
   }
@@ -1206,6 +1206,13 @@ template <class Isa, bool Whole>
   job.box_b = set.box_b;
 }
 
+// Each cycle in turn on the lanes still open.
+template <class Isa, bool Whole>
+[[gnu::always_inline]] inline void quad_attempts(const QuadJob& job, const QuadCycle* const* cycle, int count,
+                                                 QuadLanes& g) {
+  for (int q = 0; q < count && g.open != 0; ++q) quad_attempt<Isa, Whole>(job, *cycle[q], g);
+}
+
 // Every function that writes or reads the vectors is built for one instruction set: a 32-byte
 // load of what two 16-byte stores wrote stalls.
 struct QuadKernels {
@@ -1236,7 +1243,7 @@ template <bool Whole>
 template <bool Whole>
 [[gnu::target("avx2")]] void quad_attempts_avx2(const QuadJob& job, const QuadCycle* const* cycle, int count,
                                                 QuadLanes& g) {
-  for (int q = 0; q < count && g.open != 0; ++q) quad_attempt<Avx2Isa, Whole>(job, *cycle[q], g);
+  quad_attempts<Avx2Isa, Whole>(job, cycle, count, g);
 }
 #endif
 void quad_job_baseline(const double* pinv, const double* basis, const LineSet& set, const double* tmin,
@@ -1253,7 +1260,7 @@ void quad_attempt_baseline(const QuadJob& job, const QuadCycle& cycle, QuadLanes
 }
 template <bool Whole>
 void quad_attempts_baseline(const QuadJob& job, const QuadCycle* const* cycle, int count, QuadLanes& g) {
-  for (int q = 0; q < count && g.open != 0; ++q) quad_attempt<BaselineIsa, Whole>(job, *cycle[q], g);
+  quad_attempts<BaselineIsa, Whole>(job, cycle, count, g);
 }
 std::atomic<bool> force_baseline_kernels{false};
 

@@ -259,11 +259,11 @@ TensionDistribution nearest_distribution(
     const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCables, kMaxCables>& basis,
     const CableVector& tension_min, const CableVector& tension_max);
 
-// TensionSolver::summarise() of many wrenches runs vector kernels built for AVX2 where the CPU
-// has it, else for the x86-64 baseline. Both give the same bits; tests run the baseline ones on
-// any CPU with this switch (it applies to later calls, in every thread).
+// TensionSolver::summarise() and solve() of many wrenches run vector kernels built for AVX2 where
+// the CPU has it, else for the x86-64 baseline. Both give the same bits; tests run the baseline
+// ones on any CPU with this switch (it applies to later calls, in every thread).
 void use_baseline_vector_kernels(bool baseline);
-[[nodiscard]] bool avx2_vector_kernels();  // whether summarise() runs the AVX2 build now
+[[nodiscard]] bool avx2_vector_kernels();  // whether those calls run the AVX2 build now
 
 // distribute_tensions()'s own path for one wrench at 8 cables: true when it answered (a polygon
 // plainly not degenerate whose centroid meets the limits) and `out` holds the answer; false leaves
