@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-# C is enabled because Debian's VTK config needs MPI::MPI_C (see ../shared/guides/debian12.md).
+# C is enabled because Debian's VTK config needs MPI::MPI_C (see docs/building.md, "CMake").
 project(Cablecell VERSION 0.1.0 DESCRIPTION "Workcell designer for reconfigurable suspended cable robots"
         HOMEPAGE_URL "https://example.invalid/cablecell" LANGUAGES C CXX)
 

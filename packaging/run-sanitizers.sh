@@ -6,8 +6,8 @@
 # Build folders: $CABLECELL_SANITIZER_BUILD_DIR/{asan,tsan,fuzz} (default build/, as the presets).
 # CABLECELL_FUZZ_SECONDS sets the time of each fuzzer (default 60).
 #
-# Each stage prints its time ("-- STAGE: N s"). A fresh clone on this project's 2-core machine,
-# nothing else running (2026-12-13, `CI=true bash .ci/run`): 1301 s in all, about 22 minutes:
+# Each stage prints its time ("-- STAGE: N s"). A fresh clone on a 2-core x86-64 machine with
+# nothing else running (`CI=true bash .ci/run`): 1301 s in all, about 22 minutes:
 #   ASan + UBSan build of model, compute, CLI and their tests   652 s
 #   ASan + UBSan tests (315)                                     218 s
 #   TSan build 124 s, TSan tests (12) 15 s

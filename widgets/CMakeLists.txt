@@ -1,7 +1,7 @@
 # Qt6 widgets, the VTK 3D view (through our own QOpenGLWidget bridge), undo commands.
 # GLOBAL: the widget and render tests (tests/) link these imported targets too.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGLWidgets OpenGL Concurrent Charts Svg Test GLOBAL)
-# Debian's VTK config needs MPI::MPI_C (../shared/guides/debian12.md).
+# Debian's VTK config needs MPI::MPI_C (docs/building.md, "CMake").
 find_package(MPI COMPONENTS C QUIET GLOBAL)
 if(NOT TARGET MPI::MPI_C)
   add_library(MPI::MPI_C INTERFACE IMPORTED GLOBAL)

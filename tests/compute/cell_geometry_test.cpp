@@ -28,7 +28,7 @@ TEST(CellGeometry, ExitPointsMatchThePaperCellTable) {
   ASSERT_EQ(g.parameter_count(), 4);
   for (const auto& r : {params({1, 2, 3, 4}), params({0, 0, 0, 0}), params({8, 0.5, 7.25, 3})}) {
     const CablePoints a = g.exit_points(r);
-    // ../shared/reference/paper-cell.md, "Exit points".
+    // docs/paper-cell.md, "Exit points".
     expect_point(a.col(0), Vec3(-11 + r[0], -8, 6.3), "base 1 outer");
     expect_point(a.col(1), Vec3(-9 + r[0], -8, 6.3), "base 1 inner");
     expect_point(a.col(2), Vec3(11 - r[1], -8, 6.3), "base 2 outer");

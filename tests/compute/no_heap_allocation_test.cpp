@@ -1,6 +1,6 @@
-// The tension distribution's hot paths allocate nothing (issue: "No heap allocation on these
-// paths"): this executable replaces the global operator new and counts the calls made while a
-// path runs. One executable of its own, so the replacement touches no other test.
+// The tension distribution's hot paths allocate nothing: this executable replaces the global
+// operator new and counts the calls made while a path runs. One executable of its own, so the
+// replacement touches no other test.
 #include "cablecell/compute/cable_models.hpp"
 #include "cablecell/compute/cell_geometry.hpp"
 #include "cablecell/compute/dynamics.hpp"

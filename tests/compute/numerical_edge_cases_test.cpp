@@ -1,7 +1,7 @@
-// Numerical edge cases (issue "Reliability"): rank-deficient W (every cable in one plane, anchors
-// at one or two points), zero-area feasible polygons, zero-length cables, the platform exactly at
-// an exit point's height, a catenary with near-zero tension. No NaN leaves compute: each gives a
-// finite result whose status, mask or flag says what is wrong.
+// Numerical edge cases: rank-deficient W (every cable in one plane, anchors at one or two
+// points), zero-area feasible polygons, zero-length cables, the platform exactly at an exit
+// point's height, a catenary with near-zero tension. No NaN leaves compute: each gives a finite
+// result whose status, mask or flag says what is wrong.
 #include "cablecell/compute/cable_models.hpp"
 #include "cablecell/compute/dynamics.hpp"
 #include "cablecell/compute/feasibility.hpp"

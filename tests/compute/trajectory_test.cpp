@@ -83,8 +83,8 @@ void expect_continuous(const model::Trajectory& t, const SampledTrajectory& samp
 // By hand: every coordinate has a_max = 0.7 and v_max = 0.7 · 0.5 = 0.35, so the largest
 // displacement of each segment sets its time, Δ/v_max + t_vmax + τ: the three segments move
 // 6 m (y), 3 m (y) and 5 m (y), so T = 14/0.35 + 3·(0.5 + 0.1) = 41.8 s and, at dt = 0.01 s,
-// 4181 samples (0, 0.01, ..., 41.8). The "over 5000 samples" does not follow from the
-// paper's via points and limits with this profile.
+// 4181 samples (0, 0.01, ..., 41.8). A count above 5000 would need about 50 s: it does not
+// follow from the paper's via points and limits with this profile.
 TEST(PaperTrajectory, DurationAndSampleCountMatchTheHandCalculation) {
   const auto t = paper_trajectory();
   const auto plan = plan_of(t);

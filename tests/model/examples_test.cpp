@@ -1,5 +1,5 @@
 // The bundled examples must be exactly the cell the C++ fixture builds from
-// ../shared/reference/paper-cell.md, so compute tests and users see the same cell.
+// docs/paper-cell.md, so compute tests and users see the same cell.
 #include "cablecell/model/examples.hpp"
 #include "cablecell/model/cell_io.hpp"
 #include "cablecell/model/validation.hpp"

@@ -1,7 +1,7 @@
 // The event loop while the paper cell's trajectory analysis is applied to the main window (the
 // results panel, the timeline and the five plots fill, the view draws r_opt): the longest gap
-// between the ticks of a 5 ms timer is printed (docs/performance.md, "GUI after a trajectory
-// analysis"), never asserted: speed targets live in benchmarks. What is asserted is what keeps
+// between the ticks of a 5 ms timer is printed (docs/performance.md, "Designer: the event loop
+// after a trajectory analysis"), never asserted: speed targets live in benchmarks. What is asserted is what keeps
 // that gap short: the main window's plots are filled series by series across event-loop turns,
 // and that filling ends with exactly the series of a fill at once.
 #include "qt_test_app.hpp"

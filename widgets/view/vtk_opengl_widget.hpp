@@ -1,6 +1,6 @@
 // VTK rendered inside a Qt6 QOpenGLWidget without VTK's Qt module (Debian builds that for
 // Qt5): a vtkGenericOpenGLRenderWindow drawing into the widget's framebuffer, mouse events
-// forwarded to a vtkGenericRenderWindowInteractor. See ../shared/guides/qt6-vtk-bridge.md.
+// forwarded to a vtkGenericRenderWindowInteractor. See docs/qt6-vtk-bridge.md.
 #pragma once
 
 #include <QOpenGLWidget>

@@ -1,4 +1,4 @@
-// Cable models (../shared/guides/method-notes.md, docs/method.md "Cable models"):
+// Cable models (docs/method.md, "Cable models"):
 // - straight massless (the paper's model): the chord carries τ; length = chord;
 // - hefty (simplified, Gouttefarde et al. ICRA 2012, Nguyen et al. IROS 2013): the chord carries
 //   τ and half the cable weight hangs at each end; the platform equilibrium stays linear in τ;

@@ -1,4 +1,4 @@
-// Orientation conventions: R = Rz(θz)·Ry(θy)·Rx(θx) (../shared/reference/paper-cell.md).
+// Orientation conventions: R = Rz(θz)·Ry(θy)·Rx(θx) (docs/paper-cell.md, "Rotation").
 #pragma once
 
 #include "cablecell/compute/types.hpp"
