@@ -18,10 +18,9 @@ int main(int argc, char** argv) {
   const bool open_designer = argc == 1 || (argc >= 2 && std::string(argv[1]) == "open");
 #ifdef CABLECELL_WITH_GUI
   if (open_designer) return cablecell::gui::run(argc, argv);
-  cablecell::cli::set_svg_to_png(
-      [](std::string_view svg, const std::filesystem::path& png, std::string* error) {
-        return cablecell::widgets::svg_to_png(svg, png, error);
-      });
+  cablecell::cli::set_svg_to_png([](std::string_view svg, std::string& png, std::string* error) {
+    return cablecell::widgets::render_svg_to_png(svg, png, error);
+  });
 #else
   if (open_designer) {
     std::cerr << "cablecell: this build has no designer (configured with CABLECELL_GUI=OFF);\n"

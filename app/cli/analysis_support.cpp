@@ -11,6 +11,14 @@
 
 namespace cablecell::cli {
 
+bool has_parameters(const LoadedCell& loaded, Context& ctx, std::string_view command) {
+  if (!loaded.cell.parameters.empty()) return true;
+  ctx.err << "cablecell " << command << ": " << loaded.source
+          << ": /parameters is empty: a cell without reconfiguration parameters has no bounds, optimum or "
+             "reconfiguration to compute (tensions and feasibility work at its fixed geometry)\n";
+  return false;
+}
+
 OptionSpec example_option() {
   return {"--example", "NAME", "use a bundled example cell instead of CELL.json"};
 }

@@ -16,6 +16,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 namespace cablecell::cli {
 
@@ -28,6 +29,8 @@ struct LoadedCell {
 // CELL.json from the first positional argument, or the embedded example named by --example.
 std::optional<LoadedCell> cell_from_arguments(const Arguments& args, Context& ctx);
 OptionSpec example_option();
+// Bounds, optima and reconfiguration need at least one parameter; false with a message if not.
+bool has_parameters(const LoadedCell& loaded, Context& ctx, std::string_view command);
 // --r, for the commands that take one configuration.
 OptionSpec configuration_option();
 

@@ -67,10 +67,10 @@ struct Run {
   model::CableModel cable_model = model::CableModel::Hefty;
 };
 
-std::optional<Run> prepare(const Arguments& args, Context& ctx) {
+std::optional<Run> prepare(const Arguments& args, Context& ctx, const char* command) {
   Run run;
   run.loaded = cell_from_arguments(args, ctx);
-  if (!run.loaded) return std::nullopt;
+  if (!run.loaded || !has_parameters(*run.loaded, ctx, command)) return std::nullopt;
   const auto cable_model = cable_model_from_arguments(args, run.loaded->cell, ctx);
   if (!cable_model) return std::nullopt;
   run.cable_model = *cable_model;
@@ -80,7 +80,7 @@ std::optional<Run> prepare(const Arguments& args, Context& ctx) {
 }
 
 int run_bounds(const Arguments& args, Context& ctx) {
-  auto run = prepare(args, ctx);
+  auto run = prepare(args, ctx, "bounds");
   if (!run) return kBadInput;
   const auto& cell = run->loaded->cell;
   TerminalProgress progress(ctx.err, args.has("--progress") || (ctx.terminal && !args.has("--json")));
@@ -100,7 +100,7 @@ int run_bounds(const Arguments& args, Context& ctx) {
 }
 
 int run_offline(const Arguments& args, Context& ctx) {
-  auto run = prepare(args, ctx);
+  auto run = prepare(args, ctx, "offline");
   if (!run) return kBadInput;
   const auto& cell = run->loaded->cell;
   TerminalProgress progress(ctx.err, args.has("--progress") || (ctx.terminal && !args.has("--json")));

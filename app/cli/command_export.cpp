@@ -12,11 +12,16 @@ namespace {
 
 int run_export(const Arguments& args, Context& ctx) {
   const auto loaded = cell_from_arguments(args, ctx);
-  if (!loaded) return kBadInput;
+  if (!loaded || !has_parameters(*loaded, ctx, "export")) return kBadInput;
   const auto& cell = loaded->cell;
   const auto out = args.value("--out");
   if (!out || out->empty()) {
     ctx.err << "cablecell export: --out DIR is required (the folder to write the package into)\n";
+    return kBadInput;
+  }
+  // Refused before the analysis, which can take minutes.
+  if (std::string error; !compute::check_controller_package_folder(*out, &error)) {
+    ctx.err << "cablecell export: --out: " << error << '\n';
     return kBadInput;
   }
   const std::string mode_text = args.value("--mode").value_or("online");

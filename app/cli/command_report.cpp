@@ -120,12 +120,17 @@ void print_report(std::ostream& o, const compute::PaperReport& r, const std::str
 
 int run_report(const Arguments& args, Context& ctx) {
   const auto loaded = cell_from_arguments(args, ctx);
-  if (!loaded) return kBadInput;
+  if (!loaded || !has_parameters(*loaded, ctx, "report")) return kBadInput;
   const auto& cell = loaded->cell;
   const auto options = report_options_from_arguments(args, cell, ctx, "report", "--mode");
   if (!options) return kBadInput;
   const auto trajectory = trajectory_from_arguments(args, cell, ctx, "report");
   if (!trajectory) return kBadInput;
+  const auto out = args.value("--out");
+  if (std::string error; out && !model::replaceable_folder(*out, compute::report_folder_kind(), &error)) {
+    ctx.err << "cablecell report: --out: " << error << '\n';
+    return kBadInput;
+  }
 
   TerminalProgress progress(ctx.err, args.has("--progress") || (ctx.terminal && !args.has("--json")));
   const compute::PaperReport report =
@@ -133,24 +138,26 @@ int run_report(const Arguments& args, Context& ctx) {
   progress.finish();
 
   std::vector<std::filesystem::path> files;
-  if (const auto out = args.value("--out"); out && report.status != compute::ReportStatus::BadInput) {
+  if (out && report.status != compute::ReportStatus::BadInput) {
     std::string error;
-    const std::map<std::string, std::string> plots = compute::report_plots(report);
-    files = compute::write_report_files(report, plots, *out, &error);
-    if (!error.empty()) {
+    std::map<std::string, std::string> plots = compute::report_plots(report);
+    if (const SvgToPng& to_png = svg_to_png()) {
+      std::map<std::string, std::string> images;
+      for (const auto& [name, svg] : plots) {
+        const std::string png_name = std::filesystem::path(name).replace_extension(".png").string();
+        if (!to_png(svg, images[png_name], &error)) {
+          ctx.err << "cablecell report: " << png_name << ": " << error << '\n';
+          return kBadInput;
+        }
+      }
+      plots.merge(images);
+    }
+    const auto contents = compute::report_files(report, std::move(plots));
+    if (!compute::write_report_folder(contents, *out, &error)) {
       ctx.err << "cablecell report: --out: " << error << '\n';
       return kBadInput;
     }
-    if (const SvgToPng& to_png = svg_to_png()) {
-      for (const auto& [name, svg] : plots) {
-        const auto png = std::filesystem::path(*out) / std::filesystem::path(name).replace_extension(".png");
-        if (!to_png(svg, png, &error)) {
-          ctx.err << "cablecell report: --out: " << error << '\n';
-          return kBadInput;
-        }
-        files.push_back(png);
-      }
-    }
+    for (const auto& entry : contents) files.push_back(std::filesystem::path(*out) / entry.first);
   }
 
   if (report.status == compute::ReportStatus::BadInput && !args.has("--json")) {

@@ -3,16 +3,14 @@
 // build writes SVG only and says so.
 #pragma once
 
-#include <filesystem>
 #include <functional>
 #include <string>
 #include <string_view>
 
 namespace cablecell::cli {
 
-// Renders `svg` to a PNG file at `png` (written atomically); false with `error` on failure.
-using SvgToPng =
-    std::function<bool(std::string_view svg, const std::filesystem::path& png, std::string* error)>;
+// Renders `svg` to the bytes of a PNG file in `png`; false with `error` on failure.
+using SvgToPng = std::function<bool(std::string_view svg, std::string& png, std::string* error)>;
 
 void set_svg_to_png(SvgToPng converter);
 // Empty when this build cannot rasterise.

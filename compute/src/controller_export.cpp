@@ -6,18 +6,10 @@
 #include "cablecell/model/names.hpp"
 
 #include <array>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
-#include <fstream>
 #include <sstream>
-#include <system_error>
-
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace cablecell::compute {
 namespace {
@@ -304,100 +296,24 @@ PackageResult make_controller_package(const model::Cell& cell, const PaperReport
   return out;
 }
 
-namespace {
-
-bool fail(std::string* error, const std::string& why) {
-  if (error != nullptr) *error = why;
-  return false;
+const model::OutputFolderKind& controller_package_kind() {
+  static const model::OutputFolderKind kind{"controller package",
+                                            {"config.json", "setpoints.csv", "trajectory.yaml"},
+                                            "config.json",
+                                            kControllerConfigFormat};
+  return kind;
 }
 
-bool is_controller_package(const fs::path& directory) {
-  std::ifstream in(directory / "config.json");
-  if (!in) return false;
-  const json j = json::parse(in, nullptr, /*allow_exceptions=*/false);
-  return j.is_object() && j.value("format", std::string()) == kControllerConfigFormat;
+bool check_controller_package_folder(const fs::path& directory, std::string* error) {
+  return model::replaceable_folder(directory, controller_package_kind(), error).has_value();
 }
 
-bool sync_directory(const fs::path& directory) {
-  const int fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY);
-  if (fd < 0) return false;
-  const bool ok = ::fsync(fd) == 0;
-  ::close(fd);
-  return ok;
-}
-
-}  // namespace
-
-bool write_controller_package(const ControllerPackage& package, const fs::path& requested,
+bool write_controller_package(const ControllerPackage& package, const fs::path& directory,
                               std::string* error) {
-  if (requested.empty()) return fail(error, "no export folder given");
-  const fs::path directory = requested.filename().empty() ? requested.parent_path() : requested;
-  std::error_code ec;
-  const bool exists = fs::exists(directory, ec);
-  if (exists) {
-    if (!fs::is_directory(directory, ec))
-      return fail(error, "cannot export to '" + directory.string() + "': it is a file, not a folder");
-    if (!fs::is_empty(directory, ec) && !is_controller_package(directory)) {
-      return fail(error, "cannot export to '" + directory.string() +
-                             "': the folder holds files that are not a Cablecell controller package "
-                             "(no config.json with \"format\": \"" +
-                             kControllerConfigFormat + "\"); choose an empty or new folder");
-    }
-  }
-  const fs::path parent = directory.has_parent_path() ? directory.parent_path() : fs::path(".");
-  if (!fs::is_directory(parent, ec))
-    return fail(error, "cannot export to '" + directory.string() + "': the folder '" + parent.string() +
-                           "' does not exist");
-
-  std::string temp = (parent / ("." + directory.filename().string() + ".export-XXXXXX")).string();
-  if (::mkdtemp(temp.data()) == nullptr) {
-    return fail(error, "cannot export to '" + directory.string() + "': cannot create a folder in '" +
-                           parent.string() + "': " + std::strerror(errno));
-  }
-  const fs::path staging(temp);
-  auto abandon = [&](const std::string& why) {
-    std::error_code ignored;
-    fs::remove_all(staging, ignored);
-    return fail(error, "cannot export to '" + directory.string() + "': " + why);
-  };
   std::vector<std::pair<std::string, std::string>> files = {{"config.json", package.config.dump(2) + "\n"},
                                                             {"setpoints.csv", package.setpoints_csv}};
   if (!package.ros2_yaml.empty()) files.emplace_back("trajectory.yaml", package.ros2_yaml);
-  for (const auto& [name, contents] : files) {
-    std::string why;
-    if (!model::write_file_atomically(staging / name, contents, &why)) return abandon(why);
-  }
-  // A new folder has mode 0700 from mkdtemp; give it the usual 0777 & ~umask.
-  const mode_t mask = ::umask(0);
-  ::umask(mask);
-  fs::permissions(staging, static_cast<fs::perms>(0777 & ~mask), ec);
-  if (!sync_directory(staging))
-    return abandon(std::string("cannot flush the files: ") + std::strerror(errno));
-
-  if (!exists || fs::is_empty(directory, ec)) {
-    // rename() replaces an empty folder in one step.
-    if (::rename(staging.c_str(), directory.c_str()) != 0)
-      return abandon(std::string("cannot move the package into place: ") + std::strerror(errno));
-  } else if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, directory.c_str(), RENAME_EXCHANGE) == 0) {
-    // The old package now sits at the staging name.
-    fs::remove_all(staging, ec);
-  } else {
-    // No exchange on this file system: move the old package aside first; a crash between the
-    // two renames leaves both folders, never neither.
-    std::string aside = (parent / ("." + directory.filename().string() + ".previous-XXXXXX")).string();
-    if (::mkdtemp(aside.data()) == nullptr || ::rmdir(aside.c_str()) != 0)
-      return abandon(std::string("cannot set the previous package aside: ") + std::strerror(errno));
-    if (::rename(directory.c_str(), aside.c_str()) != 0)
-      return abandon(std::string("cannot set the previous package aside: ") + std::strerror(errno));
-    if (::rename(staging.c_str(), directory.c_str()) != 0) {
-      const int saved = errno;
-      ::rename(aside.c_str(), directory.c_str());
-      return abandon(std::string("cannot move the package into place: ") + std::strerror(saved));
-    }
-    fs::remove_all(aside, ec);
-  }
-  sync_directory(parent);
-  return true;
+  return model::write_folder_atomically(directory, files, controller_package_kind(), error);
 }
 
 // ------------------------------------------------------------------ reading config.json back
@@ -580,14 +496,19 @@ model::Loaded<ControllerConfig> controller_config_from_json(const json& j) {
 
 model::Loaded<ControllerConfig> read_controller_config(const fs::path& file) {
   model::Loaded<ControllerConfig> out;
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    out.problems.push_back({"", file.string(), std::string("cannot open: ") + std::strerror(errno)});
+  std::string text;
+  std::string why;
+  if (!model::read_regular_file(file, model::kMaxCellFileBytes, text, &why)) {
+    out.problems.push_back({"", file.string(), "cannot read: " + why});
     return out;
   }
-  std::stringstream text;
-  text << in.rdbuf();
-  const json j = json::parse(text.str(), nullptr, /*allow_exceptions=*/false);
+  if (const std::size_t depth = model::json_nesting_depth(text); depth > model::kMaxJsonNesting) {
+    out.problems.push_back({"", file.string(),
+                            "nested " + std::to_string(depth) + " levels deep; at most " +
+                                std::to_string(model::kMaxJsonNesting) + " are read"});
+    return out;
+  }
+  const json j = json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) {
     out.problems.push_back({"", file.string(), "not valid JSON"});
     return out;

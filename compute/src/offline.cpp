@@ -152,6 +152,10 @@ OfflineResult optimise_offline(const CellGeometry& geometry, const std::vector<P
     result.message = "no boundary poses: the performance set is empty";
     return result;
   }
+  if (geometry.parameter_count() == 0) {
+    result.message = "the cell has no reconfiguration parameters (/parameters is empty): nothing to optimise";
+    return result;
+  }
   if (lower.size() != upper.size() || lower.size() != geometry.parameter_count() ||
       ((upper - lower).array() < 0).any()) {
     result.message = "the box [r_min, r_max] does not match the cell's parameters";

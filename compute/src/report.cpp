@@ -133,6 +133,11 @@ PaperReport run_report(const model::Cell& cell, const std::filesystem::path& bas
   report.trajectory = std::move(*sampled.value);
 
   const CellGeometry geometry(cell);
+  if (geometry.parameter_count() == 0) {
+    return finish(ReportStatus::BadInput,
+                  "the cell has no reconfiguration parameters (/parameters is empty): no bounds, optimum or "
+                  "reconfiguration to compute");
+  }
   report.parameter_ids = geometry.parameter_ids();
   report.cable_ids = geometry.cable_ids();
   std::optional<InterferenceChecker> interference;
@@ -223,6 +228,8 @@ PaperReport run_report(const model::Cell& cell, const std::filesystem::path& bas
 
 nlohmann::json report_json(const PaperReport& r) {
   nlohmann::json j;
+  j["format"] = kReportFormat;
+  j["version"] = kReportVersion;
   j["status"] = to_string(r.status);
   if (!r.message.empty()) j["message"] = r.message;
   j["cell"] = r.cell_id;
@@ -410,36 +417,30 @@ std::map<std::string, std::string> report_plots(const PaperReport& r) {
   return files;
 }
 
-std::vector<std::filesystem::path> write_report_files(const PaperReport& report,
-                                                      const std::filesystem::path& directory,
-                                                      std::string* error) {
-  return write_report_files(report, report_plots(report), directory, error);
+const model::OutputFolderKind& report_folder_kind() {
+  static const model::OutputFolderKind kind = [] {
+    model::OutputFolderKind k{"report", {"report.json", "samples.csv"}, "report.json", kReportFormat};
+    for (const char* plot : {"trajectory", "parameters", "energy", "power"}) {
+      k.names.push_back(std::string(plot) + ".svg");
+      k.names.push_back(std::string(plot) + ".png");
+    }
+    return k;
+  }();
+  return kind;
 }
 
-std::vector<std::filesystem::path> write_report_files(const PaperReport& report,
-                                                      std::map<std::string, std::string> plots,
-                                                      const std::filesystem::path& directory,
-                                                      std::string* error) {
-  std::vector<std::filesystem::path> written;
-  std::error_code ec;
-  std::filesystem::create_directories(directory, ec);
-  if (ec) {
-    if (error != nullptr) *error = directory.string() + ": cannot create the folder: " + ec.message();
-    return written;
-  }
+std::map<std::string, std::string> report_files(const PaperReport& report,
+                                                std::map<std::string, std::string> plots) {
   std::map<std::string, std::string> files = std::move(plots);
   files["samples.csv"] = report_csv(report);
   files["report.json"] = report_json(report).dump(2) + "\n";
-  for (const auto& [name, text] : files) {
-    const auto path = directory / name;
-    std::string why;
-    if (!model::write_file_atomically(path, text, &why)) {
-      if (error != nullptr) *error = path.string() + ": " + why;
-      return written;
-    }
-    written.push_back(path);
-  }
-  return written;
+  return files;
+}
+
+bool write_report_folder(const std::map<std::string, std::string>& files,
+                         const std::filesystem::path& directory, std::string* error) {
+  const std::vector<std::pair<std::string, std::string>> list(files.begin(), files.end());
+  return model::write_folder_atomically(directory, list, report_folder_kind(), error);
 }
 
 }  // namespace cablecell::compute

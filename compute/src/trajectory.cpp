@@ -417,9 +417,12 @@ model::Loaded<TrajectoryPlan> plan_trajectory(const model::Trajectory& trajector
   if (!countable || regular_sample_count(duration, dt) + 1 > kMaxTrajectorySamples) {
     const std::string count =
         countable ? std::to_string(regular_sample_count(duration, dt) + 1) : number(estimate);
+    std::array<char, 32> memory{};
+    std::snprintf(memory.data(), memory.size(), "%.3g GB", estimate * kStudyBytesPerSample / 1e9);
     problems.push_back({"/sample_time", number(dt),
-                        "gives " + count + " samples over " + number(duration) + " s; at most " +
-                            std::to_string(kMaxTrajectorySamples) + " are allowed"});
+                        "gives " + count + " samples over " + number(duration) +
+                            " s, which would need about " + memory.data() + " of memory; at most " +
+                            std::to_string(kMaxTrajectorySamples) + " samples are analysed"});
     return result;
   }
   result.value = std::move(plan);

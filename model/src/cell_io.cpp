@@ -617,6 +617,7 @@ class SyntaxCheck final : public nlohmann::json_sax<json> {
   bool binary(binary_t&) override { return value(); }
   bool start_object(std::size_t) override {
     value();
+    if (too_deep()) return false;
     frames_.push_back(Frame{false, 0, {}, {}, false});
     return true;
   }
@@ -636,6 +637,7 @@ class SyntaxCheck final : public nlohmann::json_sax<json> {
   }
   bool start_array(std::size_t) override {
     value();
+    if (too_deep()) return false;
     frames_.push_back(Frame{true, 0, {}, {}, false});
     return true;
   }
@@ -676,6 +678,16 @@ class SyntaxCheck final : public nlohmann::json_sax<json> {
 
   bool value() {
     if (!frames_.empty() && frames_.back().array) ++frames_.back().count;
+    return true;
+  }
+
+  // Stops the parse before the document is built: every later step (the reader, messages that
+  // print a value) would otherwise recurse once per level.
+  bool too_deep() {
+    if (frames_.size() < kMaxJsonNesting) return false;
+    problems.push_back(Problem{pointer(true), "",
+                               "nested deeper than " + std::to_string(kMaxJsonNesting) +
+                                   " levels of arrays and objects; a cell file needs fewer than 10"});
     return true;
   }
 
@@ -957,14 +969,32 @@ void write_pretty(std::string& out, const ordered_json& j, int indent) {
   }
 }
 
-bool fail(std::string* error, std::string message) {
-  if (error != nullptr) *error = std::move(message);
-  return false;
-}
-
 }  // namespace
 
 // ------------------------------------------------------------------------------- API
+
+std::size_t json_nesting_depth(std::string_view text) {
+  std::size_t depth = 0;
+  std::size_t deepest = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') {
+        ++i;
+      } else if (c == '"') {
+        in_string = false;
+      }
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      deepest = std::max(deepest, ++depth);
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return deepest;
+}
 
 Loaded<Cell> cell_from_json(const json& j, const std::filesystem::path& base_dir) {
   Reader reader;
@@ -1044,24 +1074,13 @@ Loaded<Cell> cell_from_json_text(std::string_view text, const std::filesystem::p
 
 Loaded<Cell> load_cell(const std::filesystem::path& file) {
   Loaded<Cell> result;
-  std::error_code ec;
-  if (std::filesystem::is_directory(file, ec)) {
-    result.problems.push_back(Problem{"", file.string(), "is a directory, not a cell file"});
+  std::string text;
+  std::string error;
+  if (!read_regular_file(file, kMaxCellFileBytes, text, &error)) {
+    result.problems.push_back(Problem{"", file.string(), "cannot read the cell file: " + error});
     return result;
   }
-  std::ifstream in(file, std::ios::binary);
-  if (!in) {
-    result.problems.push_back(
-        Problem{"", file.string(), std::string("cannot open the cell file: ") + std::strerror(errno)});
-    return result;
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) {
-    result.problems.push_back(Problem{"", file.string(), "cannot read the cell file"});
-    return result;
-  }
-  return cell_from_json_text(text.str(), file.parent_path());
+  return cell_from_json_text(text, file.parent_path());
 }
 
 json cell_to_json(const Cell& cell) { return json(to_ordered_json(cell)); }
@@ -1075,70 +1094,6 @@ std::string cell_to_json_text(const Cell& cell) {
 
 bool save_cell(const Cell& cell, const std::filesystem::path& file, std::string* error) {
   return write_file_atomically(file, cell_to_json_text(cell), error);
-}
-
-bool write_file_atomically(const std::filesystem::path& requested, std::string_view contents,
-                           std::string* error) {
-  if (requested.empty()) return fail(error, "no file name given");
-  std::error_code ec;
-  // Replace what a symbolic link points to, not the link itself.
-  std::filesystem::path file = requested;
-  if (std::filesystem::is_symlink(requested, ec)) {
-    if (auto resolved = std::filesystem::weakly_canonical(requested, ec); !ec) file = std::move(resolved);
-  }
-  if (std::filesystem::is_directory(file, ec))
-    return fail(error, "cannot write '" + file.string() + "': it is a directory");
-  const std::filesystem::path folder =
-      file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
-  // The temporary lives beside the target so that rename() stays within one file system.
-  std::string temp = (folder / ("." + file.filename().string() + ".tmp-XXXXXX")).string();
-  const int fd = mkstemp(temp.data());
-  if (fd < 0)
-    return fail(error, "cannot write '" + file.string() + "': cannot create a file in '" + folder.string() +
-                           "': " + std::strerror(errno));
-  const auto abandon = [&](const std::string& why) {
-    const int saved = errno;
-    ::close(fd);
-    ::unlink(temp.c_str());
-    return fail(error, "cannot write '" + file.string() + "': " + why + ": " + std::strerror(saved));
-  };
-  // Keep the permissions of the file being replaced; a new file gets the usual 0666 & ~umask.
-  struct stat existing {};
-  mode_t mode = 0;
-  if (::stat(file.c_str(), &existing) == 0) {
-    mode = existing.st_mode & 07777;
-  } else {
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    mode = 0666 & ~mask;
-  }
-  if (::fchmod(fd, mode) != 0) return abandon("cannot set permissions");
-  std::size_t written = 0;
-  while (written < contents.size()) {
-    const ssize_t n = ::write(fd, contents.data() + written, contents.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return abandon("write failed");
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0) return abandon("fsync failed");
-  if (::close(fd) != 0) {
-    const int saved = errno;
-    ::unlink(temp.c_str());
-    return fail(error, "cannot write '" + file.string() + "': close failed: " + std::strerror(saved));
-  }
-  if (std::rename(temp.c_str(), file.c_str()) != 0) {
-    const int saved = errno;
-    ::unlink(temp.c_str());
-    return fail(error, "cannot replace '" + file.string() + "': " + std::strerror(saved));
-  }
-  // Make the rename itself durable.
-  if (const int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY); dir >= 0) {
-    ::fsync(dir);
-    ::close(dir);
-  }
-  return true;
 }
 
 }  // namespace cablecell::model

@@ -1,3 +1,4 @@
+#include "cablecell/model/file_access.hpp"
 #include "cablecell/model/mesh.hpp"
 
 #include <algorithm>
@@ -60,31 +61,9 @@ class VertexPool {
 };
 
 bool read_file(const std::filesystem::path& path, std::string& bytes, Report& report) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status)) {
-    report.fail("the mesh file does not exist");
-    return false;
-  }
-  if (!std::filesystem::is_regular_file(status)) {
-    report.fail("is not a regular file");
-    return false;
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    report.fail("cannot be opened for reading");
-    return false;
-  }
-  const auto size = std::filesystem::file_size(path, ec);
-  if (ec) {
-    report.fail("cannot read the file size (" + ec.message() + ")");
-    return false;
-  }
-  bytes.resize(static_cast<std::size_t>(size));
-  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  if (static_cast<std::size_t>(in.gcount()) != bytes.size()) {
-    report.fail("could only read " + std::to_string(in.gcount()) + " of " + std::to_string(bytes.size()) +
-                " bytes");
+  std::string why;
+  if (!read_regular_file(path, kMaxMeshFileBytes, bytes, &why)) {
+    report.fail(why == std::strerror(ENOENT) ? std::string("the mesh file does not exist") : why);
     return false;
   }
   if (bytes.empty()) {

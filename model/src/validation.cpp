@@ -2,10 +2,7 @@
 
 #include "cablecell/model/units.hpp"
 
-#if __has_include("cablecell/model/mesh.hpp")
 #include "cablecell/model/mesh.hpp"
-#define CABLECELL_HAVE_MESH_READER 1
-#endif
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -91,6 +88,16 @@ class Checker {
     return true;
   }
 
+  // A finite value of at most `max` in size; `what` names the quantity and its unit.
+  bool bounded(const std::string& pointer, double v, double max, const std::string& what) {
+    if (!finite(pointer, v)) return false;
+    if (std::abs(v) > max) {
+      add(pointer, number_text(v), "must be at most " + number_text(max) + " in size (" + what + ")");
+      return false;
+    }
+    return true;
+  }
+
   bool non_negative(const std::string& pointer, double v, const std::string& what) {
     if (!finite(pointer, v)) return false;
     if (v < 0) {
@@ -123,8 +130,8 @@ class Checker {
     bool ok = true;
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 3; ++c) {
-        ok = finite(pointer + index(static_cast<std::size_t>(r)) + index(static_cast<std::size_t>(c)),
-                    m(r, c)) &&
+        ok = bounded(pointer + index(static_cast<std::size_t>(r)) + index(static_cast<std::size_t>(c)),
+                     m(r, c), kMaxInertia, "an inertia in kg m²") &&
              ok;
       }
     }
@@ -171,86 +178,6 @@ std::filesystem::path resolve(const std::string& path, const std::filesystem::pa
   return p.is_relative() && !base_dir.empty() ? base_dir / p : p;
 }
 
-#ifndef CABLECELL_HAVE_MESH_READER
-std::string lowercase_extension(const std::filesystem::path& p) {
-  std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
-// Structural check of an STL or OBJ file until the mesh reader (mesh.hpp) exists.
-std::optional<std::string> local_mesh_problem(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return "cannot open '" + file.string() + "': " + std::strerror(errno);
-  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (in.bad()) return "cannot read '" + file.string() + "'";
-  const std::string ext = lowercase_extension(file);
-  if (ext == ".stl") {
-    if (data.size() >= 84) {
-      std::uint32_t count = 0;
-      std::memcpy(&count, data.data() + 80, sizeof count);
-      if (count > 0 && data.size() == 84 + 50 * static_cast<std::size_t>(count)) return std::nullopt;
-    }
-    if (data.rfind("solid", 0) == 0) {
-      std::istringstream s(data);
-      std::string word;
-      std::size_t vertices = 0;
-      while (s >> word) {
-        if (word != "vertex") continue;
-        double x = 0, y = 0, z = 0;
-        if (!(s >> x >> y >> z) || !std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) {
-          return "'" + file.string() + "' is a corrupt ASCII STL file (bad vertex " +
-                 std::to_string(vertices + 1) + ")";
-        }
-        ++vertices;
-      }
-      if (vertices > 0 && vertices % 3 == 0) return std::nullopt;
-      return "'" + file.string() + "' is a corrupt ASCII STL file (" + std::to_string(vertices) +
-             " vertices, expected a positive multiple of 3)";
-    }
-    return "'" + file.string() + "' is neither a binary STL (size 84 + 50·triangles) nor an ASCII STL";
-  }
-  if (ext == ".obj") {
-    std::istringstream s(data);
-    std::string line;
-    long vertices = 0;
-    long faces = 0;
-    long line_number = 0;
-    while (std::getline(s, line)) {
-      ++line_number;
-      std::istringstream l(line);
-      std::string tag;
-      l >> tag;
-      if (tag == "v") {
-        double x = 0, y = 0, z = 0;
-        if (!(l >> x >> y >> z))
-          return "'" + file.string() + "' line " + std::to_string(line_number) + ": bad vertex";
-        ++vertices;
-      } else if (tag == "f") {
-        std::string corner;
-        int corners = 0;
-        while (l >> corner) {
-          long k = 0;
-          const auto [p, ec] = std::from_chars(corner.data(), corner.data() + corner.size(), k);
-          if (ec != std::errc() || k == 0 || k > vertices || -k > vertices) {
-            return "'" + file.string() + "' line " + std::to_string(line_number) +
-                   ": face refers to vertex '" + corner + "' of " + std::to_string(vertices);
-          }
-          ++corners;
-        }
-        if (corners < 3)
-          return "'" + file.string() + "' line " + std::to_string(line_number) + ": face with < 3 corners";
-        ++faces;
-      }
-    }
-    if (faces == 0) return "'" + file.string() + "' has no faces";
-    return std::nullopt;
-  }
-  return "'" + file.string() + "' has an unsupported extension (expected .stl or .obj)";
-}
-#endif
-
 // A mesh file read once for validation: why it cannot be used, or the box its vertices span
 // (in the file's coordinates; none from the fallback reader, which only checks the file).
 struct MeshInspection {
@@ -260,7 +187,6 @@ struct MeshInspection {
 
 MeshInspection inspect_mesh(const std::string& path, const std::filesystem::path& base_dir) {
   const auto file = resolve(path, base_dir);
-#ifdef CABLECELL_HAVE_MESH_READER
   const auto mesh = read_mesh(file);
   if (mesh.ok()) {
     Vec3 low = Vec3::Constant(std::numeric_limits<double>::infinity()), high = -low;
@@ -274,9 +200,6 @@ MeshInspection inspect_mesh(const std::string& path, const std::filesystem::path
     why += p.message;  // names the file (and line) already
   }
   return {why, std::nullopt};
-#else
-  return {local_mesh_problem(file), std::nullopt};
-#endif
 }
 
 // R = Rz·Ry·Rx, the cell's Euler angles (radians).
@@ -618,12 +541,19 @@ void check_cables(Checker& check, const Cell& cell) {
     const auto& t = cell.cable_types[k];
     const std::string pointer = "/cable_types" + index(k);
     check.id(pointer + "/id", t.id);
-    check.positive(pointer + "/young_modulus", t.young_modulus, "Young's modulus in Pa");
-    check.positive(pointer + "/area", t.area, "a cross-section in m²");
-    check.positive(pointer + "/weight_per_length", t.weight_per_length, "a weight per length in N/m");
+    if (check.positive(pointer + "/young_modulus", t.young_modulus, "Young's modulus in Pa"))
+      check.bounded(pointer + "/young_modulus", t.young_modulus, kMaxYoungModulus, "Young's modulus in Pa");
+    if (check.positive(pointer + "/area", t.area, "a cross-section in m²"))
+      check.bounded(pointer + "/area", t.area, kMaxCableArea, "a cross-section in m²");
+    if (check.positive(pointer + "/weight_per_length", t.weight_per_length, "a weight per length in N/m")) {
+      check.bounded(pointer + "/weight_per_length", t.weight_per_length, kMaxWeightPerLength,
+                    "a weight per length in N/m");
+    }
     check.length(pointer + "/diameter", t.diameter);
-    const bool low = check.non_negative(pointer + "/tension_min", t.tension_min, "a tension in N");
-    const bool high = check.positive(pointer + "/tension_max", t.tension_max, "a tension in N");
+    const bool low = check.non_negative(pointer + "/tension_min", t.tension_min, "a tension in N") &&
+                     check.bounded(pointer + "/tension_min", t.tension_min, kMaxTension, "a tension in N");
+    const bool high = check.positive(pointer + "/tension_max", t.tension_max, "a tension in N") &&
+                      check.bounded(pointer + "/tension_max", t.tension_max, kMaxTension, "a tension in N");
     if (low && high && t.tension_min >= t.tension_max) {
       check.add(pointer + "/tension_min", number_text(t.tension_min),
                 "must be < tension_max (" + number_text(t.tension_max) + " N)");
@@ -678,7 +608,14 @@ void check_performance(Checker& check, const Cell& cell) {
   double cases = 1;
   bool counted = true;
   for (const auto& r : ranges) {
-    check.range(std::string("/performance/") + r.name, *r.range, r.angle, r.length);
+    const std::string pointer = std::string("/performance/") + r.name;
+    check.range(pointer, *r.range, r.angle, r.length);
+    if (!r.angle && !r.length) {
+      const char* what = r.name[0] == 'a' && r.name[1] == 'c' ? "an acceleration in m/s²"
+                                                              : "an angular acceleration in rad/s²";
+      check.bounded(pointer + "/min", r.range->min, kMaxAcceleration, what);
+      check.bounded(pointer + "/max", r.range->max, kMaxAcceleration, what);
+    }
     if (r.range->samples < 1) counted = false;
     cases *= static_cast<double>(r.range->samples);
   }
@@ -703,10 +640,14 @@ void check_performance(Checker& check, const Cell& cell) {
         << " samples";
     check.add("/performance", s.str(), why.str());
   }
-  for (int i = 0; i < 3; ++i)
-    check.finite("/performance/angular_velocity" + index(static_cast<std::size_t>(i)), p.angular_velocity[i]);
-  for (int i = 0; i < 6; ++i)
-    check.finite("/performance/external_wrench" + index(static_cast<std::size_t>(i)), p.external_wrench[i]);
+  for (int i = 0; i < 3; ++i) {
+    check.bounded("/performance/angular_velocity" + index(static_cast<std::size_t>(i)), p.angular_velocity[i],
+                  kMaxAngularVelocity, "an angular velocity in rad/s");
+  }
+  for (int i = 0; i < 6; ++i) {
+    check.bounded("/performance/external_wrench" + index(static_cast<std::size_t>(i)), p.external_wrench[i],
+                  i < 3 ? kMaxForce : kMaxMoment, i < 3 ? "a force in N" : "a moment in N m");
+  }
 }
 
 // Cables hang down from their exit points: an exit point below the platform's highest anchor
@@ -764,9 +705,10 @@ void check_trajectories(Checker& check, const Cell& cell) {
         check.finite(vp + index(static_cast<std::size_t>(i)), t.via_points[v][i], " (degrees)");
     }
     for (int i = 0; i < 6; ++i) {
-      check.positive(pointer + "/max_acceleration" + index(static_cast<std::size_t>(i)),
-                     t.max_acceleration[i],
-                     i < 3 ? "an acceleration in m/s²" : "an angular acceleration in rad/s²");
+      const std::string at = pointer + "/max_acceleration" + index(static_cast<std::size_t>(i));
+      const char* what = i < 3 ? "an acceleration in m/s²" : "an angular acceleration in rad/s²";
+      if (check.positive(at, t.max_acceleration[i], what))
+        check.bounded(at, t.max_acceleration[i], kMaxAcceleration, what);
     }
     check.positive(pointer + "/time_to_max_velocity", t.time_to_max_velocity, "a time in s");
     check.non_negative(pointer + "/smoothing_time", t.smoothing_time, "a time in s");
@@ -776,9 +718,29 @@ void check_trajectories(Checker& check, const Cell& cell) {
 
 void check_analysis(Checker& check, const Cell& cell) {
   const auto& a = cell.analysis;
-  check.length("/analysis/bound_step", a.bound_step);
-  check.length("/analysis/bound_tolerance", a.bound_tolerance);
-  check.length("/analysis/online_step", a.online_step);
+  const auto at_least = [&](const char* pointer, double v, double min, const char* why) {
+    if (check.length(pointer, v) && v < min)
+      check.add(pointer, number_text(v), "must be at least " + number_text(min) + " m: " + why);
+  };
+  at_least("/analysis/bound_step", a.bound_step, kMinBoundStep,
+           "a finer step is below what any drive can position");
+  at_least("/analysis/bound_tolerance", a.bound_tolerance, kMinBoundTolerance,
+           "a finer tolerance is below what any drive can position");
+  at_least("/analysis/online_step", a.online_step, kMinOnlineStep,
+           "a finer step is below what any drive can position");
+  if (std::isfinite(a.bound_step) && a.bound_step >= kMinBoundStep) {
+    for (std::size_t k = 0; k < cell.parameters.size(); ++k) {
+      const auto& p = cell.parameters[k];
+      const double steps = (p.upper - p.lower) / a.bound_step;
+      if (std::isfinite(steps) && steps > kMaxBoundSteps) {
+        check.add("/analysis/bound_step", number_text(a.bound_step),
+                  "walks /parameters" + index(k) + " (" + number_text(p.upper - p.lower) + " m) in " +
+                      number_text(std::ceil(steps)) + " steps; at most " + number_text(kMaxBoundSteps) +
+                      " are searched (each step checks the whole performance set): use a larger step");
+        break;
+      }
+    }
+  }
   if (a.online_iterations < 1)
     check.add("/analysis/online_iterations", std::to_string(a.online_iterations), "must be >= 1");
   if (a.offline_max_evaluations < 1) {
@@ -786,8 +748,10 @@ void check_analysis(Checker& check, const Cell& cell) {
   }
   check.length("/analysis/cable_clearance", a.cable_clearance, true);
   check.length("/analysis/obstacle_clearance", a.obstacle_clearance, true);
-  if (a.certification_samples < 0) {
-    check.add("/analysis/certification_samples", std::to_string(a.certification_samples), "must be >= 0");
+  if (a.certification_samples < 0 || a.certification_samples > kMaxCertificationSamples) {
+    check.add("/analysis/certification_samples", std::to_string(a.certification_samples),
+              "must be 0 to " + std::to_string(kMaxCertificationSamples) +
+                  " (each sample checks the whole performance set at every step of the box's bisection)");
   }
 }
 

@@ -102,7 +102,7 @@ TEST_F(CellCommands, ValidateTruncatedFile) {
 TEST_F(CellCommands, ValidateMissingFile) {
   const auto r = run_cablecell({"validate", (dir_ / "nothing.json").string()});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.out.find("cannot open the cell file: No such file or directory"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("cannot read the cell file: No such file or directory"), std::string::npos) << r.out;
 }
 
 TEST_F(CellCommands, ValidateWithoutAFileIsAUsageError) {
@@ -160,7 +160,9 @@ TEST_F(CellCommands, ExampleUnknownNameListsTheExamples) {
 TEST_F(CellCommands, ExampleIntoAMissingFolderFailsAndSaysWhy) {
   const auto r = run_cablecell({"example", "paper-2014", "-o", (dir_ / "missing" / "x.json").string()});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("No such file or directory"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("the folder '" + (dir_ / "missing").string() + "' does not exist"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "missing"));
 }
 
 TEST_F(CellCommands, InfoSummarisesThePaperCell) {

@@ -102,7 +102,7 @@ TEST_F(Export, FolderWithOtherFilesIsLeftAlone) {
   const auto r =
       run_cablecell({"export", "--example", "paper-2014", "--mode", "offline", "--out", out.string()});
   EXPECT_EQ(r.exit_code, 2) << r.err << r.out;
-  EXPECT_NE(r.err.find("not a Cablecell controller package"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("is not part of a Cablecell controller package"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::exists(out / "budget.ods"));
   EXPECT_FALSE(fs::exists(out / "config.json"));
 }

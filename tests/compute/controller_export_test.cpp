@@ -269,7 +269,7 @@ TEST_F(ControllerExport, FolderIsReplacedWholeAndUserFilesAreNeverOverwritten) {
   std::ofstream(user / "thesis.tex") << "do not lose me";
   std::string error;
   EXPECT_FALSE(write_controller_package(package(ExportCase::Online), user, &error));
-  EXPECT_NE(error.find("not a Cablecell controller package"), std::string::npos) << error;
+  EXPECT_NE(error.find("is not part of a Cablecell controller package"), std::string::npos) << error;
   EXPECT_EQ(read_text_file(user / "thesis.tex"), "do not lose me");
   EXPECT_FALSE(fs::exists(user / "config.json"));
 

@@ -501,10 +501,14 @@ TEST(TrajectoryProblems, NameTheFieldAndValue) {
   r = sample_trajectory(t);
   EXPECT_FALSE(r.ok());
   EXPECT_TRUE(
-      has_problem(r.problems, "/sample_time", "gives 41800001 samples over 41.8 s; at most 10000000"));
-  t.sample_time = 41.8 / 9999999;  // exactly at the limit: accepted (planned, not sampled here)
+      has_problem(r.problems, "/sample_time",
+                  "gives 41800001 samples over 41.8 s, which would need about 188 GB of memory; at most "
+                  "1000000 samples are analysed"));
+  t.sample_time = 41.8 / 999999;  // exactly at the limit: accepted (planned, not sampled here)
   EXPECT_TRUE(plan_trajectory(t).ok());
-  EXPECT_EQ(plan_trajectory(t).value->sample_count(), 10000000u);
+  EXPECT_EQ(plan_trajectory(t).value->sample_count(), 1000000u);
+  t.sample_time = 41.8 / 1000000;
+  EXPECT_FALSE(plan_trajectory(t).ok());
 }
 
 }  // namespace

@@ -64,8 +64,9 @@ TEST_F(AtomicSave, ReplacesAnExistingFileAndKeepsItsPermissions) {
 TEST_F(AtomicSave, NonexistentDirectoryFailsWithTheReason) {
   std::string error;
   EXPECT_FALSE(save_cell(testing::paper_cell(), dir_ / "no-such-folder" / "cell.json", &error));
-  EXPECT_NE(error.find("No such file or directory"), std::string::npos) << error;
-  EXPECT_NE(error.find("no-such-folder"), std::string::npos) << error;
+  EXPECT_NE(error.find("the folder '" + (dir_ / "no-such-folder").string() + "' does not exist"),
+            std::string::npos)
+      << error;
 }
 
 TEST_F(AtomicSave, TargetThatIsADirectoryFailsAndStaysIntact) {
@@ -101,14 +102,13 @@ TEST_F(AtomicSave, FailedWriteLeavesTheOldFileIntact) {
 }
 
 TEST_F(AtomicSave, ReadOnlyDirectoryLeavesTheOldFileIntact) {
-  if (::geteuid() == 0)
-    GTEST_SKIP() << "root ignores directory permissions (FailedWrite covers this as root)";
+  // Refused from the permission bits, so as root too.
   const auto file = dir_ / "cell.json";
   std::ofstream(file) << "old";
   fs::permissions(dir_, fs::perms::owner_read | fs::perms::owner_exec);
   std::string error;
   EXPECT_FALSE(save_cell(testing::paper_cell(), file, &error));
-  EXPECT_NE(error.find("Permission denied"), std::string::npos) << error;
+  EXPECT_NE(error.find("is read-only (permissions 0500)"), std::string::npos) << error;
   EXPECT_EQ(read_text_file(file), "old");
 }
 

@@ -606,7 +606,7 @@ TEST(CellLoader, MissingFileNamesTheFile) {
   EXPECT_FALSE(loaded.value.has_value());
   ASSERT_EQ(loaded.problems.size(), 1U);
   EXPECT_EQ(loaded.problems[0].value, "/nonexistent/cell.json");
-  EXPECT_NE(loaded.problems[0].message.find("cannot open the cell file: No such file or directory"),
+  EXPECT_NE(loaded.problems[0].message.find("cannot read the cell file: No such file or directory"),
             std::string::npos);
 }
 

@@ -1,5 +1,6 @@
 #include "widgets/charts/svg_to_png.hpp"
 
+#include <QBuffer>
 #include <QByteArray>
 #include <QGuiApplication>
 #include <QImage>
@@ -29,12 +30,12 @@ bool fail(std::string* error, const std::string& why) {
 
 }  // namespace
 
-bool svg_to_png(std::string_view svg, const std::filesystem::path& png, std::string* error, double scale) {
+bool render_svg_to_png(std::string_view svg, std::string& png, std::string* error, double scale) {
   ensure_application();
   QSvgRenderer renderer(QByteArray(svg.data(), static_cast<qsizetype>(svg.size())));
-  if (!renderer.isValid()) return fail(error, "cannot render '" + png.string() + "': the SVG is not valid");
+  if (!renderer.isValid()) return fail(error, "the SVG is not valid");
   const QSize size = (QSizeF(renderer.defaultSize()) * scale).toSize();
-  if (size.isEmpty()) return fail(error, "cannot render '" + png.string() + "': the SVG has no size");
+  if (size.isEmpty()) return fail(error, "the SVG has no size");
   QImage image(size, QImage::Format_RGB32);
   image.fill(Qt::white);
   {
@@ -43,12 +44,25 @@ bool svg_to_png(std::string_view svg, const std::filesystem::path& png, std::str
     painter.setRenderHint(QPainter::TextAntialiasing);
     renderer.render(&painter);
   }
+  QByteArray bytes;
+  QBuffer buffer(&bytes);
+  buffer.open(QIODevice::WriteOnly);
+  if (!image.save(&buffer, "PNG")) return fail(error, "PNG encoding failed");
+  png.assign(bytes.constData(), static_cast<std::size_t>(bytes.size()));
+  return true;
+}
+
+bool svg_to_png(std::string_view svg, const std::filesystem::path& png, std::string* error, double scale) {
+  std::string bytes;
+  std::string why;
+  if (!render_svg_to_png(svg, bytes, &why, scale))
+    return fail(error, "cannot render '" + png.string() + "': " + why);
   QSaveFile file(QString::fromStdString(png.string()));
   if (!file.open(QIODevice::WriteOnly))
     return fail(error, "cannot write '" + png.string() + "': " + file.errorString().toStdString());
-  if (!image.save(&file, "PNG")) {
+  if (file.write(bytes.data(), static_cast<qint64>(bytes.size())) != static_cast<qint64>(bytes.size())) {
     file.cancelWriting();
-    return fail(error, "cannot write '" + png.string() + "': PNG encoding failed");
+    return fail(error, "cannot write '" + png.string() + "': " + file.errorString().toStdString());
   }
   if (!file.commit())
     return fail(error, "cannot write '" + png.string() + "': " + file.errorString().toStdString());

@@ -11,5 +11,7 @@ namespace cablecell::widgets {
 // QGuiApplication on the offscreen platform when none exists (the command line has no window).
 bool svg_to_png(std::string_view svg, const std::filesystem::path& png, std::string* error,
                 double scale = 2.0);
+// The same into memory: `png` receives the encoded file.
+bool render_svg_to_png(std::string_view svg, std::string& png, std::string* error, double scale = 2.0);
 
 }  // namespace cablecell::widgets

@@ -61,13 +61,15 @@ struct PackageResult {
 PackageResult make_controller_package(const model::Cell& cell, const PaperReport& report,
                                       const ControllerPackageOptions& options);
 
-// Writes the package into `directory` as a whole: the files go to a temporary folder beside it
-// that then replaces `directory` in one rename (an exchange when it already exists), so a
-// killed process leaves either the old package or the new one. An existing `directory` must be
-// empty or hold a previous package (its config.json says so); anything else is refused so that
-// no user file is lost. Returns false with `error` naming the folder or file and the reason.
+// Writes the package into `directory` as a whole (model::write_folder_atomically): a killed
+// process leaves either the old package or the new one. An existing `directory` must be empty or
+// hold a previous package and nothing else (config.json says so and every file is one a package
+// has); anything else is refused untouched, so that no user file is lost. Returns false with
+// `error` naming the folder or file and the reason.
 bool write_controller_package(const ControllerPackage& package, const std::filesystem::path& directory,
                               std::string* error = nullptr);
+// The same refusals, checked before any analysis runs.
+bool check_controller_package_folder(const std::filesystem::path& directory, std::string* error = nullptr);
 
 // What config.json states, read back (for controllers written in C++, and for tests).
 struct ExportedExitPoint {

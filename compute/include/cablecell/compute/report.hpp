@@ -11,6 +11,7 @@
 #include "cablecell/compute/progress.hpp"
 #include "cablecell/compute/trajectory.hpp"
 #include "cablecell/model/cell.hpp"
+#include "cablecell/model/file_access.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -113,16 +114,19 @@ std::string report_csv(const PaperReport& report);
 // cases), power.svg (instantaneous power E_on(s)/Δt).
 std::map<std::string, std::string> report_plots(const PaperReport& report);
 
-// Writes report.json, samples.csv and the plots into `directory` (created if missing), each
-// file atomically. Returns the paths written; on failure `error` says which file and why.
-std::vector<std::filesystem::path> write_report_files(const PaperReport& report,
-                                                      const std::filesystem::path& directory,
-                                                      std::string* error = nullptr);
-// The same with the plots already made by report_plots(report) (a caller that also converts
-// them does not build them twice).
-std::vector<std::filesystem::path> write_report_files(const PaperReport& report,
-                                                      std::map<std::string, std::string> plots,
-                                                      const std::filesystem::path& directory,
-                                                      std::string* error = nullptr);
+// What a report folder may hold (report.json marks it with "format": kReportFormat).
+inline constexpr const char* kReportFormat = "cablecell-report";
+inline constexpr int kReportVersion = 1;
+const model::OutputFolderKind& report_folder_kind();
+
+// File name -> contents of a report folder: report.json, samples.csv and `plots` (the SVG of
+// report_plots(), and PNG copies where the caller has them).
+std::map<std::string, std::string> report_files(const PaperReport& report,
+                                                std::map<std::string, std::string> plots);
+
+// Replaces `directory` with `files` as a whole (model::write_folder_atomically): a folder that
+// holds anything but a previous report is refused untouched. False with `error` on failure.
+bool write_report_folder(const std::map<std::string, std::string>& files,
+                         const std::filesystem::path& directory, std::string* error = nullptr);
 
 }  // namespace cablecell::compute

@@ -71,8 +71,13 @@ struct TrajectoryPlan {
   [[nodiscard]] std::size_t sample_count() const;
 };
 
-// At most this many samples: beyond it the sample time is refused rather than filling memory.
-inline constexpr std::size_t kMaxTrajectorySamples = 10'000'000;
+// At most this many samples: beyond it the sample time is refused rather than filling memory. A
+// trajectory study keeps about kStudyBytesPerSample per sample (the three cases' tensions and
+// lengths, the samples.csv row, the plots; measured on the paper cell: 450 MB at 100 001
+// samples), so the limit is about 4.5 GB and a few minutes on one core: an hour at 1 kHz fits
+// four times over.
+inline constexpr std::size_t kMaxTrajectorySamples = 1'000'000;
+inline constexpr double kStudyBytesPerSample = 4.5e3;
 
 // Problems (pointer relative to the trajectory, e.g. "/via_points/2/0", "/max_acceleration/1",
 // "/smoothing_time", "/sample_time") when the limits or the via points cannot make a trajectory:

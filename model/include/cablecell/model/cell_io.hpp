@@ -4,28 +4,36 @@
 
 #include "cablecell/model/cell.hpp"
 #include "cablecell/model/diagnostics.hpp"
+#include "cablecell/model/file_access.hpp"
 
 #include <nlohmann/json_fwd.hpp>
 
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
 
 namespace cablecell::model {
 
+// The deepest nesting of arrays and objects read in any JSON input (docs/errors.md).
+inline constexpr std::size_t kMaxJsonNesting = 64;
+
+// The deepest nesting of arrays and objects in `text`, read as JSON without building it (strings
+// and escapes skipped), so that deep input is refused before anything recurses over it.
+std::size_t json_nesting_depth(std::string_view text);
+
 // Parses and validates; reports every problem found, not only the first.
 // `base_dir` resolves relative mesh paths (the folder of the cell file).
 Loaded<Cell> cell_from_json_text(std::string_view text, const std::filesystem::path& base_dir = {});
 Loaded<Cell> cell_from_json(const nlohmann::json& j, const std::filesystem::path& base_dir = {});
+// Reads regular files only, of at most kMaxCellFileBytes.
 Loaded<Cell> load_cell(const std::filesystem::path& file);
 
 nlohmann::json cell_to_json(const Cell& cell);
 std::string cell_to_json_text(const Cell& cell);  // pretty, two-space indent, trailing newline
 
-// Atomic: writes a temporary file beside `file`, flushes, then renames over it. On failure the
-// old file is intact and the message says why.
+// Atomic, through write_file_atomically(): on failure the old file is intact and the message
+// says why.
 bool save_cell(const Cell& cell, const std::filesystem::path& file, std::string* error = nullptr);
-bool write_file_atomically(const std::filesystem::path& file, std::string_view contents,
-                           std::string* error = nullptr);
 
 }  // namespace cablecell::model
