@@ -29,6 +29,13 @@ cablecell_add_tests(cli LABEL cli LIBRARIES cablecell_cli)
 if(CABLECELL_GUI)
   cablecell_add_tests(widgets LABEL widgets LIBRARIES cablecell_widgets Qt6::Test
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  # A designer process that autosaves and dies without cleaning up: the autosave test recovers it.
+  add_executable(autosave_writer widgets/autosave_writer.cpp)
+  target_link_libraries(autosave_writer PRIVATE cablecell_widgets)
+  cablecell_warnings(autosave_writer)
+  add_dependencies(widgets_autosave_test autosave_writer)
+  target_compile_definitions(widgets_autosave_test PRIVATE
+    CABLECELL_AUTOSAVE_WRITER="$<TARGET_FILE:autosave_writer>")
   # Render tests need a real GL context: the test command runs them under Xvfb (label render).
   cablecell_add_tests(render LABEL render LIBRARIES cablecell_widgets Qt6::Test
     ENVIRONMENT "QT_QPA_PLATFORM=xcb")

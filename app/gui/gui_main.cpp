@@ -2,12 +2,13 @@
 
 #include "widgets/analysis/playback.hpp"
 #include "widgets/jobs/job_runner.hpp"
+#include "widgets/main_window/autosave.hpp"
 #include "widgets/main_window/main_window.hpp"
 #include "widgets/view/vtk_opengl_widget.hpp"
 
 #include <QApplication>
-#include <QFile>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSurfaceFormat>
 #include <QTimer>
 
@@ -31,19 +32,33 @@ int run(int argc, char** argv) {
     widgets::MainWindow window;
     const QStringList args = QApplication::arguments();
     bool opened = false;
+    // Only autosaves whose window's process is gone: those of open windows are not offered.
     const QStringList recoveries = widgets::MainWindow::pendingRecoveries();
     if (!recoveries.isEmpty()) {
-      const auto answer = QMessageBox::question(
-          nullptr, QStringLiteral("Cablecell"),
-          QStringLiteral("Cablecell did not close cleanly last time. Recover the unsaved cell?"),
-          QMessageBox::Yes | QMessageBox::Discard, QMessageBox::Yes);
-      if (answer == QMessageBox::Yes) {
+      const bool several = recoveries.size() > 1;
+      QMessageBox box(
+          QMessageBox::Question, QStringLiteral("Cablecell"),
+          QStringLiteral("Cablecell did not close cleanly last time. Recover %1? Later keeps "
+                         "everything for the next start; Discard deletes %2 for good.")
+              .arg(several ? QStringLiteral("the most recent of the %1 unsaved cells").arg(recoveries.size())
+                           : QStringLiteral("the unsaved cell"),
+                   several ? QStringLiteral("all of them") : QStringLiteral("it")));
+      QPushButton* recover = box.addButton(QStringLiteral("Recover"), QMessageBox::AcceptRole);
+      box.addButton(QStringLiteral("Later"), QMessageBox::RejectRole);
+      QPushButton* discard = box.addButton(QStringLiteral("Discard"), QMessageBox::DestructiveRole);
+      box.setDefaultButton(recover);
+      box.exec();
+      if (box.clickedButton() == recover) {
         opened = window.recover(recoveries.front());
-      } else {
-        for (const QString& file : recoveries) {
-          QFile::remove(file);
-          QFile::remove(file + QStringLiteral(".origin"));
+        if (!opened) {
+          QMessageBox::warning(
+              nullptr, QStringLiteral("Cablecell"),
+              QStringLiteral("The unsaved cell could not be recovered (the log says why). It "
+                             "is kept in %1 and offered again at the next start.")
+                  .arg(widgets::Autosave::folder()));
         }
+      } else if (box.clickedButton() == discard) {
+        for (const QString& file : recoveries) widgets::Autosave::discard(file);
       }
     }
     if (!opened && args.size() >= 3 && args.at(1) == QLatin1String("open"))

@@ -68,6 +68,7 @@ class MainWindowTest : public ::testing::Test {
     window_->show();
   }
   void TearDown() override {
+    if (!window_) return;
     window_->askSaveChanges = [] { return QMessageBox::Discard; };
     window_->close();
     window_.reset();
@@ -143,20 +144,32 @@ TEST_F(MainWindowTest, AutosaveCanBeRecovered) {
   window_->autosaveNow();
   const QString file = window_->autosavePath();
   ASSERT_TRUE(QFile::exists(file));
-  EXPECT_TRUE(MainWindow::pendingRecoveries().contains(file));
-
+  // Its window lives: the autosave is neither offered nor handed to another window.
+  EXPECT_FALSE(MainWindow::pendingRecoveries().contains(file));
   MainWindow other;
-  ASSERT_TRUE(other.recover(file));
-  EXPECT_DOUBLE_EQ(other.document()->cell().platform.mass, 2600.0);
-  EXPECT_TRUE(other.document()->isModified());  // recovered, not saved yet
   other.askSaveChanges = [] { return QMessageBox::Discard; };
-  other.close();
+  EXPECT_FALSE(other.recover(file));
+  EXPECT_TRUE(QFile::exists(file));
   // Saving removes the autosave.
-  window_->autosaveNow();
-  ASSERT_TRUE(QFile::exists(file));
   QTemporaryDir dir;
-  ASSERT_TRUE(window_->saveTo(dir.filePath("saved.json")));
+  const QString saved = dir.filePath("saved.json");
+  ASSERT_TRUE(window_->saveTo(saved));
   EXPECT_FALSE(QFile::exists(file));
+
+  // A window gone without closing, as in a crash, leaves its autosave to the next window.
+  ASSERT_TRUE(window_->document()->setProperty({ElementKind::Platform, {}}, "mass", 2700.0));
+  window_->autosaveNow();
+  const QString left = window_->autosavePath();
+  ASSERT_TRUE(QFile::exists(left));
+  window_.reset();
+  EXPECT_TRUE(MainWindow::pendingRecoveries().contains(left));
+  ASSERT_TRUE(other.recover(left));
+  EXPECT_DOUBLE_EQ(other.document()->cell().platform.mass, 2700.0);
+  EXPECT_EQ(other.document()->filePath(), saved);
+  EXPECT_TRUE(other.document()->isModified());  // recovered, not saved yet
+  // Closing without saving is the user's choice to drop it.
+  EXPECT_TRUE(other.close());
+  EXPECT_FALSE(QFile::exists(left));
 }
 
 TEST_F(MainWindowTest, ExamplesOpen) {

@@ -14,6 +14,8 @@
 #include "widgets/document/properties.hpp"
 #include "widgets/jobs/job_runner.hpp"
 #include "widgets/jobs/jobs_panel.hpp"
+#include "widgets/main_window/autosave.hpp"
+#include "widgets/main_window/file_guard.hpp"
 #include "widgets/pose/pose_panel.hpp"
 #include "widgets/properties/property_editor.hpp"
 #include "widgets/tree/cell_tree.hpp"
@@ -22,11 +24,8 @@
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
-#include <QCryptographicHash>
 #include <QDateTime>
-#include <QDir>
 #include <QDockWidget>
-#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QListWidget>
@@ -40,10 +39,6 @@
 #include <QTimer>
 #include <QUndoStack>
 
-#include <csignal>
-
-#include <unistd.h>
-
 namespace cablecell::widgets {
 
 namespace {
@@ -52,9 +47,8 @@ constexpr int kMaxRecent = 8;
 constexpr int kAutosaveMilliseconds = 60 * 1000;
 const char* const kFileFilter = "Cablecell cells (*.json);;All files (*)";
 
-QString autosave_dir() {
-  return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/autosave");
-}
+// Test programs run without anyone to answer a dialog: they must not block on one.
+bool can_ask_user() { return !QStandardPaths::isTestModeEnabled(); }
 
 QDockWidget* make_dock(QMainWindow* window, const QString& title, const QString& name, QWidget* content,
                        Qt::DockWidgetArea area) {
@@ -74,11 +68,10 @@ MainWindow::MainWindow(QWidget* parent)
       document_(new CellDocument(this)),
       runner_(new JobRunner(this)),
       playback_(new Playback(this)),
-      autosave_timer_(new QTimer(this)) {
+      autosave_timer_(new QTimer(this)),
+      autosave_(std::make_unique<Autosave>()),
+      open_file_(std::make_unique<OpenFileLock>()) {
   setObjectName(QStringLiteral("mainWindow"));
-  session_tag_ = QString("untitled-%1-%2")
-                     .arg(QCoreApplication::applicationPid())
-                     .arg(QDateTime::currentMSecsSinceEpoch());
   view_ = new CellView(this);
   setCentralWidget(view_);
   runner_->setDocument(document_);
@@ -215,6 +208,7 @@ void MainWindow::createActions() {
     cell.name = tr("New cell").toStdString();
     removeAutosave();
     document_->reset(cell, {});
+    adoptFile({}, {});
   });
   file->addAction(tr("&Open..."), QKeySequence::Open, this, [this] {
     if (!maybeSave()) return;
@@ -325,21 +319,48 @@ void MainWindow::updateTitle() {
 }
 
 bool MainWindow::openFile(const QString& path) {
+  // Read before the load: a change in between makes Save ask, never overwrite unseen.
+  const QByteArray content = file_fingerprint(path);
   QString error;
   if (!document_->load(path, &error)) {
     log(tr("Could not open %1").arg(error), {}, true);
     return false;
   }
-  removeAutosave();
-  addRecent(document_->filePath());
+  removeAutosave();  // this window's edits of the cell it had, which the caller chose to drop
   log(tr("Opened %1").arg(document_->filePath()));
+  adoptFile(document_->filePath(), content);
+  addRecent(document_->filePath());
   return true;
+}
+
+void MainWindow::adoptFile(const QString& path, const QByteArray& content) {
+  file_content_ = content;
+  qint64 holder = 0;
+  if (open_file_->claim(path, &holder)) return;
+  const QString message =
+      tr("%1 is also open in another Cablecell window (process %2). Each window keeps its own edits; "
+         "the second to save is asked before it replaces the other's save")
+          .arg(path)
+          .arg(holder);
+  log(message, {}, true);
+  if (warnFileOpenElsewhere) {
+    warnFileOpenElsewhere(message);
+  } else if (can_ask_user()) {
+    QMessageBox::warning(this, tr("Cablecell"), message);
+  }
+}
+
+bool MainWindow::changedOnDisk(const QString& path) const {
+  const QByteArray now = file_fingerprint(path);
+  return !now.isEmpty() && now != file_content_;
 }
 
 void MainWindow::openExample(const QString& name) {
   try {
+    model::Cell cell = model::example_cell(name.toStdString());
     removeAutosave();
-    document_->reset(model::example_cell(name.toStdString()), {});
+    document_->reset(std::move(cell), {});
+    adoptFile({}, {});
     log(tr("Example \"%1\" opened (Save As to keep your changes)").arg(name));
   } catch (const std::exception& e) {
     log(tr("Example \"%1\": %2").arg(name, QString::fromUtf8(e.what())), {}, true);
@@ -347,14 +368,36 @@ void MainWindow::openExample(const QString& name) {
 }
 
 bool MainWindow::saveTo(const QString& path) {
+  const QString target = QFileInfo(path).absoluteFilePath();
+  // Save As onto another existing file was confirmed in the file dialog; only the document's own
+  // file can have changed behind this window's back.
+  if (target == document_->filePath() && changedOnDisk(target)) {
+    const bool overwrite =
+        askOverwriteChangedFile
+            ? askOverwriteChangedFile(target)
+            : can_ask_user() &&
+                  QMessageBox::warning(this, tr("Cablecell"),
+                                       tr("%1 was changed on disk (by another program or another Cablecell "
+                                          "window) since this window opened or saved it. Replace it with "
+                                          "this window's cell?")
+                                           .arg(target),
+                                       QMessageBox::Save | QMessageBox::Cancel,
+                                       QMessageBox::Cancel) == QMessageBox::Save;
+    if (!overwrite) {
+      log(tr("Not saved: %1 was changed on disk since it was opened or saved here; use Save As to keep both")
+              .arg(target),
+          {}, true);
+      return false;
+    }
+  }
   QString error;
-  const QString old_autosave = autosavePath();
   if (!document_->save(path, &error)) {
     log(tr("Could not save %1: %2").arg(path, error), {}, true);
     return false;
   }
-  QFile::remove(old_autosave);
-  QFile::remove(old_autosave + QStringLiteral(".origin"));
+  // The edits are in the file now: this window's autosave has done its work.
+  removeAutosave();
+  adoptFile(document_->filePath(), file_fingerprint(document_->filePath()));
   addRecent(document_->filePath());
   log(tr("Saved %1").arg(document_->filePath()));
   return true;
@@ -384,7 +427,9 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     return;
   }
   runner_->cancelAll();
+  // Saved, or discarded by the user's choice.
   removeAutosave();
+  open_file_->release();
   QSettings settings;
   settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
   settings.setValue(QStringLiteral("window/state"), saveState());
@@ -415,71 +460,30 @@ void MainWindow::updateRecentMenu() {
   recent_menu_->setEnabled(!recent.isEmpty());
 }
 
-QString MainWindow::autosavePath() const {
-  const QString path = document_->filePath();
-  const QString tag =
-      path.isEmpty()
-          ? session_tag_
-          : QString::fromLatin1(
-                QCryptographicHash::hash(path.toUtf8(), QCryptographicHash::Sha1).toHex().left(16));
-  return autosave_dir() + "/" + tag + QStringLiteral(".json");
-}
+QString MainWindow::autosavePath() const { return autosave_->path(); }
 
 void MainWindow::autosaveNow() {
   if (!document_->isModified()) return;
-  QDir().mkpath(autosave_dir());
-  const QString file = autosavePath();
-  std::string error;
-  if (!model::save_cell(document_->cell(), std::filesystem::path(file.toStdString()), &error)) {
-    log(tr("Autosave failed: %1").arg(QString::fromStdString(error)), {}, true);
-    return;
-  }
-  // Beside it: the process that wrote it and the file it belongs to.
-  const std::string origin =
-      QString("%1\n%2\n").arg(QCoreApplication::applicationPid()).arg(document_->filePath()).toStdString();
-  model::write_file_atomically(std::filesystem::path((file + QStringLiteral(".origin")).toStdString()),
-                               origin);
+  QString error;
+  if (!autosave_->write(document_->cell(), document_->filePath(), file_content_, &error))
+    log(tr("Autosave failed: %1").arg(error), {}, true);
 }
 
-void MainWindow::removeAutosave() {
-  const QString file = autosavePath();
-  QFile::remove(file);
-  QFile::remove(file + QStringLiteral(".origin"));
-}
+void MainWindow::removeAutosave() { autosave_->remove(); }
 
-QStringList MainWindow::pendingRecoveries() {
-  QStringList out;
-  const QDir dir(autosave_dir());
-  for (const QString& name : dir.entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Time)) {
-    const QString file = dir.filePath(name);
-    QFile origin(file + QStringLiteral(".origin"));
-    qint64 pid = 0;
-    if (origin.open(QIODevice::ReadOnly)) pid = QString::fromUtf8(origin.readLine()).trimmed().toLongLong();
-    // Skip the autosaves of sessions still running (another window of the designer).
-    if (pid > 0 && pid != QCoreApplication::applicationPid() && ::kill(static_cast<pid_t>(pid), 0) == 0)
-      continue;
-    out << file;
-  }
-  return out;
-}
+QStringList MainWindow::pendingRecoveries() { return Autosave::pending(); }
 
 bool MainWindow::recover(const QString& autosave_file) {
-  auto loaded = model::load_cell(std::filesystem::path(autosave_file.toStdString()));
-  if (!loaded.ok()) {
-    log(tr("Could not recover %1").arg(autosave_file), {}, true);
+  QString error;
+  std::optional<RecoveredCell> recovered = autosave_->take_over(autosave_file, &error);
+  if (!recovered) {
+    log(tr("Could not recover %1 (it is kept): %2").arg(autosave_file, error), {}, true);
     return false;
   }
-  QString original;
-  QFile origin(autosave_file + QStringLiteral(".origin"));
-  if (origin.open(QIODevice::ReadOnly)) {
-    origin.readLine();
-    original = QString::fromUtf8(origin.readLine()).trimmed();
-    origin.close();
-  }
-  QFile::remove(autosave_file);
-  QFile::remove(autosave_file + QStringLiteral(".origin"));
-  document_->reset(std::move(*loaded.value), original, true);
+  const QString original = recovered->original_file;
+  document_->reset(std::move(recovered->cell), original, true);
   log(tr("Recovered unsaved changes%1").arg(original.isEmpty() ? QString() : tr(" of %1").arg(original)));
+  adoptFile(original, recovered->original_content);
   autosaveNow();
   return true;
 }

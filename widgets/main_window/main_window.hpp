@@ -18,11 +18,13 @@ class QTimer;
 
 namespace cablecell::widgets {
 
+class Autosave;
 class CellDocument;
 class CellTree;
 class CellView;
 class JobRunner;
 class JobsPanel;
+class OpenFileLock;
 class Playback;
 class PosePanel;
 class PropertyEditor;
@@ -56,20 +58,31 @@ class MainWindow : public QMainWindow {
   // document()->resultIsStale(kTrajectoryAnalysisKey).
   [[nodiscard]] std::shared_ptr<const TrajectoryAnalysis> trajectoryAnalysis() const;
 
+  // Opens a cell file; warns when another designer window has it open too.
   bool openFile(const QString& path);
   void openExample(const QString& name);
+  // Refuses to replace the document's own file when it changed on disk since this window read or
+  // wrote it, unless askOverwriteChangedFile says yes. The autosave stays until a save succeeds.
   bool saveTo(const QString& path);
   // Ask before losing changes; true when it is fine to go on.
   bool maybeSave();
   // Replaced by tests: answers the "save changes?" question without a dialog.
   std::function<QMessageBox::StandardButton()> askSaveChanges;
+  // Replaced by tests: true to overwrite a file changed on disk. Unset, a dialog asks; in
+  // QStandardPaths test mode nobody is there to answer and the answer is no.
+  std::function<bool(const QString& file)> askOverwriteChangedFile;
+  // Replaced by tests: shows the warning that a file is open in another window too (it is
+  // logged either way). Unset, a dialog shows it, except in QStandardPaths test mode.
+  std::function<void(const QString& message)> warnFileOpenElsewhere;
 
-  // Autosave: where the unsaved cell is kept, written now if modified.
+  // Autosave (autosave.hpp): this window's own file, written now if modified.
   [[nodiscard]] QString autosavePath() const;
   void autosaveNow();
-  // Autosaves left by a session that did not close cleanly.
+  // Autosaves whose window's process is gone (crashed or killed), newest first.
   static QStringList pendingRecoveries();
-  // Opens a recovered autosave as a modified, unsaved document (its original path kept).
+  // Opens a left-over autosave as a modified, unsaved document (its original path kept) that
+  // this window autosaves from now on. Replaces the document without asking (see maybeSave());
+  // on failure the autosave is kept, untouched, for a later try.
   bool recover(const QString& autosave_file);
 
   void log(const QString& message, const ElementRef& ref = {}, bool error = false);
@@ -96,6 +109,9 @@ class MainWindow : public QMainWindow {
   void addRecent(const QString& path);
   void selectElement(const ElementRef& ref);
   void removeAutosave();
+  // The document's file is now `path` (empty: none): claim it, warn when open elsewhere.
+  void adoptFile(const QString& path, const QByteArray& content);
+  bool changedOnDisk(const QString& path) const;
   void addBoxObstacle();
   void removeSelected();
   void syncAnalysis();
@@ -116,7 +132,9 @@ class MainWindow : public QMainWindow {
   TrajectoryPlots* plots_ = nullptr;
   QMenu* recent_menu_ = nullptr;
   QTimer* autosave_timer_ = nullptr;
-  QString session_tag_;
+  std::unique_ptr<Autosave> autosave_;
+  std::unique_ptr<OpenFileLock> open_file_;
+  QByteArray file_content_;  // fingerprint of the document's file as last read or written here
 };
 
 }  // namespace cablecell::widgets
