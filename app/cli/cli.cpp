@@ -1,8 +1,10 @@
 #include "cli/cli.hpp"
+#include "cli/terminal_text.hpp"
 
 #include "cablecell/model/cell_io.hpp"
 #include "cli/commands.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -191,8 +193,14 @@ ParseOutcome parse_arguments(const Command& command, const std::vector<std::stri
   return outcome;
 }
 
-int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err, bool terminal) {
-  Context ctx{out, err, terminal};
+int run(const std::vector<std::string>& args, std::ostream& raw_out, std::ostream& raw_err, bool terminal) {
+  std::string printed;  // what went to stdout, to know whether --json printed anything
+  std::string errors;
+  ControlEscapingBuffer out_buffer(raw_out.rdbuf(), &printed);
+  ControlEscapingBuffer err_buffer(raw_err.rdbuf(), &errors);
+  std::ostream out(&out_buffer);
+  std::ostream err(&err_buffer);
+  Context ctx{out, err, terminal, &raw_err};
   if (args.size() < 2) {
     err << program_help();
     return kBadInput;
@@ -212,6 +220,15 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
     return kBadInput;
   }
   const std::vector<std::string> rest(args.begin() + 2, args.end());
+  const bool json = std::find(rest.begin(), rest.end(), "--json") != rest.end();
+  const auto finish = [&](int code) {
+    // A script that asked for JSON gets JSON on stdout whatever happened.
+    if (json && code != kOk && printed.empty())
+      out << json_text(error_json(command->name, code, errors)) << '\n';
+    out.flush();
+    err.flush();
+    return code;
+  };
   ParseOutcome outcome = parse_arguments(*command, rest);
   if (outcome.help) {
     out << help_text(*command);
@@ -219,15 +236,15 @@ int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& e
   }
   if (!outcome.arguments) {
     err << "cablecell " << command->name << ": " << outcome.error << '\n';
-    return kBadInput;
+    return finish(kBadInput);
   }
   const Arguments& parsed = *outcome.arguments;
   try {
-    return command->run(parsed, ctx);
+    return finish(command->run(parsed, ctx));
   } catch (const std::exception& e) {
     // Exceptions mean a broken invariant; report and fail without a crash.
     err << "cablecell " << command->name << ": internal error: " << e.what() << '\n';
-    return kBadInput;
+    return finish(kBadInput);
   }
 }
 

@@ -32,7 +32,9 @@ class Arguments {
 struct Context {
   std::ostream& out;
   std::ostream& err;
-  bool terminal = false;  // stderr is a terminal: progress bars are drawn
+  bool terminal = false;             // stderr is a terminal: progress bars are drawn
+  std::ostream* progress = nullptr;  // where bars are drawn (their \r kept); err when null
+  [[nodiscard]] std::ostream& progress_stream() const { return progress != nullptr ? *progress : err; }
 };
 
 struct Command {

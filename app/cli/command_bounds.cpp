@@ -3,6 +3,7 @@
 #include "cli/analysis_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/terminal_progress.hpp"
+#include "cli/terminal_text.hpp"
 
 #include <iomanip>
 #include <ostream>
@@ -83,7 +84,8 @@ int run_bounds(const Arguments& args, Context& ctx) {
   auto run = prepare(args, ctx, "bounds");
   if (!run) return kBadInput;
   const auto& cell = run->loaded->cell;
-  TerminalProgress progress(ctx.err, args.has("--progress") || (ctx.terminal && !args.has("--json")));
+  TerminalProgress progress(ctx.progress_stream(),
+                            args.has("--progress") || (ctx.terminal && !args.has("--json")));
   const auto result =
       compute::find_bounds(run->analysis->evaluator, bounds_options(cell, run->cable_model, args), progress);
   progress.finish();
@@ -91,7 +93,7 @@ int run_bounds(const Arguments& args, Context& ctx) {
     nlohmann::json j = bounds_json(cell, result);
     j["cell"] = run->loaded->source;
     j["model"] = to_string(run->cable_model);
-    ctx.out << j.dump(2) << '\n';
+    ctx.out << json_text(j) << '\n';
   } else {
     ctx.out << "cell " << run->loaded->source << ", model " << to_string(run->cable_model) << '\n';
     print_bounds(ctx.out, cell, result);
@@ -103,7 +105,8 @@ int run_offline(const Arguments& args, Context& ctx) {
   auto run = prepare(args, ctx, "offline");
   if (!run) return kBadInput;
   const auto& cell = run->loaded->cell;
-  TerminalProgress progress(ctx.err, args.has("--progress") || (ctx.terminal && !args.has("--json")));
+  TerminalProgress progress(ctx.progress_stream(),
+                            args.has("--progress") || (ctx.terminal && !args.has("--json")));
   const auto bounds =
       compute::find_bounds(run->analysis->evaluator, bounds_options(cell, run->cable_model, args), progress);
   compute::OfflineResult offline;
@@ -147,7 +150,7 @@ int run_offline(const Arguments& args, Context& ctx) {
       j["evaluations"] = offline.evaluations;
       j["seconds"] = offline.seconds;
     }
-    ctx.out << j.dump(2) << '\n';
+    ctx.out << json_text(j) << '\n';
     return offline.ok ? kOk : kInfeasible;
   }
   auto& o = ctx.out;

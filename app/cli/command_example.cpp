@@ -2,6 +2,7 @@
 #include "cablecell/model/cell_io.hpp"
 #include "cablecell/model/examples.hpp"
 #include "cli/commands.hpp"
+#include "cli/terminal_text.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -23,7 +24,7 @@ int run_example(const Arguments& args, Context& ctx) {
       return kBadInput;
     }
     if (args.has("--json")) {
-      ctx.out << nlohmann::json(model::example_names()).dump() << '\n';
+      ctx.out << json_text(nlohmann::json(model::example_names())) << '\n';
     } else {
       ctx.out << "Example cells (`cablecell example NAME [-o FILE]` writes one):\n";
       list_examples(ctx.out);
@@ -51,7 +52,8 @@ int run_example(const Arguments& args, Context& ctx) {
     return kBadInput;
   }
   if (args.has("--json")) {
-    ctx.out << nlohmann::json{{"example", name}, {"file", *output}, {"bytes", text.size()}}.dump() << '\n';
+    ctx.out << json_text(nlohmann::json{{"example", name}, {"file", *output}, {"bytes", text.size()}})
+            << '\n';
   } else {
     ctx.out << "wrote example '" << name << "' to " << *output << '\n';
   }

@@ -4,6 +4,7 @@
 #include "cli/analysis_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/terminal_progress.hpp"
+#include "cli/terminal_text.hpp"
 
 #include <ostream>
 
@@ -35,7 +36,8 @@ int run_export(const Arguments& args, Context& ctx) {
   const auto trajectory = trajectory_from_arguments(args, cell, ctx, "export");
   if (!trajectory) return kBadInput;
 
-  TerminalProgress progress(ctx.err, args.has("--progress") || (ctx.terminal && !args.has("--json")));
+  TerminalProgress progress(ctx.progress_stream(),
+                            args.has("--progress") || (ctx.terminal && !args.has("--json")));
   const compute::PaperReport report =
       compute::run_report(cell, loaded->base_dir, *trajectory, *options, progress);
   progress.finish();
@@ -66,7 +68,7 @@ int run_export(const Arguments& args, Context& ctx) {
     j["trajectory"] = report.trajectory_id;
     j["rows"] = made.package->rows;
     j["energy_J"] = made.package->config["energy"]["total"];
-    ctx.out << j.dump(2) << '\n';
+    ctx.out << json_text(j) << '\n';
   } else {
     ctx.out << "exported " << made.package->rows << " setpoints of trajectory " << report.trajectory_id
             << " (" << compute::to_string(*mode) << ") to " << *out << ":";

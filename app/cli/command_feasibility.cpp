@@ -1,6 +1,7 @@
 // `cablecell feasibility`: one configuration over the whole discretised performance set.
 #include "cli/analysis_support.hpp"
 #include "cli/commands.hpp"
+#include "cli/terminal_text.hpp"
 
 #include <chrono>
 #include <iomanip>
@@ -72,7 +73,7 @@ int run_feasibility(const Arguments& args, Context& ctx) {
       failures.push_back(e);
     }
     j["failures"] = failures;
-    ctx.out << j.dump(2) << '\n';
+    ctx.out << json_text(j) << '\n';
     return report.feasible() ? kOk : kInfeasible;
   }
 

@@ -3,6 +3,7 @@
 #include "cablecell/model/units.hpp"
 #include "cli/analysis_support.hpp"
 #include "cli/commands.hpp"
+#include "cli/terminal_text.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -220,7 +221,7 @@ int run_info(const Arguments& args, Context& ctx) {
   const auto loaded = cell_from_arguments(args, ctx);
   if (!loaded) return kBadInput;
   if (args.has("--json")) {
-    ctx.out << info_json(loaded->cell, loaded->source).dump(2) << '\n';
+    ctx.out << json_text(info_json(loaded->cell, loaded->source)) << '\n';
   } else {
     print_info(ctx.out, loaded->cell, loaded->source);
   }

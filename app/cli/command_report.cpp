@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "cli/plot_images.hpp"
 #include "cli/terminal_progress.hpp"
+#include "cli/terminal_text.hpp"
 
 #include <cstdio>
 #include <iomanip>
@@ -132,7 +133,8 @@ int run_report(const Arguments& args, Context& ctx) {
     return kBadInput;
   }
 
-  TerminalProgress progress(ctx.err, args.has("--progress") || (ctx.terminal && !args.has("--json")));
+  TerminalProgress progress(ctx.progress_stream(),
+                            args.has("--progress") || (ctx.terminal && !args.has("--json")));
   const compute::PaperReport report =
       compute::run_report(cell, loaded->base_dir, *trajectory, *options, progress);
   progress.finish();
@@ -170,7 +172,7 @@ int run_report(const Arguments& args, Context& ctx) {
     auto written = nlohmann::json::array();
     for (const auto& f : files) written.push_back(f.string());
     j["files"] = written;
-    ctx.out << j.dump(2) << '\n';
+    ctx.out << json_text(j) << '\n';
   } else {
     print_report(ctx.out, report, loaded->source, files);
   }

@@ -6,6 +6,7 @@
 #include "cablecell/compute/wrench_matrix.hpp"
 #include "cli/analysis_support.hpp"
 #include "cli/commands.hpp"
+#include "cli/terminal_text.hpp"
 
 #include <iomanip>
 #include <numbers>
@@ -94,7 +95,7 @@ int run_tensions(const Arguments& args, Context& ctx) {
       cables.push_back(c);
     }
     j["cables"] = cables;
-    ctx.out << j.dump(2) << '\n';
+    ctx.out << json_text(j) << '\n';
     return d.feasible() ? kOk : kInfeasible;
   }
 

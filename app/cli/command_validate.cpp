@@ -1,6 +1,7 @@
 // `cablecell validate CELL.json [--json]`: every problem of a cell file, one a line.
 #include "cablecell/model/cell_io.hpp"
 #include "cli/commands.hpp"
+#include "cli/terminal_text.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -29,7 +30,7 @@ int run_validate(const Arguments& args, Context& ctx) {
                       {"cables", c.cables.size()},
                       {"performance_cases", c.performance_case_count()}};
     }
-    ctx.out << j.dump(2) << '\n';
+    ctx.out << json_text(j) << '\n';
     return loaded.ok() ? kOk : kBadInput;
   }
   if (loaded.ok()) {

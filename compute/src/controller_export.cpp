@@ -2,6 +2,7 @@
 
 #include "cablecell/compute/cable_models.hpp"
 #include "cablecell/compute/cell_geometry.hpp"
+#include "cablecell/compute/csv.hpp"
 #include "cablecell/model/cell_io.hpp"
 #include "cablecell/model/names.hpp"
 
@@ -155,7 +156,9 @@ std::string ros2_yaml(const std::vector<std::string>& joint_names, const std::ve
          "# Joints: the unstrained length of each cable to pay out (m), then each reconfiguration\n"
          "# parameter's position (m). Velocities are central differences of the positions.\n"
          "header:\n  frame_id: world\njoint_names:\n";
-  for (const auto& n : joint_names) out << "  - " << n << "\n";
+  // Double-quoted with JSON's escapes: a valid YAML scalar whatever the name holds.
+  for (const auto& n : joint_names)
+    out << "  - " << json(n).dump(-1, ' ', false, json::error_handler_t::replace) << "\n";
   out << "points:\n";
   const std::size_t count = rows.size();
   for (std::size_t s = 0; s < count; ++s) {
@@ -234,13 +237,14 @@ PackageResult make_controller_package(const model::Cell& cell, const PaperReport
 
   std::ostringstream csv;
   csv << "t [s],x [m],y [m],z [m],theta_x [rad],theta_y [rad],theta_z [rad]";
-  for (const auto& id : parameter_ids) csv << "," << id << " [m]";
+  for (const auto& id : parameter_ids) csv << "," << csv_field(id + " [m]");
   for (const auto& id : cable_ids) {
-    for (const char* axis : {"x", "y", "z"}) csv << "," << id << ".exit_" << axis << " [m]";
+    for (const char* axis : {"x", "y", "z"}) csv << "," << csv_field(id + ".exit_" + axis + " [m]");
   }
   for (const auto& id : cable_ids) {
-    csv << "," << id << ".chord_length [m]," << id << ".unstrained_length [m]," << id << ".sag [m]," << id
-        << ".tension_exit [N]," << id << ".tension_platform [N]";
+    for (const char* column : {".chord_length [m]", ".unstrained_length [m]", ".sag [m]", ".tension_exit [N]",
+                               ".tension_platform [N]"})
+      csv << "," << csv_field(id + column);
   }
   csv << ",energy [J]\n";
 

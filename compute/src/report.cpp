@@ -1,4 +1,5 @@
 #include "cablecell/compute/report.hpp"
+#include "cablecell/compute/csv.hpp"
 
 #include "cablecell/compute/feasibility.hpp"
 #include "cablecell/compute/interference.hpp"
@@ -295,7 +296,7 @@ std::string report_csv(const PaperReport& r) {
   const std::array<const TrajectoryEnergy*, 3> cases = {&r.at_r_min, &r.at_r_opt, &r.online.energy};
   csv << "t_s,x_m,y_m,z_m,theta_x_deg,theta_y_deg,theta_z_deg";
   for (const auto* e : cases) {
-    for (const auto& id : r.parameter_ids) csv << ',' << e->label << '_' << id << "_m";
+    for (const auto& id : r.parameter_ids) csv << ',' << csv_field(e->label + '_' + id + "_m");
     for (std::size_t i = 0; i < r.cable_ids.size(); ++i)
       csv << ',' << e->label << "_tension_" << i + 1 << "_N";
     for (std::size_t i = 0; i < r.cable_ids.size(); ++i)

@@ -38,6 +38,15 @@ std::string vector_text(const Vec3& v) {
 
 std::string index(std::size_t i) { return "/" + std::to_string(i); }
 
+bool id_text_ok(const std::string& id) {
+  const auto plain = [](unsigned char c) { return std::isalnum(c) != 0 && c < 0x80; };
+  if (id.size() > kMaxIdLength || !plain(static_cast<unsigned char>(id.front()))) return false;
+  return std::all_of(id.begin(), id.end(), [&](char c) {
+    const auto u = static_cast<unsigned char>(c);
+    return plain(u) || c == '.' || c == '_' || c == '-';
+  });
+}
+
 // Accumulates problems; every check names the field as the file names it.
 class Checker {
  public:
@@ -116,6 +125,13 @@ class Checker {
   void id(const std::string& pointer, const std::string& value) {
     if (value.empty()) {
       add(pointer, "\"\"", "must be a non-empty id");
+      return;
+    }
+    if (!id_text_ok(value)) {
+      add(pointer, "\"" + (value.size() > 60 ? value.substr(0, 57) + "..." : value) + "\"",
+          "must be 1 to " + std::to_string(kMaxIdLength) +
+              " letters, digits, '.', '_' or '-', starting with a letter or digit (ids name columns of "
+              "setpoints.csv and joints of ROS 2 files)");
       return;
     }
     const auto [it, inserted] = ids_.emplace(value, pointer);

@@ -117,9 +117,17 @@ TEST(BadInput, AnalysisCommandsRefuseWithTheProblemOnStandardError) {
     SCOPED_TRACE(row.file);
     const auto r = cablecell({"feasibility", bad(row.file), "--r", "3,3,3,3", "--json"});
     EXPECT_EQ(r.exit_code, 2);
-    EXPECT_TRUE(r.out.empty()) << r.out;  // no half result
     EXPECT_NE(r.err.find("cablecell: " + bad(row.file) + ": 1 problem:\n"), std::string::npos) << r.err;
     EXPECT_NE(r.err.find("\n  " + problem_line(row)), std::string::npos) << r.err;
+    // No half result: with --json, stdout holds the error object and only that.
+    const json j = json::parse(r.out, nullptr, false);
+    ASSERT_FALSE(j.is_discarded()) << r.out;
+    EXPECT_EQ(j["format"], "cablecell-error");
+    EXPECT_EQ(j["version"], 1);
+    EXPECT_EQ(j["command"], "feasibility");
+    EXPECT_EQ(j["exit_code"], 2);
+    ASSERT_EQ(j["errors"].size(), 2U) << r.out;
+    EXPECT_EQ(j["errors"][1].get<std::string>().rfind("  " + problem_line(row), 0), 0U) << r.out;
   }
 }
 

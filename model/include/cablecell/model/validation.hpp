@@ -5,6 +5,7 @@
 #include "cablecell/model/cell.hpp"
 #include "cablecell/model/diagnostics.hpp"
 
+#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -18,6 +19,7 @@ inline constexpr int kMaxCellCables = 16;
 inline constexpr double kMaxPerformanceCases = 5e7;
 inline constexpr double kMaxLength = 1e4;  // m, any length or coordinate
 inline constexpr double kMaxMass = 1e7;    // kg
+inline constexpr std::size_t kMaxIdLength = 64;
 // Magnitudes far beyond any crane hall, small enough that every product the analysis forms
 // (mass times acceleration, inertia times ω², tension sums) stays finite.
 inline constexpr double kMaxTension = 1e9;          // N
@@ -35,14 +37,15 @@ inline constexpr double kMaxMoment = 1e10;          // N m, external moment
 inline constexpr double kMinBoundStep = 1e-4;       // m
 inline constexpr double kMinBoundTolerance = 1e-7;  // m
 inline constexpr double kMinOnlineStep = 1e-6;      // m per sample
-inline constexpr double kMaxBoundSteps = 1e5;
+inline constexpr double kMaxBoundSteps = 1e4;
 // Each certification sample is one check of the whole performance set (about 1 ms on the paper
 // cell), made again at every step of the box's bisection.
 inline constexpr int kMaxCertificationSamples = 10000;
 
 // Every problem of the cell, with JSON pointers as the file format would name them.
 // `base_dir` resolves relative mesh paths; mesh files are checked for readability.
-// Ids must be non-empty and unique across all elements of the cell (obstacles, cranes, bases,
+// Ids must be 1 to kMaxIdLength ASCII letters, digits, '.', '_' or '-' (starting with a letter or
+// digit) and unique across all elements of the cell (obstacles, cranes, bases,
 // exit points, parameters, the platform, anchors, cable types, cables, trajectories), so one id
 // names one thing in results and exports.
 Problems validate(const Cell& cell, const std::filesystem::path& base_dir = {});

@@ -1,0 +1,49 @@
+// Text the command line prints: control characters in names, ids, paths and values from a file
+// must not reach a terminal raw, where an ESC or OSC sequence could rewrite the screen, the
+// window title or the clipboard.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <ostream>
+#include <streambuf>
+#include <string>
+
+namespace cablecell::cli {
+
+// Forwards to another stream buffer, writing each C0 control character other than newline and
+// tab, DEL, and each C1 control character (U+0080 to U+009F, which a UTF-8 terminal may read as
+// CSI) as the six characters \u00XX. That is a valid JSON escape of the same character, so JSON
+// text passes through unchanged in meaning.
+class ControlEscapingBuffer final : public std::streambuf {
+ public:
+  // `copy`, when given, receives the same text as written (for a JSON error object).
+  explicit ControlEscapingBuffer(std::streambuf* target, std::string* copy = nullptr)
+      : target_(target), copy_(copy) {}
+  ~ControlEscapingBuffer() override;
+  ControlEscapingBuffer(const ControlEscapingBuffer&) = delete;
+  ControlEscapingBuffer& operator=(const ControlEscapingBuffer&) = delete;
+
+ protected:
+  int_type overflow(int_type c) override;
+  std::streamsize xsputn(const char* s, std::streamsize n) override;
+  int sync() override;
+
+ private:
+  bool put(unsigned char c);
+  bool escape(unsigned code);
+  bool forward(const char* s, std::streamsize n);
+  std::streambuf* target_;
+  std::string* copy_;
+  bool lead_c2_ = false;  // the previous byte was 0xC2, which starts U+0080..U+00BF
+};
+
+// What `--json` prints when a command fails before it could print its own JSON: the format and
+// version every JSON output carries, the command, the exit code and what it wrote to stderr.
+nlohmann::json error_json(const std::string& command, int exit_code, const std::string& errors);
+
+// JSON as the commands print it: two-space indent; invalid UTF-8 in a string becomes U+FFFD
+// instead of an exception.
+std::string json_text(const nlohmann::json& j);
+
+}  // namespace cablecell::cli
