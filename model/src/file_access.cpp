@@ -100,6 +100,31 @@ std::optional<fs::path> link_target(const fs::path& link, const std::string& con
   return target;
 }
 
+// What a writer of `path` would replace: the path itself, or where a symbolic link to an existing
+// file or folder ends; `status` is lstat() of that, when it exists.
+struct OutputTarget {
+  fs::path path;
+  bool exists = false;
+  struct stat status {};
+};
+
+std::optional<OutputTarget> output_target(const fs::path& path, const std::string& context,
+                                          std::string* error) {
+  OutputTarget t{path};
+  t.exists = ::lstat(path.c_str(), &t.status) == 0;
+  if (!t.exists && errno != ENOENT) {
+    fail(error, context + ": " + std::strerror(errno));
+    return std::nullopt;
+  }
+  if (t.exists && S_ISLNK(t.status.st_mode)) {
+    auto resolved = link_target(path, context, error);
+    if (!resolved) return std::nullopt;
+    t.path = std::move(*resolved);
+    t.exists = ::lstat(t.path.c_str(), &t.status) == 0;
+  }
+  return t;
+}
+
 bool sync_directory(const fs::path& directory) {
   const int fd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) return false;
@@ -175,19 +200,9 @@ std::optional<fs::path> replaceable_file(const fs::path& file, std::string* erro
     return std::nullopt;
   }
   const std::string context = "cannot write " + in_quotes(file);
-  fs::path target = file;
-  struct stat st {};
-  bool exists = ::lstat(file.c_str(), &st) == 0;
-  if (!exists && errno != ENOENT) {
-    fail(error, context + ": " + std::strerror(errno));
-    return std::nullopt;
-  }
-  if (exists && S_ISLNK(st.st_mode)) {
-    auto resolved = link_target(file, context, error);
-    if (!resolved) return std::nullopt;
-    target = std::move(*resolved);
-    exists = ::lstat(target.c_str(), &st) == 0;
-  }
+  auto resolved = output_target(file, context, error);
+  if (!resolved) return std::nullopt;
+  const auto& [target, exists, st] = *resolved;
   if (exists) {
     if (S_ISDIR(st.st_mode)) {
       fail(error, context + ": it is a directory");
@@ -266,20 +281,11 @@ std::optional<fs::path> replaceable_folder(const fs::path& requested, const Outp
     return std::nullopt;
   }
   // "pkg/" names the folder pkg.
-  fs::path target = requested.filename().empty() ? requested.parent_path() : requested;
-  const std::string context = "cannot write the " + kind.what + " to " + in_quotes(target);
-  struct stat st {};
-  bool exists = ::lstat(target.c_str(), &st) == 0;
-  if (!exists && errno != ENOENT) {
-    fail(error, context + ": " + std::strerror(errno));
-    return std::nullopt;
-  }
-  if (exists && S_ISLNK(st.st_mode)) {
-    auto resolved = link_target(target, context, error);
-    if (!resolved) return std::nullopt;
-    target = std::move(*resolved);
-    exists = ::lstat(target.c_str(), &st) == 0;
-  }
+  const fs::path named = requested.filename().empty() ? requested.parent_path() : requested;
+  const std::string context = "cannot write the " + kind.what + " to " + in_quotes(named);
+  auto resolved = output_target(named, context, error);
+  if (!resolved) return std::nullopt;
+  const auto& [target, exists, st] = *resolved;
   if (exists) {
     if (!S_ISDIR(st.st_mode)) {
       fail(error, context + ": it is " +

@@ -3,6 +3,7 @@
 // the CSV or YAML a controller reads.
 #include "cablecell/model/examples.hpp"
 #include "run_process.hpp"
+#include "test_folder.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -27,13 +28,6 @@ bool contains(const std::string& text, const std::string& part) {
 
 class HostileInput : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("cablecell-hostile-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   // The paper cell with one change.
   fs::path cell(const std::function<void(json&)>& change, const std::string& name = "cell.json") {
     json c = json::parse(cablecell::model::example_json("paper-2014"));
@@ -42,7 +36,8 @@ class HostileInput : public ::testing::Test {
     std::ofstream(file) << c.dump(2);
     return file;
   }
-  fs::path dir_;
+  cablecell::testing::TestFolder folder_{"cablecell-hostile"};
+  const fs::path& dir_ = folder_.path();
 };
 
 struct Extreme {

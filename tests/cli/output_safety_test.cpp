@@ -3,6 +3,7 @@
 // recurses without bound on its input.
 #include "cablecell/model/examples.hpp"
 #include "run_process.hpp"
+#include "test_folder.hpp"
 #include "text_file.hpp"
 
 #include <gtest/gtest.h>
@@ -31,18 +32,6 @@ bool contains(const std::string& text, const std::string& part) {
 
 class OutputSafety : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("cablecell-safety-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    for (const auto& e : fs::recursive_directory_iterator(dir_, ec))
-      fs::permissions(e.path(), fs::perms::owner_all, fs::perm_options::add, ec);
-    fs::remove_all(dir_);
-  }
   fs::path cell_file(const std::string& name = "cell.json") {
     const fs::path file = dir_ / name;
     std::ofstream(file) << cablecell::model::example_json("paper-2014");
@@ -63,7 +52,8 @@ class OutputSafety : public ::testing::Test {
     }
     return files;
   }
-  fs::path dir_;
+  cablecell::testing::TestFolder folder_{"cablecell-safety"};
+  const fs::path& dir_ = folder_.path();
 };
 
 // ------------------------------------------------------------------------------- export

@@ -3,6 +3,7 @@
 #include "cablecell/model/file_access.hpp"
 #include "cablecell/model/cell_io.hpp"
 #include "cablecell/model/mesh.hpp"
+#include "test_folder.hpp"
 #include "text_file.hpp"
 
 #include <gtest/gtest.h>
@@ -28,21 +29,6 @@ const OutputFolderKind kPackage{
 
 class FileAccess : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ =
-        fs::temp_directory_path() /
-        ("cablecell-access-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-         "-" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    for (const auto& e : fs::recursive_directory_iterator(dir_, ec))
-      fs::permissions(e.path(), fs::perms::owner_all, fs::perm_options::add, ec);
-    fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add, ec);
-    fs::remove_all(dir_);
-  }
   // A folder as the package writer leaves it.
   fs::path package(const std::string& name) {
     const fs::path p = dir_ / name;
@@ -51,7 +37,8 @@ class FileAccess : public ::testing::Test {
     std::ofstream(p / "setpoints.csv") << "t\n0\n";
     return p;
   }
-  fs::path dir_;
+  testing::TestFolder folder_{"cablecell-access"};
+  const fs::path& dir_ = folder_.path();
 };
 
 bool contains(const std::string& text, const std::string& part) {
