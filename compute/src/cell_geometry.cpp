@@ -87,8 +87,13 @@ CellGeometry::CellGeometry(const model::Cell& cell) {
 }
 
 CablePoints CellGeometry::exit_points(const ParameterVector& r) const {
+  const auto p = static_cast<Eigen::Index>(derivative_.size());
+  // A shorter r would silently leave parameters at zero, a longer one ignore some.
+  if (r.size() != p) {
+    throw std::invalid_argument("exit points: r has " + std::to_string(r.size()) + " values, the cell has " +
+                                std::to_string(p) + " parameters");
+  }
   CablePoints a = exit_origin_;
-  const auto p = std::min<Eigen::Index>(r.size(), static_cast<Eigen::Index>(derivative_.size()));
   for (Eigen::Index k = 0; k < p; ++k) a.noalias() += r[k] * derivative_[static_cast<std::size_t>(k)];
   return a;
 }

@@ -458,6 +458,10 @@ void check_bases(Checker& check, const Cell& cell) {
 }
 
 void check_parameters(Checker& check, const Cell& cell) {
+  if (cell.parameters.size() > static_cast<std::size_t>(kMaxCellParameters)) {
+    check.add("/parameters", std::to_string(cell.parameters.size()) + " parameters",
+              "must hold at most " + std::to_string(kMaxCellParameters) + " parameters");
+  }
   std::map<std::string, std::string, std::less<>> driven;  // "base:id" -> pointer of the drive
   for (std::size_t k = 0; k < cell.parameters.size(); ++k) {
     const auto& p = cell.parameters[k];

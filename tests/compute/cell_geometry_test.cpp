@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <stdexcept>
 
 namespace cablecell::compute {
 namespace {
@@ -43,6 +44,15 @@ TEST(CellGeometry, ExitPointsMatchThePaperCellTable) {
   expect_point(a.col(5), Vec3(6, 6, 6.3), "base 3 inner at r3 = 3");
   EXPECT_EQ(g.cable_base(0), 0);
   EXPECT_EQ(g.cable_base(7), 3);
+}
+
+TEST(CellGeometry, AConfigurationOfTheWrongLengthIsRefused) {
+  const CellGeometry g(testing::paper_cell());
+  ParameterVector three = ParameterVector::Constant(3, 4.0);
+  ParameterVector five = ParameterVector::Constant(5, 4.0);
+  EXPECT_THROW((void)g.exit_points(three), std::invalid_argument);
+  EXPECT_THROW((void)g.exit_points(five), std::invalid_argument);
+  EXPECT_NO_THROW((void)g.exit_points(ParameterVector::Constant(4, 4.0)));
 }
 
 TEST(CellGeometry, MovableCranesMoveTheExitPointsAcross) {

@@ -31,6 +31,21 @@ TEST(Validation, NanInMemoryIsCaught) {
   EXPECT_EQ(problems[0].value, "NaN");
 }
 
+TEST(Validation, MoreParametersThanTheComputeLibraryHoldsAreRefused) {
+  Cell c = testing::paper_cell();
+  // Seventeen copies of the first parameter: the count is refused on its own pointer (the
+  // copies' duplicate ids and drives are refused too).
+  while (c.parameters.size() < 17) {
+    c.parameters.push_back(c.parameters.front());
+    c.parameters.back().id = "extra-" + std::to_string(c.parameters.size());
+  }
+  const auto problems = validate(c);
+  ASSERT_FALSE(problems.empty());
+  EXPECT_EQ(problems.front().pointer, "/parameters");
+  EXPECT_EQ(problems.front().value, "17 parameters");
+  EXPECT_EQ(problems.front().message, "must hold at most 16 parameters");
+}
+
 TEST(Validation, InfiniteAngleIsReportedInDegreesTerms) {
   Cell c = testing::paper_cell();
   c.trajectories[0].via_points[2][4] = std::numeric_limits<double>::infinity();

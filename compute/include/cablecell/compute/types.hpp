@@ -2,13 +2,15 @@
 // live on the stack and the tension distribution allocates nothing.
 #pragma once
 
+#include "cablecell/model/limits.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products everywhere
 
 namespace cablecell::compute {
 
-inline constexpr int kMaxCables = 16;
-inline constexpr int kMaxParameters = 16;
+inline constexpr int kMaxCables = model::kMaxCellCables;
+inline constexpr int kMaxParameters = model::kMaxCellParameters;
 
 using Vec2 = Eigen::Vector2d;
 using Vec3 = Eigen::Vector3d;

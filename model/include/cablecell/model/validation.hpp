@@ -4,6 +4,7 @@
 
 #include "cablecell/model/cell.hpp"
 #include "cablecell/model/diagnostics.hpp"
+#include "cablecell/model/limits.hpp"
 
 #include <cstddef>
 #include <filesystem>
@@ -12,10 +13,8 @@
 
 namespace cablecell::model {
 
-// Limits every cell must respect. The cable limit is the compute library's fixed capacity
-// (compute::kMaxCables); the others catch typos (a length in mm, a mass in g) before they
-// reach an optimiser.
-inline constexpr int kMaxCellCables = 16;
+// Limits every cell must respect, besides the counts in limits.hpp. They catch typos (a length
+// in mm, a mass in g) before they reach an optimiser.
 inline constexpr double kMaxPerformanceCases = 5e7;
 inline constexpr double kMaxLength = 1e4;  // m, any length or coordinate
 inline constexpr double kMaxMass = 1e7;    // kg
