@@ -4,10 +4,12 @@
 #include "cablecell/compute/feasibility.hpp"
 #include "cablecell/compute/rotation.hpp"
 #include "cablecell/compute/wrench_matrix.hpp"
+#include "cablecell/model/validation.hpp"
 #include "cli/analysis_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/terminal_text.hpp"
 
+#include <cmath>
 #include <iomanip>
 #include <numbers>
 #include <ostream>
@@ -15,16 +17,30 @@
 namespace cablecell::cli {
 namespace {
 
-std::optional<compute::Vec3> vec3_option(const Arguments& args, std::string_view option, double scale,
-                                         Context& ctx, bool& ok) {
+// The same magnitude limits as the cell file's (model/validation.hpp): beyond them the wrench
+// overflows or the tension solver cannot resolve it.
+bool within(std::string_view option, const std::vector<double>& values, double limit, const char* unit,
+            Context& ctx) {
+  for (const double v : values) {
+    if (std::abs(v) > limit) {
+      ctx.err << "cablecell tensions: " << option << ": " << v << " must be at most " << limit << ' ' << unit
+              << " in size\n";
+      return false;
+    }
+  }
+  return true;
+}
+
+std::optional<compute::Vec3> vec3_option(const Arguments& args, std::string_view option, double limit,
+                                         const char* unit, Context& ctx, bool& ok) {
   const auto text = args.value(option);
   if (!text) return compute::Vec3::Zero();
   const auto v = parse_numbers(option, *text, 3, ctx);
-  if (!v) {
+  if (!v || !within(option, *v, limit, unit, ctx)) {
     ok = false;
     return std::nullopt;
   }
-  return compute::Vec3((*v)[0], (*v)[1], (*v)[2]) * scale;
+  return compute::Vec3((*v)[0], (*v)[1], (*v)[2]);
 }
 
 int run_tensions(const Arguments& args, Context& ctx) {
@@ -40,15 +56,22 @@ int run_tensions(const Arguments& args, Context& ctx) {
     return kBadInput;
   }
   const auto pose_values = parse_numbers("--pose", *pose_text, 6, ctx);
-  if (!pose_values) return kBadInput;
+  if (!pose_values ||
+      !within("--pose", {(*pose_values)[0], (*pose_values)[1], (*pose_values)[2]}, model::kMaxLength, "m",
+              ctx) ||
+      !within("--pose", {(*pose_values)[3], (*pose_values)[4], (*pose_values)[5]}, 1e6, "degrees", ctx))
+    return kBadInput;
   const double rad = std::numbers::pi / 180.0;
   const auto& pv = *pose_values;
   const compute::Pose pose{compute::Vec3(pv[0], pv[1], pv[2]), compute::Vec3(pv[3], pv[4], pv[5]) * rad};
   bool ok = true;
   compute::Motion motion;
-  motion.acceleration = vec3_option(args, "--acc", 1.0, ctx, ok).value_or(compute::Vec3::Zero());
-  motion.angular_acceleration = vec3_option(args, "--alpha", 1.0, ctx, ok).value_or(compute::Vec3::Zero());
-  motion.angular_velocity = vec3_option(args, "--omega", 1.0, ctx, ok).value_or(compute::Vec3::Zero());
+  motion.acceleration =
+      vec3_option(args, "--acc", model::kMaxAcceleration, "m/s²", ctx, ok).value_or(compute::Vec3::Zero());
+  motion.angular_acceleration = vec3_option(args, "--alpha", model::kMaxAcceleration, "rad/s²", ctx, ok)
+                                    .value_or(compute::Vec3::Zero());
+  motion.angular_velocity = vec3_option(args, "--omega", model::kMaxAngularVelocity, "rad/s", ctx, ok)
+                                .value_or(compute::Vec3::Zero());
   if (!ok) return kBadInput;
 
   const compute::CellGeometry geometry(cell);

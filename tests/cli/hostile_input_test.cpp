@@ -111,6 +111,34 @@ TEST_F(HostileInput, ACellWithoutParametersIsRefusedByTheCommandsThatNeedThem) {
   EXPECT_FALSE(fs::exists(dir_ / "pkg"));
 }
 
+TEST_F(HostileInput, TensionsRefusesMotionNoAnalysisCanTakeWithTheOption) {
+  // 1e300 m/s² once ran the tension solver without end; 1e308 overflowed the wrench.
+  struct Row {
+    const char* option;
+    const char* value;
+    const char* message;
+  };
+  const Row rows[] = {{"--acc", "1e300,0,0", "--acc: 1e+300 must be at most 1000 m/s² in size"},
+                      {"--acc", "-1e308,1e308,1e308", "--acc: -1e+308 must be at most 1000 m/s² in size"},
+                      {"--alpha", "1e308,0,0", "--alpha: 1e+308 must be at most 1000 rad/s² in size"},
+                      {"--omega", "0,0,1e200", "--omega: 1e+200 must be at most 100 rad/s in size"},
+                      {"--pose", "1e300,0,1,0,0,0", "--pose: 1e+300 must be at most 10000 m in size"}};
+  for (const auto& row : rows) {
+    SCOPED_TRACE(row.option);
+    std::vector<std::string> args{"tensions", "--example", "paper-2014", "--pose", "0,0,1,0,0,0"};
+    if (std::string(row.option) == "--pose") args.pop_back(), args.pop_back();
+    args.insert(args.end(), {row.option, row.value});
+    const auto r = run_cablecell(args);
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_TRUE(contains(r.err, row.message)) << r.err;
+    EXPECT_FALSE(contains(r.err, "internal error")) << r.err;
+  }
+  EXPECT_EQ(
+      run_cablecell({"tensions", "--example", "paper-2014", "--pose", "0,0,1,0,0,0", "--acc", "0.7,0.7,0.7"})
+          .exit_code,
+      0);
+}
+
 TEST_F(HostileInput, ControlCharactersAreNeverPrintedRaw) {
   // An OSC sequence that would set the terminal's title, and a colour change.
   const std::string name = "evil\x1b]0;pwned\x07\x1b[31mred\xc2\x9b";
