@@ -1,5 +1,7 @@
 #include "cli/analysis_support.hpp"
 
+#include "cablecell/model/validation.hpp"
+
 #include "cablecell/model/cell_io.hpp"
 #include "cablecell/model/examples.hpp"
 #include "cli/commands.hpp"
@@ -126,8 +128,11 @@ std::optional<compute::ReportOptions> report_options_from_arguments(const Argume
   if (const auto text = args.value("--step")) {
     const auto v = parse_numbers("--step", *text, 1, ctx);
     if (!v) return std::nullopt;
-    if (!((*v)[0] > 0)) {
-      ctx.err << "cablecell " << command << ": --step: '" << *text << "' must be > 0 (m)\n";
+    // The cell file's limits (/analysis/online_step): finer than a drive positions, or a step
+    // larger than any cell, is no step.
+    if (!((*v)[0] >= model::kMinOnlineStep && (*v)[0] <= model::kMaxLength)) {
+      ctx.err << "cablecell " << command << ": --step: '" << *text << "' must be from "
+              << model::kMinOnlineStep << " to " << model::kMaxLength << " m\n";
       return std::nullopt;
     }
     options.online_step = (*v)[0];

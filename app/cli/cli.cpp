@@ -201,38 +201,46 @@ int run(const std::vector<std::string>& args, std::ostream& raw_out, std::ostrea
   std::ostream out(&out_buffer);
   std::ostream err(&err_buffer);
   Context ctx{out, err, terminal, &raw_err};
+  const Command* command = nullptr;
+  bool json = false;
+  const auto finish = [&](int code) {
+    // A script that asked for JSON gets JSON on stdout whatever happened.
+    if (command != nullptr && json && code != kOk && printed.empty())
+      out << json_text(error_json(command->name, code, errors)) << '\n';
+    raw_out.flush();
+    // A result that could not be written (a full disk, a closed stdout) is no success.
+    if (!out || !raw_out) {
+      err << "cablecell" << (command != nullptr ? " " + command->name : std::string())
+          << ": cannot write standard output\n";
+      code = kBadInput;
+    }
+    err.flush();
+    return code;
+  };
   if (args.size() < 2) {
     err << program_help();
-    return kBadInput;
+    return finish(kBadInput);
   }
   const std::string& name = args[1];
   if (name == "--help" || name == "-h" || name == "help") {
     out << program_help();
-    return kOk;
+    return finish(kOk);
   }
   if (name == "--version") {
     out << "cablecell " << version() << '\n';
-    return kOk;
+    return finish(kOk);
   }
-  const Command* command = find_command(name);
+  command = find_command(name);
   if (command == nullptr) {
     err << "cablecell: unknown command '" << name << "'; `cablecell --help` lists the commands\n";
-    return kBadInput;
+    return finish(kBadInput);
   }
   const std::vector<std::string> rest(args.begin() + 2, args.end());
-  const bool json = std::find(rest.begin(), rest.end(), "--json") != rest.end();
-  const auto finish = [&](int code) {
-    // A script that asked for JSON gets JSON on stdout whatever happened.
-    if (json && code != kOk && printed.empty())
-      out << json_text(error_json(command->name, code, errors)) << '\n';
-    out.flush();
-    err.flush();
-    return code;
-  };
+  json = std::find(rest.begin(), rest.end(), "--json") != rest.end();
   ParseOutcome outcome = parse_arguments(*command, rest);
   if (outcome.help) {
     out << help_text(*command);
-    return kOk;
+    return finish(kOk);
   }
   if (!outcome.arguments) {
     err << "cablecell " << command->name << ": " << outcome.error << '\n';

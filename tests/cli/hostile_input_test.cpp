@@ -139,6 +139,30 @@ TEST_F(HostileInput, TensionsRefusesMotionNoAnalysisCanTakeWithTheOption) {
       0);
 }
 
+TEST_F(HostileInput, AResultThatCannotBeWrittenIsNoSuccess) {
+  // /dev/full takes no byte: the old command line exited 0 having printed nothing.
+  for (const char* command : {"example paper-2014", "validate --example-file", "--help"}) {
+    std::string line = std::string(CABLECELL_BINARY) + " " + command + " > /dev/full";
+    if (std::string(command) == "validate --example-file") {
+      const auto file = cell([](json&) {});
+      line = std::string(CABLECELL_BINARY) + " validate " + file.string() + " --json > /dev/full";
+    }
+    SCOPED_TRACE(line);
+    const auto r = cablecell::testing::run_process({"/bin/sh", "-c", line});
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_TRUE(contains(r.err, "cannot write standard output")) << r.err;
+  }
+}
+
+TEST_F(HostileInput, AnOnlineStepOptionBelowWhatADriveCanPositionIsRefused) {
+  for (const char* step : {"1e-300", "5e-324", "1e-7", "1e300"}) {
+    const auto r = run_cablecell({"report", "--example", "paper-2014", "--step", step});
+    EXPECT_EQ(r.exit_code, 2) << step;
+    EXPECT_TRUE(contains(r.err, "--step: '" + std::string(step) + "' must be from 1e-06 to 10000 m"))
+        << r.err;
+  }
+}
+
 TEST_F(HostileInput, ControlCharactersAreNeverPrintedRaw) {
   // An OSC sequence that would set the terminal's title, and a colour change.
   const std::string name = "evil\x1b]0;pwned\x07\x1b[31mred\xc2\x9b";
