@@ -194,11 +194,15 @@ TEST(PaperCellPicking, ClickingACableSelectsItInTheTree) {
   QApplication::sendEvent(view->glWidget(), &hover);
   QTest::mouseRelease(view->glWidget(), Qt::LeftButton, {}, cable->toPoint());
   EXPECT_EQ(window.tree()->selectedElement(), (ElementRef{ElementKind::Cable, "cable-3"}));
-  // Clicking on empty floor far from everything clears the selection.
-  const auto floor = view->widgetPosition(model::Vec3(10.5, -7.5, -0.1));
+  // Clicking on empty floor clears the selection. The floor between the workspace box and the
+  // near corner is far from every pickable line: near the corner itself the building's nearest
+  // vertical edge passes in front of the floor, within the picker's tolerance in a small view.
+  const auto floor = view->widgetPosition(model::Vec3(7.0, -4.5, -0.1));
   ASSERT_TRUE(floor);
+  ASSERT_TRUE(view->glWidget()->rect().contains(floor->toPoint()));
   QTest::mouseClick(view->glWidget(), Qt::LeftButton, {}, floor->toPoint());
-  EXPECT_FALSE(window.tree()->selectedElement().valid());
+  EXPECT_FALSE(window.tree()->selectedElement().valid())
+      << describe(window.tree()->selectedElement()).toStdString();
 }
 
 }  // namespace

@@ -121,6 +121,18 @@ class AutosaveTest : public ::testing::Test {
   static QString autosave_folder() {
     return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/autosave");
   }
+  // A window that opened `cell_file`, changed the platform mass and autosaved; null if it could
+  // not open the file.
+  std::unique_ptr<MainWindow> autosaved_window(const QString& cell_file, double mass) {
+    auto window = make_window();
+    if (!window->openFile(cell_file)) {
+      ADD_FAILURE() << "cannot open " << cell_file.toStdString() << ": " << last_log(*window);
+      return nullptr;
+    }
+    EXPECT_TRUE(window->document()->setProperty({ElementKind::Platform, {}}, "mass", mass));
+    window->autosaveNow();
+    return window;
+  }
   static void set_mass(MainWindow& window, double mass) {
     ASSERT_TRUE(window.document()->setProperty({ElementKind::Platform, {}}, "mass", mass));
   }
@@ -133,10 +145,8 @@ class AutosaveTest : public ::testing::Test {
 
 TEST_F(AutosaveTest, RecoversACellWhoseMeshPathIsRelativeToItsFile) {
   const QString cell_file = cell_with_relative_mesh();
-  auto writer = make_window();
-  ASSERT_TRUE(writer->openFile(cell_file)) << last_log(*writer);
-  set_mass(*writer, 2600.0);
-  writer->autosaveNow();
+  auto writer = autosaved_window(cell_file, 2600.0);
+  ASSERT_TRUE(writer);
   const QString autosave = writer->autosavePath();
   ASSERT_TRUE(QFile::exists(autosave));
   writer.reset();  // gone without closing, as in a crash
@@ -161,10 +171,8 @@ TEST_F(AutosaveTest, RecoversACellWhoseMeshPathIsRelativeToItsFile) {
 
 TEST_F(AutosaveTest, AFailedRecoveryKeepsTheAutosave) {
   const QString cell_file = plain_cell();
-  auto writer = make_window();
-  ASSERT_TRUE(writer->openFile(cell_file));
-  set_mass(*writer, 2600.0);
-  writer->autosaveNow();
+  auto writer = autosaved_window(cell_file, 2600.0);
+  ASSERT_TRUE(writer);
   const QString autosave = writer->autosavePath();
   writer.reset();
   // Damaged after the crash (a full disk, a bad sector): it cannot be loaded.
@@ -232,10 +240,8 @@ TEST_F(AutosaveTest, ASecondWindowOnTheSameFileLeavesTheFirstWindowsAutosave) {
 
 TEST_F(AutosaveTest, SaveAsksBeforeReplacingAFileChangedOnDisk) {
   const QString cell_file = plain_cell();
-  auto window = make_window();
-  ASSERT_TRUE(window->openFile(cell_file));
-  set_mass(*window, 2600.0);
-  window->autosaveNow();
+  auto window = autosaved_window(cell_file, 2600.0);
+  ASSERT_TRUE(window);
   const QString autosave = window->autosavePath();
   // Another program rewrites the file in place, keeping its size: only the content tells.
   QByteArray theirs = file_bytes(cell_file);
@@ -295,10 +301,8 @@ TEST_F(AutosaveTest, TheSecondOfTwoWindowsToSaveIsAsked) {
 
 TEST_F(AutosaveTest, AFailedSaveKeepsTheAutosave) {
   const QString cell_file = plain_cell();
-  auto window = make_window();
-  ASSERT_TRUE(window->openFile(cell_file));
-  set_mass(*window, 2600.0);
-  window->autosaveNow();
+  auto window = autosaved_window(cell_file, 2600.0);
+  ASSERT_TRUE(window);
   const QString autosave = window->autosavePath();
   // A folder where the file should be, then a folder that does not exist.
   EXPECT_FALSE(window->saveTo(cells_.path()));
@@ -314,10 +318,8 @@ TEST_F(AutosaveTest, AFailedSaveKeepsTheAutosave) {
 
 TEST_F(AutosaveTest, ASaveRefusedForAReadOnlyFileKeepsTheAutosave) {
   const QString cell_file = plain_cell();
-  auto window = make_window();
-  ASSERT_TRUE(window->openFile(cell_file));
-  set_mass(*window, 2600.0);
-  window->autosaveNow();
+  auto window = autosaved_window(cell_file, 2600.0);
+  ASSERT_TRUE(window);
   const QString autosave = window->autosavePath();
   // Refused by the model from the permission bits, as an editor would, even when run as root.
   ASSERT_TRUE(QFile::setPermissions(cell_file, QFileDevice::ReadOwner | QFileDevice::ReadGroup));
