@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -416,12 +417,14 @@ model::Loaded<ControllerConfig> controller_config_from_json(const json& j) {
   }
   ControllerConfig c;
   if (const json* v = rd.field(j, "", "version"); v != nullptr) {
-    if (!v->is_number_integer() || v->get<int>() < 1 || v->get<int>() > kControllerConfigVersion) {
+    // As a 64-bit integer: get<int>() wraps 4294967297 round to 1, which would pass.
+    if (!v->is_number_integer() || v->get<std::int64_t>() < 1 ||
+        v->get<std::int64_t>() > kControllerConfigVersion) {
       rd.problem("/version", v,
                  "must be an integer from 1 to " + std::to_string(kControllerConfigVersion) +
                      " (a newer Cablecell wrote this file)");
     } else {
-      c.version = v->get<int>();
+      c.version = static_cast<int>(v->get<std::int64_t>());
     }
   }
   if (!rd.problems.empty()) {
@@ -434,7 +437,14 @@ model::Loaded<ControllerConfig> controller_config_from_json(const json& j) {
     c.trajectory_id = rd.text(*t, "/trajectory", "id");
     c.sample_time = rd.real(*t, "/trajectory", "sample_time");
     const double samples = rd.real(*t, "/trajectory", "samples");
-    c.samples = samples >= 0 ? static_cast<std::size_t>(samples) : 0;
+    // A count: not a fraction nor negative, and within the doubles that are whole numbers exactly
+    // (converting a double beyond std::size_t's range is undefined).
+    constexpr double kWholeNumbersUpTo = 9007199254740992.0;  // 2^53
+    if (samples >= 0 && samples <= kWholeNumbersUpTo && samples == std::floor(samples)) {
+      c.samples = static_cast<std::size_t>(samples);
+    } else {
+      rd.problem("/trajectory/samples", &t->at("samples"), "must be a whole number >= 0");
+    }
   }
   const json& parameters = rd.array(j, "", "parameters");
   for (std::size_t k = 0; k < parameters.size(); ++k) {

@@ -916,9 +916,13 @@ TensionDistribution feasible_distribution(const HintedAnswer& answer) {
 using Quad = double __attribute__((vector_size(32)));
 using QuadMask = std::int64_t __attribute__((vector_size(32)));
 constexpr int kQuad = 4;
-// Loads of a vector from any double (the vectors' own alignment is their size).
-using UnalignedQuad = double __attribute__((vector_size(32), aligned(8), may_alias));
-using UnalignedLanes = double __attribute__((vector_size(16), aligned(8), may_alias));
+// Loads of a vector from any double (the vectors' own alignment is their size). typedef, not
+// using: Clang 14 drops aligned() from an alias declaration, then loads with vmovaps/movaps, which
+// fault on a double that is not 32 (16) bytes aligned.
+// NOLINTBEGIN(modernize-use-using)
+typedef double UnalignedQuad __attribute__((vector_size(32), aligned(8), may_alias));
+typedef double UnalignedLanes __attribute__((vector_size(16), aligned(8), may_alias));
+// NOLINTEND(modernize-use-using)
 constexpr std::size_t kCorners = std::tuple_size_v<decltype(detail::HintAccess::Cycle::corner)>;
 constexpr std::size_t kChecks = std::tuple_size_v<decltype(detail::HintAccess::Cycle::check)>;
 

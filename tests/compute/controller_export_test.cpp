@@ -121,6 +121,30 @@ TEST_F(ControllerExport, ConfigReadBackReproducesTheConfiguration) {
   }
 }
 
+// Found by tests/fuzz/controller_config_fuzzer.cpp: a version past int's range wrapped round to a
+// supported one, and the sample count was converted to an integer whatever it was (undefined
+// behaviour beyond std::size_t's range, a fraction or a sign dropped silently).
+TEST_F(ControllerExport, ConfigReadBackRefusesAVersionOrSampleCountItCannotHold) {
+  const nlohmann::json config = package(ExportCase::Offline).config;
+  ASSERT_TRUE(controller_config_from_json(config).ok());
+  auto problem_at = [](const nlohmann::json& j) {
+    const auto read = controller_config_from_json(j);
+    EXPECT_FALSE(read.value.has_value());
+    return read.problems.empty() ? std::string("(none)") : read.problems.front().pointer;
+  };
+  for (const nlohmann::json& version :
+       {nlohmann::json(4294967297LL), nlohmann::json(18446744073709551615ULL)}) {
+    nlohmann::json j = config;
+    j["version"] = version;
+    EXPECT_EQ(problem_at(j), "/version") << version;
+  }
+  for (const double samples : {1e300, 4181.5, -1.0}) {
+    nlohmann::json j = config;
+    j["trajectory"]["samples"] = samples;
+    EXPECT_EQ(problem_at(j), "/trajectory/samples") << samples;
+  }
+}
+
 TEST_F(ControllerExport, UnitsAndFramesAreStated) {
   const ControllerPackage p = package(ExportCase::Offline);
   const nlohmann::json& j = p.config;
