@@ -194,9 +194,8 @@ ParseOutcome parse_arguments(const Command& command, const std::vector<std::stri
 }
 
 int run(const std::vector<std::string>& args, std::ostream& raw_out, std::ostream& raw_err, bool terminal) {
-  std::string printed;  // what went to stdout, to know whether --json printed anything
   std::string errors;
-  ControlEscapingBuffer out_buffer(raw_out.rdbuf(), &printed);
+  ControlEscapingBuffer out_buffer(raw_out.rdbuf());
   ControlEscapingBuffer err_buffer(raw_err.rdbuf(), &errors);
   std::ostream out(&out_buffer);
   std::ostream err(&err_buffer);
@@ -205,7 +204,7 @@ int run(const std::vector<std::string>& args, std::ostream& raw_out, std::ostrea
   bool json = false;
   const auto finish = [&](int code) {
     // A script that asked for JSON gets JSON on stdout whatever happened.
-    if (command != nullptr && json && code != kOk && printed.empty())
+    if (command != nullptr && json && code != kOk && out_buffer.written() == 0)
       out << json_text(error_json(command->name, code, errors)) << '\n';
     raw_out.flush();
     // A result that could not be written (a full disk, a closed stdout) is no success.

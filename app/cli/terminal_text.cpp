@@ -12,6 +12,7 @@ ControlEscapingBuffer::~ControlEscapingBuffer() {
 
 bool ControlEscapingBuffer::forward(const char* s, std::streamsize n) {
   if (copy_ != nullptr) copy_->append(s, static_cast<std::size_t>(n));
+  written_ += static_cast<std::size_t>(n);
   return target_->sputn(s, n) == n;
 }
 

@@ -23,6 +23,8 @@ class ControlEscapingBuffer final : public std::streambuf {
   ~ControlEscapingBuffer() override;
   ControlEscapingBuffer(const ControlEscapingBuffer&) = delete;
   ControlEscapingBuffer& operator=(const ControlEscapingBuffer&) = delete;
+  // Bytes passed on so far.
+  [[nodiscard]] std::size_t written() const { return written_; }
 
  protected:
   int_type overflow(int_type c) override;
@@ -35,6 +37,7 @@ class ControlEscapingBuffer final : public std::streambuf {
   bool forward(const char* s, std::streamsize n);
   std::streambuf* target_;
   std::string* copy_;
+  std::size_t written_ = 0;
   bool lead_c2_ = false;  // the previous byte was 0xC2, which starts U+0080..U+00BF
 };
 

@@ -194,7 +194,10 @@ bool read_regular_file(const fs::path& file, std::uintmax_t max_bytes, std::stri
   return true;
 }
 
-std::optional<fs::path> replaceable_file(const fs::path& file, std::string* error) {
+namespace {
+
+// replaceable_file(), keeping what it read of the target for the writer.
+std::optional<OutputTarget> checked_file(const fs::path& file, std::string* error) {
   if (file.empty()) {
     fail(error, "no file name given");
     return std::nullopt;
@@ -218,13 +221,21 @@ std::optional<fs::path> replaceable_file(const fs::path& file, std::string* erro
     }
   }
   if (!writable_folder(folder_of(target), context, error)) return std::nullopt;
-  return target;
+  return resolved;
+}
+
+}  // namespace
+
+std::optional<fs::path> replaceable_file(const fs::path& file, std::string* error) {
+  auto checked = checked_file(file, error);
+  if (!checked) return std::nullopt;
+  return std::move(checked->path);
 }
 
 bool write_file_atomically(const fs::path& requested, std::string_view contents, std::string* error) {
-  const auto target = replaceable_file(requested, error);
+  const auto target = checked_file(requested, error);
   if (!target) return false;
-  const fs::path& file = *target;
+  const fs::path& file = target->path;
   const fs::path folder = folder_of(file);
   // The temporary lives beside the target so that rename() stays within one file system.
   std::string temp = (folder / ("." + file.filename().string() + ".tmp-XXXXXX")).string();
@@ -239,10 +250,9 @@ bool write_file_atomically(const fs::path& requested, std::string_view contents,
     return fail(error, "cannot write " + in_quotes(file) + ": " + why + ": " + std::strerror(saved));
   };
   // Keep the permissions of the file being replaced; a new file gets the usual 0666 & ~umask.
-  struct stat existing {};
   mode_t mode = 0;
-  if (::stat(file.c_str(), &existing) == 0) {
-    mode = existing.st_mode & 07777;
+  if (target->exists) {
+    mode = target->status.st_mode & 07777;
   } else {
     const mode_t mask = ::umask(0);
     ::umask(mask);
