@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
-#include <chrono>
 
 namespace cablecell::compute {
 namespace {
@@ -61,11 +60,12 @@ TEST(Bounds, CancellationReturnsPromptly) {
   std::stop_source source;
   source.request_stop();
   NullProgress progress;
-  const auto t0 = std::chrono::steady_clock::now();
   const BoundsResult b = find_bounds(s.evaluator, BoundsOptions{}, progress, source.get_token());
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_EQ(b.status, BoundsStatus::Cancelled);
-  EXPECT_LT(seconds, 1.0);
+  // Promptly: in work done, not in seconds (a loaded machine stretches seconds). A stop asked
+  // before the start costs at most the check of the start configuration.
+  EXPECT_LE(b.evaluations, 1);
+  EXPECT_EQ(b.certification_points, 0);
 }
 
 // Sinks are called from worker threads (ThreadSanitizer caught plain counters here): atomics, and

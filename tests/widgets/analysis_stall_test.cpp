@@ -1,8 +1,8 @@
 // The event loop while the paper cell's trajectory analysis is applied to the main window (the
 // results panel, the timeline and the five plots fill, the view draws r_opt): the longest gap
 // between the ticks of a 5 ms timer is printed (docs/performance.md, "Designer: the event loop
-// after a trajectory analysis"), never asserted: speed targets live in benchmarks. What is asserted is what keeps
-// that gap short: the main window's plots are filled series by series across event-loop turns,
+// after a trajectory analysis"), never asserted: speed targets live in benchmarks. What is
+// asserted is what keeps that gap short: the main window's plots are filled series by series across event-loop turns,
 // and that filling ends with exactly the series of a fill at once.
 #include "qt_test_app.hpp"
 
@@ -82,8 +82,8 @@ TEST(AnalysisStall, ApplyingThePaperAnalysisToTheMainWindow) {
             << " ms, longest event-loop gap " << gap << " ms, longest plot step "
             << plots->longestStepMilliseconds() << " ms\n";
   RecordProperty("longest_gap_ms", std::to_string(gap));
-  // Every plot was filled within the second and a half, in full.
-  EXPECT_FALSE(plots->filling());
+  // Every plot gets filled, in full (the time it takes is measured above, not asserted).
+  QTRY_VERIFY_WITH_TIMEOUT(!plots->filling(), 60000);
   for (int p = 0; p < TrajectoryPlots::PlotCount; ++p)
     EXPECT_FALSE(plots->chart(static_cast<TrajectoryPlots::Plot>(p))->dataSeries().isEmpty()) << p;
 }
@@ -108,7 +108,7 @@ TEST(AnalysisStall, DeferredFillingEndsWithTheSeriesOfAFillAtOnce) {
   ASSERT_TRUE(deferred.filling());
   // Nothing long yet: at most the first cheap steps ran.
   EXPECT_LT(deferred.chart(TrajectoryPlots::Tensions)->dataSeries().size(), 9);
-  QTRY_VERIFY_WITH_TIMEOUT(!deferred.filling(), 10000);
+  QTRY_VERIFY_WITH_TIMEOUT(!deferred.filling(), 60000);
   const auto expected = all_series(at_once);
   ASSERT_EQ(expected.size(), 9u + 12u + 3u + 3u + 2u);
   EXPECT_EQ(all_series(deferred), expected);

@@ -21,13 +21,16 @@
 namespace cablecell::widgets {
 namespace {
 
-// Counts to `steps`, reporting progress; stops early when asked.
+// Counts to `steps`, reporting progress; stops early when asked. With a `gate`, waits half way
+// until the gate opens, so that a test sees the job in the middle whatever the machine's load.
 int count_job(compute::ProgressSink& sink, std::stop_token stop, int steps, std::chrono::milliseconds pause,
-              std::atomic<int>* reached = nullptr) {
+              std::atomic<int>* reached = nullptr, const std::atomic<bool>* gate = nullptr) {
   sink.stage("counting");
   int i = 0;
   for (; i < steps && !stop.stop_requested(); ++i) {
     std::this_thread::sleep_for(pause);
+    while (gate && i == steps / 2 && !gate->load() && !stop.stop_requested())
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     sink.progress(static_cast<double>(i + 1) / steps);
     if (reached) reached->store(i + 1);
   }
@@ -40,15 +43,20 @@ TEST(JobRunner, ReportsProgressAndResult) {
   JobRunner runner;
   runner.setDocument(&doc);
   QSignalSpy progress(&runner, &JobRunner::jobProgress);
+  // The job waits half way until the runner has reported a fraction strictly between 0 and 1.
+  std::atomic<bool> seen_partial{false};
+  QObject::connect(&runner, &JobRunner::jobProgress, [&seen_partial](int, double fraction) {
+    if (fraction > 0.0 && fraction < 1.0) seen_partial = true;
+  });
   int result = -1;
   const int id = runner.startTyped<int>(
       "count",
-      [](compute::ProgressSink& s, std::stop_token t) {
-        return count_job(s, t, 40, std::chrono::milliseconds(5));
+      [&seen_partial](compute::ProgressSink& s, std::stop_token t) {
+        return count_job(s, t, 40, std::chrono::milliseconds(5), nullptr, &seen_partial);
       },
       [&result](const int& r) { result = r; });
   EXPECT_TRUE(runner.isRunning(id));
-  ASSERT_TRUE(runner.wait(id, 5000));
+  ASSERT_TRUE(runner.wait(id, 60000));
   EXPECT_EQ(runner.info(id)->state, JobState::Finished);
   EXPECT_EQ(result, 40);
   EXPECT_DOUBLE_EQ(runner.info(id)->progress, 1.0);
@@ -86,10 +94,10 @@ TEST(JobRunner, CancelStopsTheJob) {
       [&done_called](const int&) { done_called = true; });
   QElapsedTimer clock;
   clock.start();
-  while (reached.load() < 5 && clock.elapsed() < 5000) QThread::msleep(1);
+  while (reached.load() < 5 && clock.elapsed() < 60000) QThread::msleep(1);
   ASSERT_GE(reached.load(), 5);
   runner.cancel(id);
-  ASSERT_TRUE(runner.wait(id, 5000));
+  ASSERT_TRUE(runner.wait(id, 60000));
   EXPECT_EQ(runner.info(id)->state, JobState::Cancelled);
   EXPECT_FALSE(done_called);
   EXPECT_LT(reached.load(), 100000);
@@ -100,7 +108,7 @@ TEST(JobRunner, ExceptionBecomesAnError) {
   const int id = runner.start("throws", [](compute::ProgressSink&, std::stop_token) -> std::any {
     throw std::invalid_argument("/platform/mass: -1 — must be > 0");
   });
-  ASSERT_TRUE(runner.wait(id, 5000));
+  ASSERT_TRUE(runner.wait(id, 60000));
   EXPECT_EQ(runner.info(id)->state, JobState::Failed);
   EXPECT_TRUE(runner.info(id)->error.contains("/platform/mass"));
 }
@@ -118,13 +126,13 @@ TEST(JobsPanel, ShowsProgressAndCancels) {
   EXPECT_TRUE(cancel->isEnabled());
   QElapsedTimer clock;
   clock.start();
-  while (panel.progressBar(id)->value() == 0 && clock.elapsed() < 5000) {
+  while (panel.progressBar(id)->value() == 0 && clock.elapsed() < 60000) {
     QCoreApplication::processEvents(QEventLoop::AllEvents, 10);
     QThread::msleep(5);
   }
   EXPECT_GT(panel.progressBar(id)->value(), 0);
   cancel->click();
-  ASSERT_TRUE(runner.wait(id, 5000));
+  ASSERT_TRUE(runner.wait(id, 60000));
   EXPECT_FALSE(cancel->isEnabled());
   EXPECT_TRUE(panel.stateText(id).startsWith("cancelled")) << panel.stateText(id).toStdString();
 }

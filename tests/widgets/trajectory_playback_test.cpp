@@ -18,6 +18,7 @@
 #include <QBarSet>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QElapsedTimer>
 #include <QLabel>
 #include <QSlider>
 #include <QTest>
@@ -139,7 +140,10 @@ TEST(Playback, SpeedLoopAndEnd) {
   EXPECT_DOUBLE_EQ(playback.time(), end);
   EXPECT_FALSE(playback.isPlaying());
   EXPECT_EQ(playback.frame().sample, playback.analysis()->sampleCount() - 1);
-  // Play at the end starts over; with loop it wraps around.
+  // Play at the end starts over; with loop it wraps around. (The wall clock is read from here,
+  // where the playback's own clock starts.)
+  QElapsedTimer wall;
+  wall.start();
   playback.play();
   EXPECT_DOUBLE_EQ(playback.time(), 0.0);
   playback.setLoop(true);
@@ -150,8 +154,11 @@ TEST(Playback, SpeedLoopAndEnd) {
   // The real clock drives it too: a few frames later the time has moved on.
   playback.seek(5.0);
   QTest::qWait(120);
+  // At x2 the trajectory moved on by at most twice the wall time since play(), however long
+  // the wait took.
+  const double waited = static_cast<double>(wall.nsecsElapsed()) * 1e-9;
   EXPECT_GT(playback.time(), 5.0 + 0.05);
-  EXPECT_LT(playback.time(), 5.0 + 2.0 * 2.0);
+  EXPECT_LE(playback.time(), 5.0 + 2.0 * waited + 1e-9);
   playback.release();
   EXPECT_FALSE(playback.isPlaying());
   EXPECT_FALSE(playback.isEngaged());
