@@ -605,6 +605,47 @@ void check_cables(Checker& check, const Cell& cell) {
   }
 }
 
+// A feasibility check visits every pose (chords, W, interference) and every case (a tension
+// distribution); its time and memory grow with both. The check's cost per pose and per case on
+// one core is measured by analysis_benchmark (BM_FeasibilityYesNoPerPose, ...PerCase).
+void check_performance_size(Checker& check, double poses, double motions) {
+  const auto count_text = [](double n) {
+    std::ostringstream s;
+    s.precision(15);
+    s << n;
+    return s.str();
+  };
+  const double cases = poses * motions;
+  std::string value;
+  if (cases > kMaxPerformanceCases) {
+    value = count_text(cases) + " cases";
+  } else if (poses > kMaxPerformancePoses) {
+    value = count_text(poses) + " poses";
+  } else if (motions > kMaxPerformanceMotions) {
+    value = count_text(motions) + " motions";
+  } else {
+    return;
+  }
+  const double seconds = poses * kCheckSecondsPerPose + cases * kCheckSecondsPerCase;
+  std::ostringstream why;
+  why.setf(std::ios::fixed);
+  why.precision(0);
+  why << "is too large: at most 5e7 cases (the product of all samples), 1e6 poses (of the position and"
+      << " orientation samples) and 1e6 motions (of the acceleration samples) can be analysed; this set"
+      << " has " << count_text(poses) << " poses x " << count_text(motions) << " motions and would take about ";
+  if (seconds >= 120) {
+    why << seconds / 60 << " min";
+  } else if (seconds >= 1) {
+    why << seconds << " s";
+  } else {
+    why.precision(2);
+    why << seconds << " s";
+  }
+  why << " per feasibility check (about 2 µs a pose and 40 ns a case on one core) and a bounds search"
+      << " makes hundreds of checks; use fewer samples";
+  check.add("/performance", value, why.str());
+}
+
 void check_performance(Checker& check, const Cell& cell) {
   const auto& p = cell.performance;
   struct Named {
@@ -625,9 +666,10 @@ void check_performance(Checker& check, const Cell& cell) {
                                       {"alpha_x", &p.alpha_x, false, false},
                                       {"alpha_y", &p.alpha_y, false, false},
                                       {"alpha_z", &p.alpha_z, false, false}}};
-  double cases = 1;
   bool counted = true;
-  for (const auto& r : ranges) {
+  double poses = 1, motions = 1;
+  for (std::size_t k = 0; k < ranges.size(); ++k) {
+    const auto& r = ranges[k];
     const std::string pointer = std::string("/performance/") + r.name;
     check.range(pointer, *r.range, r.angle, r.length);
     if (!r.angle && !r.length) {
@@ -637,29 +679,9 @@ void check_performance(Checker& check, const Cell& cell) {
       check.bounded(pointer + "/max", r.range->max, kMaxAcceleration, what);
     }
     if (r.range->samples < 1) counted = false;
-    cases *= static_cast<double>(r.range->samples);
+    (k < 6 ? poses : motions) *= static_cast<double>(r.range->samples);
   }
-  if (counted && cases > kMaxPerformanceCases) {
-    std::ostringstream s;
-    s.precision(15);
-    s << cases << " cases";
-    // The estimate uses the yes/no feasibility speed of docs/performance.md (about 125 ns a case
-    // on one core); a bounds search makes hundreds of such checks.
-    const double seconds = cases * 125e-9;
-    std::ostringstream why;
-    why.setf(std::ios::fixed);
-    why.precision(0);
-    why << "is too large: at most 5e7 cases (the product of all samples) can be analysed; this set would take"
-        << " about ";
-    if (seconds >= 120) {
-      why << seconds / 60 << " min";
-    } else {
-      why << seconds << " s";
-    }
-    why << " per feasibility check (125 ns a case) and a bounds search makes hundreds of checks; use fewer"
-        << " samples";
-    check.add("/performance", s.str(), why.str());
-  }
+  if (counted) check_performance_size(check, poses, motions);
   for (int i = 0; i < 3; ++i) {
     check.bounded("/performance/angular_velocity" + index(static_cast<std::size_t>(i)), p.angular_velocity[i],
                   kMaxAngularVelocity, "an angular velocity in rad/s");

@@ -44,6 +44,54 @@ void BM_FeasibilityYesNoOneCore(benchmark::State& state) {
 }
 BENCHMARK(BM_FeasibilityYesNoOneCore)->Unit(benchmark::kMillisecond);
 
+// What a pose and what a case cost, for the loader's estimate of a performance set's check time
+// (model/src/validation.cpp): the paper cell with one motion at each of 20 x 20 x 5 x 2 x 4
+// poses, and with 7^6 motions at one pose. Yes/no, one core, every case visited.
+model::Cell paper_cell_sampled(int position_samples, int motion_samples) {
+  model::Cell cell = testing::paper_cell();
+  auto& p = cell.performance;
+  for (model::Range* r : {&p.x, &p.y}) r->samples = position_samples;
+  p.z.samples = position_samples > 1 ? 5 : 1;
+  if (position_samples == 1) {
+    p.x.max = p.x.min = 0;
+    p.y.max = p.y.min = 0;
+    p.z.max = p.z.min = 1;
+    p.theta_y.samples = p.theta_z.samples = 1;
+    p.theta_y.max = p.theta_y.min;
+    p.theta_z.max = p.theta_z.min;
+  }
+  for (model::Range* r : {&p.acc_x, &p.acc_y, &p.acc_z, &p.alpha_x, &p.alpha_y, &p.alpha_z}) {
+    r->samples = motion_samples;
+    if (motion_samples == 1) r->min = r->max = 0;
+  }
+  return cell;
+}
+
+void BM_FeasibilityYesNoPerPose(benchmark::State& state) {
+  tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+  static testing::CellAnalysis s(paper_cell_sampled(20, 1));
+  const auto r = paper_r(3.0);
+  bool feasible = false;
+  for (auto _ : state) benchmark::DoNotOptimize(feasible = s.evaluator.feasible(r, model::CableModel::Hefty));
+  if (!feasible) state.SkipWithError("r = 3 m should be feasible on every pose");
+  state.counters["per_pose"] =
+      benchmark::Counter(20.0 * 20 * 5 * 2 * 4, benchmark::Counter::kIsIterationInvariantRate |
+                                                   benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_FeasibilityYesNoPerPose)->Unit(benchmark::kMillisecond);
+
+void BM_FeasibilityYesNoPerCase(benchmark::State& state) {
+  tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+  static testing::CellAnalysis s(paper_cell_sampled(1, 7));
+  const auto r = paper_r(3.0);
+  bool feasible = false;
+  for (auto _ : state) benchmark::DoNotOptimize(feasible = s.evaluator.feasible(r, model::CableModel::Hefty));
+  if (!feasible) state.SkipWithError("r = 3 m should be feasible on every case");
+  state.counters["per_case"] = benchmark::Counter(
+      117649.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_FeasibilityYesNoPerCase)->Unit(benchmark::kMillisecond);
+
 void BM_BoundsWithCertification(benchmark::State& state) {
   auto& s = setup();
   NullProgress progress;

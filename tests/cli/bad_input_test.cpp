@@ -66,9 +66,9 @@ const std::vector<BadFile>& bad_files() {
        "from "
        "[500, -500, 0] to [2500, 500, 2000] m)"},
       {"performance-set-too-large.json", "/performance", "1024000000 cases",
-       "is too large: at most 5e7 cases (the product of all samples) can be analysed; this set would take "
-       "about "
-       "2 min per feasibility check"},
+       "is too large: at most 5e7 cases (the product of all samples), 1e6 poses (of the position and "
+       "orientation samples) and 1e6 motions (of the acceleration samples) can be analysed; this set has "
+       "16000000 poses x 64 motions and would take about 73 s per feasibility check"},
   };
   return rows;
 }
@@ -136,7 +136,7 @@ TEST(BadInput, BoundsRefusesAPerformanceSetTooLargeWithTheEstimateAtOnce) {
   const auto r = cablecell({"bounds", bad("performance-set-too-large.json")});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("/performance: 1024000000 cases — is too large"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("about 2 min per feasibility check"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("about 73 s per feasibility check"), std::string::npos) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
 }
 

@@ -536,18 +536,60 @@ TEST(CellLoader, PerformanceSetTooLarge) {
     j["performance"]["x"]["samples"] = 1000;
     j["performance"]["y"]["samples"] = 1000;
   });
-  // 1000 · 1000 · 2 · 1 · 2 · 4 · 2⁶ = 1.024e9 cases, at 125 ns a case 128 s per check.
+  // 1000 · 1000 · 2 · 1 · 2 · 4 = 1.6e7 poses, 2⁶ = 64 motions: 1.024e9 cases; at 2 µs a pose
+  // and 40 ns a case, 32 s + 41 s per check.
   expect_only(problems, "/performance", "is too large: at most 5e7 cases");
   EXPECT_EQ(problems[0].value, "1024000000 cases");
-  EXPECT_NE(problems[0].message.find("would take about 2 min per feasibility check (125 ns a case)"),
+  EXPECT_NE(problems[0].message.find("has 16000000 poses x 64 motions and would take about 73 s per feasibility "
+                                     "check (about 2 µs a pose and 40 ns a case on one core)"),
             std::string::npos)
       << problems[0].message;
-  // Just above the limit the estimate is in seconds: 18000 · 3 · 2 · 1 · 2 · 4 · 2⁶ = 5.5e7 cases.
-  const auto seconds = load_modified([](json& j) { j["performance"]["x"]["samples"] = 18000; });
-  ASSERT_EQ(seconds.size(), 1U) << listing(seconds);
-  EXPECT_EQ(seconds[0].value, "55296000 cases");
-  EXPECT_NE(seconds[0].message.find("would take about 7 s per feasibility check"), std::string::npos)
-      << seconds[0].message;
+  // Ten times more: the estimate is in minutes.
+  const auto minutes = load_modified([](json& j) {
+    j["performance"]["x"]["samples"] = 10000;
+    j["performance"]["y"]["samples"] = 1000;
+  });
+  ASSERT_EQ(minutes.size(), 1U) << listing(minutes);
+  EXPECT_NE(minutes[0].message.find("would take about 12 min per feasibility check"), std::string::npos)
+      << minutes[0].message;
+}
+
+TEST(CellLoader, PerformanceSetWithTooManyPosesOrMotions) {
+  // 1.44e6 poses of one motion each: few cases, but each pose costs a W and an interference check.
+  const auto poses = load_modified([](json& j) {
+    j["performance"]["x"]["samples"] = 300;
+    j["performance"]["y"]["samples"] = 300;
+    for (const char* a : {"acc_x", "acc_y", "acc_z", "alpha_x", "alpha_y", "alpha_z"})
+      j["performance"][a] = {{"min", 0.0}, {"max", 0.0}, {"samples", 1}};
+  });
+  expect_only(poses, "/performance", "1e6 poses (of the position and orientation samples)");
+  EXPECT_EQ(poses[0].value, "1440000 poses");
+  EXPECT_NE(poses[0].message.find("has 1440000 poses x 1 motions and would take about 3 s"), std::string::npos)
+      << poses[0].message;
+  // 1.77e6 motions (11 samples of each acceleration) at one pose: the motions alone fill 200 MB.
+  const auto motions = load_modified([](json& j) {
+    for (const char* p : {"x", "y", "z", "theta_y", "theta_z"})
+      j["performance"][p] = {{"min", 0.0}, {"max", 0.0}, {"samples", 1}};
+    for (const char* a : {"acc_x", "acc_y", "acc_z", "alpha_x", "alpha_y", "alpha_z"})
+      j["performance"][a]["samples"] = 11;
+  });
+  ASSERT_EQ(motions.size(), 1U) << listing(motions);
+  EXPECT_EQ(motions[0].value, "1771561 motions");
+  // At the limits themselves, a set is accepted: 1e6 poses of one motion, one pose of 1e6 motions.
+  json at_pose_limit = paper_json();
+  at_pose_limit["performance"]["x"]["samples"] = 250;
+  at_pose_limit["performance"]["y"]["samples"] = 250;
+  for (const char* a : {"acc_x", "acc_y", "acc_z", "alpha_x", "alpha_y", "alpha_z"})
+    at_pose_limit["performance"][a] = {{"min", 0.0}, {"max", 0.0}, {"samples", 1}};
+  const auto pose_limit = cell_from_json_text(at_pose_limit.dump());
+  EXPECT_TRUE(pose_limit.ok()) << listing(pose_limit.problems);
+  json at_motion_limit = paper_json();
+  for (const char* p : {"x", "y", "z", "theta_y", "theta_z"})
+    at_motion_limit["performance"][p] = {{"min", 0.0}, {"max", 0.0}, {"samples", 1}};
+  for (const char* a : {"acc_x", "acc_y", "acc_z", "alpha_x", "alpha_y", "alpha_z"})
+    at_motion_limit["performance"][a]["samples"] = 10;
+  const auto motion_limit = cell_from_json_text(at_motion_limit.dump());
+  EXPECT_TRUE(motion_limit.ok()) << listing(motion_limit.problems);
 }
 
 TEST(CellLoader, InertiaNotPositiveDefinite) {

@@ -15,7 +15,14 @@ namespace cablecell::model {
 
 // Limits every cell must respect, besides the counts in limits.hpp. They catch typos (a length
 // in mm, a mass in g) before they reach an optimiser.
+// A performance set's size: its cases (poses x motions), poses (position and orientation
+// samples) and motions (acceleration samples, one vector of them per check). What a check costs
+// per pose and per case on one core, for the estimate a refusal gives.
 inline constexpr double kMaxPerformanceCases = 5e7;
+inline constexpr double kMaxPerformancePoses = 1e6;
+inline constexpr double kMaxPerformanceMotions = 1e6;
+inline constexpr double kCheckSecondsPerPose = 2e-6;
+inline constexpr double kCheckSecondsPerCase = 40e-9;
 inline constexpr double kMaxLength = 1e4;  // m, any length or coordinate
 inline constexpr double kMaxMass = 1e7;    // kg
 inline constexpr std::size_t kMaxIdLength = 64;
