@@ -1,4 +1,5 @@
 // `cablecell validate CELL.json [--json]`: every problem of a cell file, one a line.
+#include "cablecell/compute/trajectory.hpp"
 #include "cablecell/model/cell_io.hpp"
 #include "cli/commands.hpp"
 #include "cli/terminal_text.hpp"
@@ -10,9 +11,25 @@
 namespace cablecell::cli {
 namespace {
 
+// The loader checks each field; planning a trajectory finds what only the whole trajectory
+// shows (a duration past the sample limit, limits that make a move take forever). `report`
+// would refuse the same.
+model::Loaded<model::Cell> load_and_plan(const std::string& path) {
+  auto loaded = model::load_cell(path);
+  if (!loaded.ok()) return loaded;
+  for (std::size_t k = 0; k < loaded.value->trajectories.size(); ++k) {
+    const auto planned = compute::plan_trajectory(loaded.value->trajectories[k]);
+    for (const auto& p : planned.problems) {
+      loaded.problems.push_back({"/trajectories/" + std::to_string(k) + p.pointer, p.value, p.message});
+    }
+  }
+  if (!loaded.problems.empty()) loaded.value.reset();
+  return loaded;
+}
+
 int run_validate(const Arguments& args, Context& ctx) {
   const std::string& path = args.positional.front();
-  const auto loaded = model::load_cell(path);
+  const auto loaded = load_and_plan(path);
   if (args.has("--json")) {
     nlohmann::json j;
     j["file"] = path;

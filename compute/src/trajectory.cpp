@@ -1,6 +1,7 @@
 #include "cablecell/compute/trajectory.hpp"
 
 #include "cablecell/compute/rotation.hpp"
+#include "cablecell/model/validation.hpp"
 
 #include <algorithm>
 #include <array>
@@ -350,6 +351,20 @@ model::Loaded<TrajectoryPlan> plan_trajectory(const model::Trajectory& trajector
       if (!std::isfinite(via[k][j])) {
         problems.push_back({"/via_points/" + std::to_string(k) + "/" + std::to_string(j), number(via[k][j]),
                             "must be a finite coordinate"});
+      }
+    }
+  }
+  // The loader's rule (model/validation.hpp): below it, a / d leaves the doubles and the move
+  // would take no time.
+  for (std::size_t k = 1; k < via.size(); ++k) {
+    for (int j = 0; j < 6; ++j) {
+      const double d = std::abs(via[k][j] - via[k - 1][j]);
+      if (d > 0 && d < (j < 3 ? model::kMinTrajectoryMove : model::kMinTrajectoryTurn)) {
+        problems.push_back({"/via_points/" + std::to_string(k) + "/" + std::to_string(j), number(via[k][j]),
+                            "moves " + number(d) + (j < 3 ? " m" : " rad") + " from via point " +
+                                std::to_string(k - 1) + ": a move must be 0 or at least " +
+                                number(j < 3 ? model::kMinTrajectoryMove : model::kMinTrajectoryTurn) +
+                                (j < 3 ? " m" : " rad")});
       }
     }
   }

@@ -14,11 +14,13 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
 #include <limits>
 #include <map>
+#include <numbers>
 #include <sstream>
 
 namespace cablecell::model {
@@ -114,6 +116,13 @@ class Checker {
       return false;
     }
     return true;
+  }
+
+  bool within(const std::string& pointer, double v, double min, double max, const char* unit) {
+    if (v >= min && v <= max) return true;
+    add(pointer, number_text(v),
+        "must be between " + number_text(min) + " and " + number_text(max) + " " + unit);
+    return false;
   }
 
   // Angles are radians in memory and degrees in the file: show what the file shows.
@@ -632,7 +641,8 @@ void check_performance_size(Checker& check, double poses, double motions) {
   why.precision(0);
   why << "is too large: at most 5e7 cases (the product of all samples), 1e6 poses (of the position and"
       << " orientation samples) and 1e6 motions (of the acceleration samples) can be analysed; this set"
-      << " has " << count_text(poses) << " poses x " << count_text(motions) << " motions and would take about ";
+      << " has " << count_text(poses) << " poses x " << count_text(motions)
+      << " motions and would take about ";
   if (seconds >= 120) {
     why << seconds / 60 << " min";
   } else if (seconds >= 1) {
@@ -752,9 +762,38 @@ void check_trajectories(Checker& check, const Cell& cell) {
       if (check.positive(at, t.max_acceleration[i], what))
         check.bounded(at, t.max_acceleration[i], kMaxAcceleration, what);
     }
-    check.positive(pointer + "/time_to_max_velocity", t.time_to_max_velocity, "a time in s");
-    check.non_negative(pointer + "/smoothing_time", t.smoothing_time, "a time in s");
-    check.positive(pointer + "/sample_time", t.sample_time, "a time in s");
+    // A move shorter than a drive's resolution would be planned in no time (a / d beyond the
+    // largest double): equal coordinates are meant, and the file should say so.
+    for (std::size_t v = 1; v < t.via_points.size(); ++v) {
+      for (int i = 0; i < 6; ++i) {
+        const double d = std::abs(t.via_points[v][i] - t.via_points[v - 1][i]);
+        const double least = i < 3 ? kMinTrajectoryMove : kMinTrajectoryTurn;
+        if (d > 0 && d < least) {
+          const double to_display = i < 3 ? 1.0 : 180.0 / std::numbers::pi;
+          const char* unit = i < 3 ? " m" : " degrees";
+          std::array<char, 64> move{}, minimum{};
+          std::snprintf(move.data(), move.size(), "%.3g", d * to_display);
+          std::snprintf(minimum.data(), minimum.size(), "%.3g", least * to_display);
+          check.add(pointer + "/via_points" + index(v) + index(static_cast<std::size_t>(i)),
+                    number_text(t.via_points[v][i] * to_display),
+                    std::string("moves ") + move.data() + unit + " from via point " + std::to_string(v - 1) +
+                        ": a move must be 0 or at least " + minimum.data() + unit +
+                        " (make the two coordinates equal)");
+        }
+      }
+    }
+    const bool t_vmax_ok =
+        check.positive(pointer + "/time_to_max_velocity", t.time_to_max_velocity, "a time in s") &&
+        check.within(pointer + "/time_to_max_velocity", t.time_to_max_velocity, kMinTrajectoryTime,
+                     kMaxTrajectoryTime, "s");
+    if (check.non_negative(pointer + "/smoothing_time", t.smoothing_time, "a time in s") && t_vmax_ok &&
+        t.smoothing_time > t.time_to_max_velocity) {
+      check.add(pointer + "/smoothing_time", number_text(t.smoothing_time),
+                "must not exceed the time to maximum velocity (" + number_text(t.time_to_max_velocity) +
+                    " s), or the smoothed profile no longer keeps the trapezoid's phases");
+    }
+    if (check.positive(pointer + "/sample_time", t.sample_time, "a time in s"))
+      check.within(pointer + "/sample_time", t.sample_time, kMinTrajectoryTime, kMaxTrajectoryTime, "s");
   }
 }
 

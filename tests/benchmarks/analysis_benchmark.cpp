@@ -74,9 +74,8 @@ void BM_FeasibilityYesNoPerPose(benchmark::State& state) {
   bool feasible = false;
   for (auto _ : state) benchmark::DoNotOptimize(feasible = s.evaluator.feasible(r, model::CableModel::Hefty));
   if (!feasible) state.SkipWithError("r = 3 m should be feasible on every pose");
-  state.counters["per_pose"] =
-      benchmark::Counter(20.0 * 20 * 5 * 2 * 4, benchmark::Counter::kIsIterationInvariantRate |
-                                                   benchmark::Counter::kInvert);
+  state.counters["per_pose"] = benchmark::Counter(
+      20.0 * 20 * 5 * 2 * 4, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_FeasibilityYesNoPerPose)->Unit(benchmark::kMillisecond);
 

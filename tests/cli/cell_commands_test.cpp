@@ -68,6 +68,26 @@ TEST_F(CellCommands, ValidateListsEveryProblemOneALine) {
   EXPECT_EQ(rest[2], "/cables/4/anchor: \"B42\" — must be the id of an anchor in /platform/anchors");
 }
 
+TEST_F(CellCommands, ValidatePlansEveryTrajectory) {
+  // Each field is valid, but at 1e-9 m/s² the paper trajectory would take 2.8e10 s: `report` would
+  // refuse it, so `validate` does too, with the trajectory's pointer.
+  json j = json::parse(cablecell::model::example_json("paper-2014"));
+  j["trajectories"][0]["max_acceleration"] = {1e-9, 1e-9, 1e-9, 1e-9, 1e-9, 1e-9};
+  const auto file = dir_ / "slow.json";
+  std::ofstream(file) << j.dump(2);
+  const auto r = run_cablecell({"validate", file.string(), "--json"});
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  const json out = json::parse(r.out);
+  EXPECT_FALSE(out["valid"].get<bool>());
+  ASSERT_EQ(out["problems"].size(), 1U) << r.out;
+  EXPECT_EQ(out["problems"][0]["pointer"], "/trajectories/0/sample_time");
+  EXPECT_EQ(out["problems"][0]["value"], "0.01");
+  EXPECT_NE(out["problems"][0]["message"].get<std::string>().find("gives 2800000000181 samples"),
+            std::string::npos)
+      << r.out;
+  EXPECT_FALSE(out.contains("summary"));
+}
+
 TEST_F(CellCommands, ValidateJsonReportsPointerValueAndMessage) {
   const auto r = run_cablecell({"validate", bad("negative-mass.json"), "--json"});
   EXPECT_EQ(r.exit_code, 2);

@@ -509,6 +509,18 @@ TEST(TrajectoryProblems, NameTheFieldAndValue) {
   EXPECT_EQ(plan_trajectory(t).value->sample_count(), 1000000u);
   t.sample_time = 41.8 / 1000000;
   EXPECT_FALSE(plan_trajectory(t).ok());
+
+  // Moves far below a drive's resolution: a / d leaves the doubles and the move would take no
+  // time; refused with the loader's rule.
+  t = line(vec(0, 0, 0, 0, 0, 0), vec(2.2e-308, 0, 0, 0, 0, 0), 0.0);
+  r = sample_trajectory(t);
+  EXPECT_FALSE(r.ok());
+  EXPECT_TRUE(has_problem(r.problems, "/via_points/1/0",
+                          "moves 2.2e-308 m from via point 0: a move must be 0 or at least 1e-09 m"));
+  t = line(vec(1, 0, 0, 0, 0, 0), vec(1, 0, 0, 0, 0, 1e-10), 0.0);
+  EXPECT_TRUE(has_problem(plan_trajectory(t).problems, "/via_points/1/5", "rad"));
+  t = line(vec(1, 0, 0, 0, 0, 0), vec(1 + 2e-9, 0, 0, 0, 0, 0), 0.0);  // beyond the rule: planned
+  EXPECT_TRUE(plan_trajectory(t).ok());
 }
 
 }  // namespace

@@ -524,6 +524,42 @@ TEST(CellLoader, TrajectoryWithOneViaPoint) {
   expect_only(problems, "/trajectories/0/via_points", "must hold at least 2 via points");
 }
 
+TEST(CellLoader, TrajectoryTimesAndMovesAPlannerCanUse) {
+  // A time to maximum velocity of 1e-300 s (a velocity limit of nothing) and a smoothing time
+  // beyond it are refused by the loader, as the planner would.
+  auto problems = load_modified([](json& j) {
+    j["trajectories"][0]["time_to_max_velocity"] = 1e-300;
+    j["trajectories"][0]["sample_time"] = 1e7;
+  });
+  ASSERT_EQ(problems.size(), 2U) << listing(problems);
+  EXPECT_EQ(problems[0].to_string(),
+            "/trajectories/0/time_to_max_velocity: 1e-300 — must be between 1e-06 and 1e+06 s");
+  EXPECT_EQ(problems[1].to_string(),
+            "/trajectories/0/sample_time: 1e+07 — must be between 1e-06 and 1e+06 s");
+  expect_only(load_modified([](json& j) { j["trajectories"][0]["smoothing_time"] = 1e300; }),
+              "/trajectories/0/smoothing_time", "must not exceed the time to maximum velocity (0.5 s)");
+  // A move of 1e-12 m, or of a denormal, would be planned in no time: equal coordinates are meant.
+  problems = load_modified([](json& j) {
+    auto& via = j["trajectories"][0]["via_points"];
+    via[1] = via[0];
+    via[1][0] = via[0][0].get<double>() + 1e-12;
+    via[2] = via[1];
+    via[2][4] = via[1][4].get<double>() + 1e-310;
+  });
+  // Via point 3 is back at the old angle: a move of 1e-310 degrees too.
+  ASSERT_EQ(problems.size(), 3U) << listing(problems);
+  EXPECT_EQ(problems[2].pointer, "/trajectories/0/via_points/3/4");
+  EXPECT_EQ(problems[0].pointer, "/trajectories/0/via_points/1/0");
+  EXPECT_NE(problems[0].message.find("moves 1e-12 m from via point 0: a move must be 0 or at least 1e-09 m"),
+            std::string::npos)
+      << problems[0].message;
+  EXPECT_EQ(problems[1].pointer, "/trajectories/0/via_points/2/4");
+  EXPECT_NE(
+      problems[1].message.find("degrees from via point 1: a move must be 0 or at least 5.73e-08 degrees"),
+      std::string::npos)
+      << problems[1].message;
+}
+
 TEST(CellLoader, ViaPointWithFiveCoordinates) {
   expect_only(load_modified([](json& j) {
                 j["trajectories"][0]["via_points"][2] = {0, -2, 2.5, 0, -5};
@@ -540,9 +576,10 @@ TEST(CellLoader, PerformanceSetTooLarge) {
   // and 40 ns a case, 32 s + 41 s per check.
   expect_only(problems, "/performance", "is too large: at most 5e7 cases");
   EXPECT_EQ(problems[0].value, "1024000000 cases");
-  EXPECT_NE(problems[0].message.find("has 16000000 poses x 64 motions and would take about 73 s per feasibility "
-                                     "check (about 2 µs a pose and 40 ns a case on one core)"),
-            std::string::npos)
+  EXPECT_NE(
+      problems[0].message.find("has 16000000 poses x 64 motions and would take about 73 s per feasibility "
+                               "check (about 2 µs a pose and 40 ns a case on one core)"),
+      std::string::npos)
       << problems[0].message;
   // Ten times more: the estimate is in minutes.
   const auto minutes = load_modified([](json& j) {
@@ -564,7 +601,8 @@ TEST(CellLoader, PerformanceSetWithTooManyPosesOrMotions) {
   });
   expect_only(poses, "/performance", "1e6 poses (of the position and orientation samples)");
   EXPECT_EQ(poses[0].value, "1440000 poses");
-  EXPECT_NE(poses[0].message.find("has 1440000 poses x 1 motions and would take about 3 s"), std::string::npos)
+  EXPECT_NE(poses[0].message.find("has 1440000 poses x 1 motions and would take about 3 s"),
+            std::string::npos)
       << poses[0].message;
   // 1.77e6 motions (11 samples of each acceleration) at one pose: the motions alone fill 200 MB.
   const auto motions = load_modified([](json& j) {

@@ -24,7 +24,13 @@ inline constexpr double kMaxPerformanceMotions = 1e6;
 inline constexpr double kCheckSecondsPerPose = 2e-6;
 inline constexpr double kCheckSecondsPerCase = 40e-9;
 inline constexpr double kMaxLength = 1e4;  // m, any length or coordinate
-inline constexpr double kMaxMass = 1e7;    // kg
+// A trajectory's times (time to maximum velocity, sample time) and the least move between two
+// via points that is not zero: below a drive's resolution, a move would be planned in no time.
+inline constexpr double kMinTrajectoryTime = 1e-6;  // s
+inline constexpr double kMaxTrajectoryTime = 1e6;   // s
+inline constexpr double kMinTrajectoryMove = 1e-9;  // m
+inline constexpr double kMinTrajectoryTurn = 1e-9;  // rad
+inline constexpr double kMaxMass = 1e7;             // kg
 inline constexpr std::size_t kMaxIdLength = 64;
 // Magnitudes far beyond any crane hall, small enough that every product the analysis forms
 // (mass times acceleration, inertia times ω², tension sums) stays finite.
