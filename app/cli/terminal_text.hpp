@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <ostream>
 #include <streambuf>
 #include <string>
@@ -14,7 +15,9 @@ namespace cablecell::cli {
 // Forwards to another stream buffer, writing each C0 control character other than newline and
 // tab, DEL, and each C1 control character (U+0080 to U+009F, which a UTF-8 terminal may read as
 // CSI) as the six characters \u00XX. That is a valid JSON escape of the same character, so JSON
-// text passes through unchanged in meaning.
+// text passes through unchanged in meaning. A byte that is not part of valid UTF-8 (a stray
+// continuation byte, a truncated, overlong or surrogate sequence; a terminal in an 8-bit mode
+// reads 0x9B alone as CSI) is written as the four characters \xNN.
 class ControlEscapingBuffer final : public std::streambuf {
  public:
   // `copy`, when given, receives the same text as written (for a JSON error object).
@@ -33,12 +36,18 @@ class ControlEscapingBuffer final : public std::streambuf {
 
  private:
   bool put(unsigned char c);
+  bool start(unsigned char c);
+  bool finish_sequence();
   bool escape(unsigned code);
+  bool escape_pending();
   bool forward(const char* s, std::streamsize n);
   std::streambuf* target_;
   std::string* copy_;
   std::size_t written_ = 0;
-  bool lead_c2_ = false;  // the previous byte was 0xC2, which starts U+0080..U+00BF
+  // The bytes of a UTF-8 sequence not yet complete, and how many it needs in all.
+  std::array<unsigned char, 4> pending_{};
+  int pending_count_ = 0;
+  int sequence_length_ = 0;
 };
 
 // What `--json` prints when a command fails before it could print its own JSON: the format and

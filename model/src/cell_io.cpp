@@ -627,7 +627,7 @@ class SyntaxCheck final : public nlohmann::json_sax<json> {
     frame.has_key = true;
     if (!frame.keys.insert(k).second) {
       problems.push_back(
-          Problem{pointer(), "\"" + k + "\"", "duplicate field: appears more than once in this object"});
+          Problem{pointer(), json_quoted(k), "duplicate field: appears more than once in this object"});
     }
     return true;
   }

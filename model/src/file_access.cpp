@@ -9,6 +9,7 @@
 #include <cstring>
 
 #include <fcntl.h>
+#include <pwd.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -62,6 +63,18 @@ bool bits_allow(const struct stat& st, bool need_search) {
   return (st.st_mode & write_bit) != 0 && (!need_search || (st.st_mode & search_bit) != 0);
 }
 
+// Why bits_allow() said no, in an editor's words: "read-only" when nobody may write, else whose
+// it is (a file of another user, writable by them only, is not read-only).
+std::string not_writable(const struct stat& st, const char* what) {
+  const std::string permissions = " (permissions " + mode_text(st.st_mode) + ")";
+  if ((st.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0)
+    return std::string(what) + " is read-only" + permissions;
+  std::string owner = "user " + std::to_string(st.st_uid);
+  if (const passwd* pw = ::getpwuid(st.st_uid); pw != nullptr && pw->pw_name != nullptr)
+    owner = in_quotes(pw->pw_name);
+  return std::string(what) + " is not writable by this user: it belongs to " + owner + permissions;
+}
+
 fs::path folder_of(const fs::path& p) { return p.has_parent_path() ? p.parent_path() : fs::path("."); }
 
 // A folder in which a file may be created or renamed.
@@ -75,8 +88,7 @@ bool writable_folder(const fs::path& folder, const std::string& context, std::st
   }
   if (!S_ISDIR(st.st_mode)) return fail(error, context + ": " + in_quotes(folder) + " is not a folder");
   if (!bits_allow(st, true))
-    return fail(error, context + ": the folder " + in_quotes(folder) + " is read-only (permissions " +
-                           mode_text(st.st_mode) + ")");
+    return fail(error, context + ": " + not_writable(st, ("the folder " + in_quotes(folder)).c_str()));
   return true;
 }
 
@@ -87,8 +99,10 @@ std::optional<fs::path> link_target(const fs::path& link, const std::string& con
     const int saved = errno;
     std::error_code ec;
     const fs::path to = fs::read_symlink(link, ec);
-    fail(error, context + ": it is a symbolic link to " + in_quotes(to) + ", which " +
-                    (saved == ENOENT ? std::string("does not exist") : std::strerror(saved)));
+    const std::string why = saved == ENOENT  ? std::string("does not exist")
+                            : saved == ELOOP ? std::string("leads into a loop of symbolic links")
+                                             : std::string("cannot be reached: ") + std::strerror(saved);
+    fail(error, context + ": it is a symbolic link to " + in_quotes(to) + ", which " + why);
     return std::nullopt;
   }
   std::error_code ec;
@@ -216,7 +230,7 @@ std::optional<OutputTarget> checked_file(const fs::path& file, std::string* erro
       return std::nullopt;
     }
     if (!bits_allow(st, false)) {
-      fail(error, context + ": the file is read-only (permissions " + mode_text(st.st_mode) + ")");
+      fail(error, context + ": " + not_writable(st, "the file"));
       return std::nullopt;
     }
   }
@@ -304,7 +318,7 @@ std::optional<fs::path> replaceable_folder(const fs::path& requested, const Outp
       return std::nullopt;
     }
     if (!bits_allow(st, true)) {
-      fail(error, context + ": the folder is read-only (permissions " + mode_text(st.st_mode) + ")");
+      fail(error, context + ": " + not_writable(st, "the folder"));
       return std::nullopt;
     }
     std::error_code ec;

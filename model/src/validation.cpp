@@ -137,7 +137,7 @@ class Checker {
       return;
     }
     if (!id_text_ok(value)) {
-      add(pointer, "\"" + (value.size() > 60 ? value.substr(0, 57) + "..." : value) + "\"",
+      add(pointer, json_quoted(value.size() > 60 ? value.substr(0, 57) + "..." : value),
           "must be 1 to " + std::to_string(kMaxIdLength) +
               " letters, digits, '.', '_' or '-', starting with a letter or digit (ids name columns of "
               "setpoints.csv and joints of ROS 2 files)");
@@ -145,7 +145,7 @@ class Checker {
     }
     const auto [it, inserted] = ids_.emplace(value, pointer);
     if (!inserted) {
-      add(pointer, "\"" + value + "\"",
+      add(pointer, json_quoted(value),
           "duplicate id: already used by " + it->second + " (ids are unique across the cell)");
     }
   }
@@ -253,7 +253,7 @@ std::optional<WorldBox> check_mesh(Checker& check, const std::string& pointer, c
   } else {
     MeshInspection seen = inspect_mesh(mesh.path, base_dir);
     if (seen.problem) {
-      check.add(pointer + "/path", "\"" + mesh.path + "\"", "unreadable mesh: " + *seen.problem);
+      check.add(pointer + "/path", json_quoted(mesh.path), "unreadable mesh: " + *seen.problem);
     } else {
       bounds = seen.bounds;
     }
@@ -431,7 +431,7 @@ void check_bases(Checker& check, const Cell& cell) {
     check.id(pointer + "/id", b.id);
     const Crane* crane = cell.find_crane(b.crane);
     if (crane == nullptr)
-      check.add(pointer + "/crane", "\"" + b.crane + "\"", "must be the id of a crane in /cranes");
+      check.add(pointer + "/crane", json_quoted(b.crane), "must be the id of a crane in /cranes");
     const bool stops = check.coordinate(pointer + "/travel_min", b.travel_min) &
                        check.coordinate(pointer + "/travel_max", b.travel_max);
     if (stops && b.travel_min > b.travel_max) {
@@ -505,7 +505,7 @@ void check_parameters(Checker& check, const Cell& cell) {
       if (is_base) {
         const MobileBase* base = cell.find_base(drive.id);
         if (base == nullptr) {
-          check.add(dp + "/target_id", "\"" + drive.id + "\"", "must be the id of a base in /bases");
+          check.add(dp + "/target_id", json_quoted(drive.id), "must be the id of a base in /bases");
           continue;
         }
         stop_min = base->travel_min;
@@ -514,7 +514,7 @@ void check_parameters(Checker& check, const Cell& cell) {
       } else {
         const Crane* crane = cell.find_crane(drive.id);
         if (crane == nullptr) {
-          check.add(dp + "/target_id", "\"" + drive.id + "\"", "must be the id of a crane in /cranes");
+          check.add(dp + "/target_id", json_quoted(drive.id), "must be the id of a crane in /cranes");
           continue;
         }
         stop_min = crane->rail_min;
@@ -524,7 +524,7 @@ void check_parameters(Checker& check, const Cell& cell) {
       const std::string key = (is_base ? "base:" : "crane:") + drive.id;
       const auto [it, inserted] = driven.emplace(key, dp);
       if (!inserted) {
-        check.add(dp + "/target_id", "\"" + drive.id + "\"",
+        check.add(dp + "/target_id", json_quoted(drive.id),
                   std::string(is_base ? "base" : "crane") + " is already driven by " + it->second +
                       "; a base or crane follows one parameter only");
       }
@@ -599,17 +599,17 @@ void check_cables(Checker& check, const Cell& cell) {
     const std::string pointer = "/cables" + index(k);
     check.id(pointer + "/id", c.id);
     if (cell.find_exit_point(c.exit_point).second == nullptr) {
-      check.add(pointer + "/exit_point", "\"" + c.exit_point + "\"",
+      check.add(pointer + "/exit_point", json_quoted(c.exit_point),
                 "must be the id of an exit point of a base in /bases");
     } else if (const auto [it, inserted] = used_exit_points.emplace(c.exit_point, pointer); !inserted) {
-      check.add(pointer + "/exit_point", "\"" + c.exit_point + "\"", "is already used by " + it->second);
+      check.add(pointer + "/exit_point", json_quoted(c.exit_point), "is already used by " + it->second);
     }
     if (cell.find_anchor(c.anchor) == nullptr) {
-      check.add(pointer + "/anchor", "\"" + c.anchor + "\"",
+      check.add(pointer + "/anchor", json_quoted(c.anchor),
                 "must be the id of an anchor in /platform/anchors");
     }
     if (cell.find_cable_type(c.type) == nullptr) {
-      check.add(pointer + "/type", "\"" + c.type + "\"", "must be the id of a cable type in /cable_types");
+      check.add(pointer + "/type", json_quoted(c.type), "must be the id of a cable type in /cable_types");
     }
   }
 }

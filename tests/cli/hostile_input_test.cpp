@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -187,6 +188,30 @@ TEST_F(HostileInput, ControlCharactersAreNeverPrintedRaw) {
   ASSERT_EQ(j.exit_code, 0);
   EXPECT_EQ(j.out.find('\x1b'), std::string::npos);
   EXPECT_EQ(json::parse(j.out)["name"], name) << j.out;
+}
+
+TEST_F(HostileInput, ARefusedIdWithANewlineStaysOnItsProblemLine) {
+  const auto file = cell([](json& c) { c["cables"][0]["id"] = "a\nb\"c"; });
+  const auto r = run_cablecell({"validate", file.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  // The header line and one line for the one problem; the value is JSON text.
+  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 2) << r.out;
+  EXPECT_TRUE(contains(r.out, "/cables/0/id: \"a\\nb\\\"c\" — must be 1 to 64 letters")) << r.out;
+  const json j = json::parse(run_cablecell({"validate", file.string(), "--json"}).out);
+  EXPECT_EQ(j["problems"][0]["value"], "\"a\\nb\\\"c\"");
+}
+
+TEST_F(HostileInput, BytesThatAreNotUtf8AreNeverPrintedRaw) {
+  // A file name with a lone 0x9B (CSI to a terminal in an 8-bit mode), a truncated sequence and
+  // an overlong one; valid UTF-8 beside them passes unchanged.
+  const auto source = cell([](json&) {});
+  const fs::path odd = dir_ / "z\x9b[2J\xe2\x82-\xc0\xaf-\xc3\xa9.json";
+  fs::copy_file(source, odd);
+  const auto r = run_cablecell({"validate", odd.string()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.find('\x9b'), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find('\xc0'), std::string::npos) << r.out;
+  EXPECT_TRUE(contains(r.out, "z\\x9b[2J\\xe2\\x82-\\xc0\\xaf-\xc3\xa9.json: valid")) << r.out;
 }
 
 TEST_F(HostileInput, IdsThatWouldBreakCsvOrYamlAreRefused) {

@@ -149,6 +149,17 @@ TEST_F(FileAccess, WritingOverADeviceNodeIsRefusedAndTheNodeStays) {
   EXPECT_TRUE(fs::is_character_file(node));
 }
 
+TEST_F(FileAccess, ALinkLoopIsRefusedInWords) {
+  fs::create_symlink("b.json", dir_ / "a.json");
+  fs::create_symlink("a.json", dir_ / "b.json");
+  std::string error;
+  EXPECT_FALSE(write_file_atomically(dir_ / "a.json", "{}", &error));
+  EXPECT_TRUE(contains(error, "it is a symbolic link to 'b.json', which leads into a loop of symbolic links"))
+      << error;
+  EXPECT_TRUE(fs::is_symlink(dir_ / "a.json"));
+  EXPECT_TRUE(fs::is_symlink(dir_ / "b.json"));
+}
+
 TEST_F(FileAccess, ALinkThatPointsNowhereIsRefusedAndNothingIsCreated) {
   const fs::path link = dir_ / "cell.json";
   fs::create_symlink("gone/cell.json", link);
@@ -189,7 +200,10 @@ TEST_F(FileAccess, AnotherUsersFileIsNotReplaced) {
   ASSERT_EQ(::chown(file.c_str(), 65534, 65534), 0);
   std::string error;
   EXPECT_FALSE(write_file_atomically(file, "mine", &error));
-  EXPECT_TRUE(contains(error, "read-only (permissions 0644)")) << error;
+  // Writable by its owner, so not "read-only": whose it is.
+  EXPECT_TRUE(contains(error, "the file is not writable by this user: it belongs to ")) << error;
+  EXPECT_TRUE(contains(error, "(permissions 0644)")) << error;
+  EXPECT_FALSE(contains(error, "read-only")) << error;
   EXPECT_EQ(read_text_file(file), "theirs");
 }
 

@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace cablecell::model {
@@ -16,6 +17,10 @@ struct Problem {
 };
 
 using Problems = std::vector<Problem>;
+
+// `text` as a JSON string, quotes included: a Problem's value for a string from a file, so that
+// a newline or a control character in it cannot split or garble the problem's line.
+std::string json_quoted(std::string_view text);
 
 // A value or the full list of problems that prevented it. Never half a value.
 template <typename T>
