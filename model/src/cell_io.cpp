@@ -431,8 +431,9 @@ void read_shape(Object& o, ShapeVariant& out, bool cylinders_allowed) {
 
 // Directions may be typed unnormalised ([1, 1, 0]); stored unit. Already-unit vectors are kept
 // bit for bit so that a save/load round trip changes nothing.
+// stableNorm() where the squares overflow (a direction of 1e300); norm() elsewhere, bit for bit.
 void normalise(Vec3& v) {
-  const double n = v.norm();
+  const double n = std::isfinite(v.norm()) ? v.norm() : v.stableNorm();
   if (std::isfinite(n) && n > 1e-9 && std::abs(n - 1.0) > 1e-12) v /= n;
 }
 

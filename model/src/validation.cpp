@@ -379,12 +379,13 @@ void check_workspace_inside_building(Checker& check, const Cell& cell) {
   }
 }
 
-// Directions are stored unit; a zero or non-unit vector is an editing mistake.
+// Directions are stored unit; a zero or non-unit vector is an editing mistake. A direction of
+// 1e300 has a length (stableNorm()), not inf.
 bool check_direction(Checker& check, const std::string& pointer, const Vec3& v) {
   bool ok = true;
   for (int i = 0; i < 3; ++i) ok = check.finite(pointer + index(static_cast<std::size_t>(i)), v[i]) && ok;
   if (!ok) return false;
-  const double n = v.norm();
+  const double n = std::isfinite(v.norm()) ? v.norm() : v.stableNorm();
   if (n < 1e-9) {
     check.add(pointer, vector_text(v), "must be a non-zero direction");
     return false;

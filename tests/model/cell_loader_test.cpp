@@ -514,6 +514,13 @@ TEST(CellLoader, DirectionsAreNormalisedOnLoad) {
   const auto loaded = cell_from_json_text(j.dump());
   ASSERT_TRUE(loaded.ok()) << listing(loaded.problems);
   EXPECT_EQ(loaded.value->cranes[0].bridge_direction, Vec3::UnitX());
+  // A direction whose squares overflow still has a length: normalised, not "length inf".
+  j["cranes"][0]["bridge_direction"] = {1e300, 0, 0};
+  j["cranes"][1]["bridge_direction"] = {1e308, 0, 0};
+  const auto huge = cell_from_json_text(j.dump());
+  ASSERT_TRUE(huge.ok()) << listing(huge.problems);
+  EXPECT_EQ(huge.value->cranes[0].bridge_direction, Vec3::UnitX());
+  EXPECT_LT((huge.value->cranes[1].bridge_direction - Vec3::UnitX()).norm(), 1e-15);
 }
 
 TEST(CellLoader, TrajectoryWithOneViaPoint) {
