@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -408,6 +409,20 @@ Loaded<TriangleMesh> read_mesh(const std::filesystem::path& path) {
     read_obj(bytes, mesh, report);
   }
   if (!report.failed() && mesh.triangles.empty()) report.fail("the mesh has no triangles");
+  if (!report.failed()) {
+    for (std::size_t k = 0; k < mesh.vertices.size(); ++k) {
+      const double size = mesh.vertices[k].cwiseAbs().maxCoeff();
+      if (size > kMaxMeshCoordinate) {
+        std::array<char, 32> text{};
+        std::snprintf(text.data(), text.size(), "%g", size);
+        report.fail(
+            "vertex " + std::to_string(k + 1) + " has a coordinate of " + text.data() +
+            " in size; at most 1e9 is read (in any unit: no hall is larger), so that the world box and "
+            "the distances stay finite");
+        break;
+      }
+    }
+  }
   if (!report.failed() && mesh.vertices.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
     report.fail("the mesh has too many vertices");
   }

@@ -227,6 +227,17 @@ TEST_F(MeshIo, ObjIndexOutOfRangeNamesTheLine) {
   EXPECT_NE(message.find("out of range"), std::string::npos) << message;
 }
 
+TEST_F(MeshIo, ACoordinateBeyondAnyHallIsRefusedWithItsVertex) {
+  // 3e38 is a finite float: a binary STL can hold it, and the world box would overflow.
+  const fs::path path = write("huge.obj", "v 0 0 0\nv 1 0 0\nv 0 3e38 0\nf 1 2 3\n");
+  const std::string message = single_problem(read_mesh(path), path);
+  EXPECT_NE(message.find("vertex 3 has a coordinate of 3e+38 in size; at most 1e9 is read"),
+            std::string::npos)
+      << message;
+  // At the limit, in mm for a 1000 km hall: read.
+  EXPECT_TRUE(read_mesh(write("large.obj", "v 0 0 0\nv 1e9 0 0\nv 0 -1e9 0\nf 1 2 3\n")).ok());
+}
+
 TEST_F(MeshIo, ObjNegativeIndexBeforeTheFirstVertex) {
   const fs::path path = write("bad.obj", "v 0 0 0\nv 1 0 0\nf -1 -2 -3\n");
   const std::string message = single_problem(read_mesh(path), path);

@@ -13,6 +13,9 @@
 
 namespace cablecell::model {
 
+// The largest vertex coordinate read, in the file's unit (a mesh in mm with scale 0.001 is fine).
+inline constexpr double kMaxMeshCoordinate = 1e9;
+
 struct TriangleMesh {
   std::vector<Eigen::Vector3d> vertices;
   std::vector<std::array<int, 3>> triangles;  // indices into vertices, counter-clockwise outward
@@ -22,8 +25,8 @@ struct TriangleMesh {
 // OBJ (.obj: v and f lines; polygons fan-triangulated; negative and v/vt/vn indices) file.
 // On failure, value is empty and each Problem has: pointer "" (the caller knows which field
 // named the file and sets it), value = the path as given, message = "<file>[, line N]: what is
-// wrong". A mesh without triangles, a non-finite coordinate or an out-of-range index is a
-// Problem. Never throws for bad content; allocation is bounded by the file size.
+// wrong". A mesh without triangles, a non-finite coordinate, one beyond kMaxMeshCoordinate or an
+// out-of-range index is a Problem. Never throws for bad content; allocation is bounded by the file size.
 Loaded<TriangleMesh> read_mesh(const std::filesystem::path& path);
 
 }  // namespace cablecell::model
