@@ -1057,6 +1057,14 @@ Loaded<Cell> cell_from_json(const json& j, const std::filesystem::path& base_dir
 }
 
 Loaded<Cell> cell_from_json_text(std::string_view text, const std::filesystem::path& base_dir) {
+  // The JSON parser stops at a NUL byte as at the end of the input, so that whatever follows
+  // it (the rest of a binary file, a second document) would go unread.
+  if (const auto nul = text.find('\0'); nul != std::string_view::npos) {
+    Loaded<Cell> result;
+    result.problems.push_back({"", "", "not valid JSON at byte " + std::to_string(nul) +
+                                           ": a NUL byte, which JSON text cannot hold (is it a binary file?)"});
+    return result;
+  }
   SyntaxCheck syntax(text.size());
   const bool well_formed = json::sax_parse(text, &syntax);
   if (!well_formed) {

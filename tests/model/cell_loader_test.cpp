@@ -81,6 +81,15 @@ TEST(CellLoader, NotJson) {
   EXPECT_NE(problems[0].message.find("syntax error"), std::string::npos) << listing(problems);
 }
 
+TEST(CellLoader, ANulByteAfterTheCellIsNotValidJson) {
+  // The parser would stop at the NUL as at the end, and load the cell before it.
+  const std::string cell = paper_json().dump();
+  const auto problems = load_text(cell + std::string(1, '\0') + "rest of a binary file");
+  ASSERT_EQ(problems.size(), 1U) << listing(problems);
+  EXPECT_EQ(problems[0].message, "not valid JSON at byte " + std::to_string(cell.size()) +
+                                     ": a NUL byte, which JSON text cannot hold (is it a binary file?)");
+}
+
 TEST(CellLoader, TruncatedFileNamesTheBytePosition) {
   const std::string text(example_json("paper-2014"));
   const auto problems = load_text(text.substr(0, 1000));
