@@ -155,9 +155,40 @@ bool has_marker(const fs::path& folder, const OutputFolderKind& kind) {
          j["format"].get<std::string>() == kind.format;
 }
 
-// Removes the files a writer of `kind` puts in a folder, then the folder; anything else stays.
+// The list of the files a writer put in a folder, kept in the folder: a file of the kind's
+// names that a user added later (trajectory.yaml in a package exported without ROS 2) is then
+// not taken for the writer's. Folders written without it are judged by the names alone.
+constexpr const char* kWrittenFiles = ".cablecell-files";
+constexpr const char* kWrittenFilesFormat = "cablecell-files";
+
+std::string written_files_text(const std::vector<std::pair<std::string, std::string>>& files) {
+  nlohmann::json names = nlohmann::json::array();
+  for (const auto& file : files) names.push_back(file.first);
+  return nlohmann::json{{"format", kWrittenFilesFormat}, {"version", 1}, {"files", names}}.dump() + "\n";
+}
+
+// The names the folder's list holds (only names of `kind`), or nullopt without a readable list.
+std::optional<std::vector<std::string>> written_files(const fs::path& folder, const OutputFolderKind& kind) {
+  std::string text;
+  if (!read_regular_file(folder / kWrittenFiles, kMaxCellFileBytes, text)) return std::nullopt;
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, /*allow_exceptions=*/false);
+  if (!j.is_object() || j.value("format", "") != kWrittenFilesFormat || !j.contains("files") ||
+      !j["files"].is_array())
+    return std::nullopt;
+  std::vector<std::string> names;
+  for (const auto& name : j["files"]) {
+    if (name.is_string() &&
+        std::find(kind.names.begin(), kind.names.end(), name.get<std::string>()) != kind.names.end())
+      names.push_back(name.get<std::string>());
+  }
+  return names;
+}
+
+// Removes the files a writer of `kind` put in a folder, then the folder; anything else stays.
 void remove_written_folder(const fs::path& folder, const OutputFolderKind& kind) {
-  for (const auto& name : kind.names) ::unlink((folder / name).c_str());
+  const auto listed = written_files(folder, kind);
+  for (const auto& name : listed ? *listed : kind.names) ::unlink((folder / name).c_str());
+  ::unlink((folder / kWrittenFiles).c_str());
   ::rmdir(folder.c_str());
 }
 
@@ -328,12 +359,15 @@ std::optional<fs::path> replaceable_folder(const fs::path& requested, const Outp
       return std::nullopt;
     }
     bool empty = true;
+    const auto listed = written_files(target, kind);
+    const std::vector<std::string>& written = listed ? *listed : kind.names;
     for (; it != fs::directory_iterator(); it.increment(ec)) {
       empty = false;
       const std::string name = it->path().filename().string();
       struct stat entry {};
-      const bool ours = std::find(kind.names.begin(), kind.names.end(), name) != kind.names.end() &&
-                        ::lstat(it->path().c_str(), &entry) == 0 && S_ISREG(entry.st_mode);
+      const bool ours =
+          (name == kWrittenFiles || std::find(written.begin(), written.end(), name) != written.end()) &&
+          ::lstat(it->path().c_str(), &entry) == 0 && S_ISREG(entry.st_mode);
       if (!ours) {
         fail(error, context + ": it holds " + in_quotes(name) + ", which is not part of a Cablecell " +
                         kind.what + "; only a new or empty folder, or one that holds a " + kind.what +
@@ -383,6 +417,8 @@ bool write_folder_atomically(const fs::path& requested,
     std::string why;
     if (!write_file_atomically(staging / name, contents, &why)) return abandon(why);
   }
+  if (std::string why; !write_file_atomically(staging / kWrittenFiles, written_files_text(files), &why))
+    return abandon(why);
   // mkdtemp gives 0700: take the old folder's permissions, or the usual 0777 & ~umask.
   mode_t mode = 0;
   if (exists) {

@@ -234,6 +234,32 @@ TEST_F(FileAccess, APackageFolderWithAnotherFileIsRefusedUntouched) {
   EXPECT_EQ(read_text_file(p / "config.json"), R"({"format": "pkg-format"})");
 }
 
+TEST_F(FileAccess, AFileOfTheWritersNamesThatTheWriterDidNotWriteIsNeverDeleted) {
+  const fs::path p = dir_ / "pkg";
+  std::string error;
+  // Written without setpoints.csv; the folder lists what was written.
+  ASSERT_TRUE(write_folder_atomically(p, {{"config.json", R"({"format": "pkg-format"})"}}, kPackage, &error))
+      << error;
+  EXPECT_TRUE(fs::is_regular_file(p / ".cablecell-files"));
+  // A user's own setpoints.csv put there afterwards: not the writer's, so the folder is refused.
+  std::ofstream(p / "setpoints.csv") << "the user's own table";
+  EXPECT_FALSE(
+      write_folder_atomically(p, {{"config.json", R"({"format": "pkg-format", "n": 2})"}}, kPackage, &error));
+  EXPECT_TRUE(
+      contains(error, "it holds 'setpoints.csv', which is not part of a Cablecell controller package"))
+      << error;
+  EXPECT_EQ(read_text_file(p / "setpoints.csv"), "the user's own table");
+  EXPECT_EQ(read_text_file(p / "config.json"), R"({"format": "pkg-format"})");
+  // Without it, the package is replaced whole, list and all.
+  fs::remove(p / "setpoints.csv");
+  ASSERT_TRUE(write_folder_atomically(
+      p, {{"config.json", "{\"format\": \"pkg-format\"}"}, {"setpoints.csv", "t\n"}}, kPackage, &error))
+      << error;
+  EXPECT_EQ(read_text_file(p / "setpoints.csv"), "t\n");
+  EXPECT_NE(read_text_file(p / ".cablecell-files").find(R"("files":["config.json","setpoints.csv"])"),
+            std::string::npos);
+}
+
 TEST_F(FileAccess, APackageFolderWithASubfolderIsRefusedUntouched) {
   const fs::path p = dir_ / "project";
   fs::create_directories(p / "src");

@@ -50,7 +50,8 @@ struct OutputFolderKind {
 // The folder that writing `folder` would replace: `folder` itself, or the folder a symbolic link
 // points to. It may be missing (its parent must exist), empty, or a folder that this kind of
 // writer wrote: the marker file is there with the right format, and every entry is a regular file
-// named in `kind.names`. Anything else in it, a read-only folder, a file or a special file at that
+// the writer put there (listed in the folder's hidden `.cablecell-files`; in a folder without that
+// list, named in `kind.names`). Anything else in it, a read-only folder, a file or a special file at that
 // path, or a link that points nowhere is refused with the reason in `error`, naming the first entry
 // the writer did not write.
 std::optional<std::filesystem::path> replaceable_folder(const std::filesystem::path& folder,
