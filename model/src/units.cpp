@@ -6,11 +6,19 @@
 
 namespace cablecell::model {
 
-double radians_from_degrees(double degrees) { return degrees * std::numbers::pi / 180.0; }
+// degrees · π overflows beyond about 5.7e307 degrees: there the constant ratio keeps a finite
+// angle finite (such an angle is refused by validation, with its value, not as inf).
+double radians_from_degrees(double degrees) {
+  const double product = degrees * std::numbers::pi;
+  return std::isfinite(product) || !std::isfinite(degrees) ? product / 180.0
+                                                           : degrees * (std::numbers::pi / 180.0);
+}
 
 double degrees_from_radians(double radians) {
   if (!std::isfinite(radians)) return radians * 180.0;
-  const double nearest = radians * 180.0 / std::numbers::pi;
+  const double product = radians * 180.0;
+  const double nearest =
+      std::isfinite(product) ? product / std::numbers::pi : radians * (180.0 / std::numbers::pi);
   // Prefer the shortest decimal that maps back exactly: a file then reads "70", not 70.00000000000001.
   char buffer[40];
   for (int precision = 1; precision <= 17; ++precision) {

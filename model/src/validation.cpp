@@ -126,9 +126,18 @@ class Checker {
   }
 
   // Angles are radians in memory and degrees in the file: show what the file shows.
+  bool angle(const std::string& pointer, double radians) {
+    if (!finite(pointer, radians, " (degrees)")) return false;
+    const double degrees = degrees_from_radians(radians);
+    if (std::abs(degrees) > kMaxAngleDegrees) {
+      add(pointer, number_text(degrees),
+          "must be at most " + number_text(kMaxAngleDegrees) + " degrees in size (angles are in degrees)");
+      return false;
+    }
+    return true;
+  }
   void angles(const std::string& pointer, const Vec3& radians) {
-    for (int i = 0; i < 3; ++i)
-      finite(pointer + index(static_cast<std::size_t>(i)), radians[i], " (degrees)");
+    for (int i = 0; i < 3; ++i) angle(pointer + index(static_cast<std::size_t>(i)), radians[i]);
   }
 
   void id(const std::string& pointer, const std::string& value) {
@@ -175,8 +184,8 @@ class Checker {
 
   void range(const std::string& pointer, const Range& r, bool angle, bool is_length) {
     const auto show = [&](double v) { return number_text(angle ? degrees_from_radians(v) : v); };
-    bool ok = finite(pointer + "/min", r.min, angle ? " (degrees)" : "");
-    ok = finite(pointer + "/max", r.max, angle ? " (degrees)" : "") && ok;
+    bool ok = angle ? this->angle(pointer + "/min", r.min) : finite(pointer + "/min", r.min);
+    ok = (angle ? this->angle(pointer + "/max", r.max) : finite(pointer + "/max", r.max)) && ok;
     if (ok && is_length) {
       ok = coordinate(pointer + "/min", r.min) && ok;
       ok = coordinate(pointer + "/max", r.max) && ok;
@@ -754,8 +763,7 @@ void check_trajectories(Checker& check, const Cell& cell) {
       const std::string vp = pointer + "/via_points" + index(v);
       for (int i = 0; i < 3; ++i)
         check.coordinate(vp + index(static_cast<std::size_t>(i)), t.via_points[v][i]);
-      for (int i = 3; i < 6; ++i)
-        check.finite(vp + index(static_cast<std::size_t>(i)), t.via_points[v][i], " (degrees)");
+      for (int i = 3; i < 6; ++i) check.angle(vp + index(static_cast<std::size_t>(i)), t.via_points[v][i]);
     }
     for (int i = 0; i < 6; ++i) {
       const std::string at = pointer + "/max_acceleration" + index(static_cast<std::size_t>(i));

@@ -540,6 +540,20 @@ TEST(CellLoader, TrajectoryWithOneViaPoint) {
   expect_only(problems, "/trajectories/0/via_points", "must hold at least 2 via points");
 }
 
+TEST(CellLoader, AnAngleBeyondAnyTurnIsRefusedInDegrees) {
+  // 1e308 degrees is finite: it is named as typed, not as the inf a careless conversion makes.
+  const auto huge = load_modified([](json& j) { j["performance"]["theta_z"]["max"] = 1e308; });
+  expect_only(huge, "/performance/theta_z/max", "must be at most 1e+05 degrees in size");
+  EXPECT_EQ(huge[0].value, "1e+308");
+  const auto turns = load_modified([](json& j) { j["trajectories"][0]["via_points"][1][5] = -2e5; });
+  expect_only(turns, "/trajectories/0/via_points/1/5", "must be at most 1e+05 degrees in size");
+  EXPECT_EQ(turns[0].value, "-2e+05");
+  // Many turns are fine.
+  json j = paper_json();
+  j["trajectories"][0]["via_points"][1][5] = 7200.0;
+  EXPECT_TRUE(cell_from_json_text(j.dump()).ok());
+}
+
 TEST(CellLoader, TrajectoryTimesAndMovesAPlannerCanUse) {
   // A time to maximum velocity of 1e-300 s (a velocity limit of nothing) and a smoothing time
   // beyond it are refused by the loader, as the planner would.

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -151,6 +152,18 @@ TEST(Units, DegreesFromFilesRoundTripExactly) {
   for (double typed : {70.0, -5.0, 30.0, 0.1, 45.0, 90.0, 180.0, -0.5, 1e-3}) {
     EXPECT_EQ(degrees_from_radians(radians_from_degrees(typed)), typed);
   }
+}
+
+TEST(Units, TheLargestFiniteAnglesStayFinite) {
+  // degrees · π overflows beyond 5.7e307 degrees; the conversion must not make inf of them.
+  for (const double typed : {1e308, -1e308, std::numeric_limits<double>::max()}) {
+    const double r = radians_from_degrees(typed);
+    EXPECT_TRUE(std::isfinite(r)) << typed;
+    EXPECT_NEAR(r / (typed * (std::numbers::pi / 180.0)), 1.0, 1e-15) << typed;
+    EXPECT_TRUE(std::isfinite(degrees_from_radians(r))) << typed;
+    EXPECT_NEAR(degrees_from_radians(r) / typed, 1.0, 1e-15) << typed;
+  }
+  EXPECT_TRUE(std::isinf(radians_from_degrees(std::numeric_limits<double>::infinity())));
 }
 
 TEST(Units, ArbitraryRadiansComeBackWithinOneUlp) {

@@ -31,6 +31,7 @@ inline constexpr double kMaxTrajectoryTime = 1e6;   // s
 inline constexpr double kMinTrajectoryMove = 1e-9;  // m
 inline constexpr double kMinTrajectoryTurn = 1e-9;  // rad
 inline constexpr double kMaxMass = 1e7;             // kg
+inline constexpr double kMaxAngleDegrees = 1e5;     // any angle: a trajectory may turn many times
 inline constexpr std::size_t kMaxIdLength = 64;
 // Magnitudes far beyond any crane hall, small enough that every product the analysis forms
 // (mass times acceleration, inertia times ω², tension sums) stays finite.
