@@ -27,28 +27,16 @@ std::pair<const MobileBase*, const ExitPoint*> Cell::find_exit_point(std::string
   return {nullptr, nullptr};
 }
 
+// The table's names are string literals, so their data() ends in a '\0'. A stray value gets the
+// default's name, as the reader would assume for a missing field.
 const char* to_string(CableModel model) {
-  switch (model) {
-    case CableModel::Straight:
-      return "straight";
-    case CableModel::Hefty:
-      return "hefty";
-    case CableModel::Catenary:
-      return "catenary";
-  }
-  return "hefty";
+  const std::string_view name = name_of(model);
+  return name.empty() ? name_of(AnalysisSettings{}.cable_model).data() : name.data();
 }
 
 const char* to_string(EnergyMode mode) {
-  switch (mode) {
-    case EnergyMode::Absolute:
-      return "absolute";
-    case EnergyMode::Motoring:
-      return "motoring";
-    case EnergyMode::Regenerative:
-      return "regenerative";
-  }
-  return "absolute";
+  const std::string_view name = name_of(mode);
+  return name.empty() ? name_of(AnalysisSettings{}.energy_mode).data() : name.data();
 }
 
 std::size_t Cell::performance_case_count() const {

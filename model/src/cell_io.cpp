@@ -193,7 +193,7 @@ bool read_matrix(Reader& r, const json& j, const std::string& pointer, Mat3& out
 
 template <typename E>
 bool read_enum(Reader& r, const json& j, const std::string& pointer, E& out,
-               std::initializer_list<std::pair<const char*, E>> names) {
+               std::span<const EnumName<E>> names) {
   std::string expected;
   for (const auto& [name, value] : names) {
     if (j.is_string() && j.get<std::string>() == name) {
@@ -201,7 +201,7 @@ bool read_enum(Reader& r, const json& j, const std::string& pointer, E& out,
       return true;
     }
     expected += expected.empty() ? "" : ", ";
-    expected += std::string("\"") + name + "\"";
+    expected += "\"" + std::string(name) + "\"";
   }
   r.add(pointer, value_text(j), "must be one of " + expected);
   return false;
@@ -272,7 +272,7 @@ class Object {
     return j != nullptr && read_matrix(reader_, *j, at(key), out);
   }
   template <typename E>
-  bool enumeration(std::string_view key, E& out, std::initializer_list<std::pair<const char*, E>> names,
+  bool enumeration(std::string_view key, E& out, std::span<const EnumName<E>> names = enum_names<E>(),
                    Need need = Need::Required) {
     const json* j = get(key, need);
     return j != nullptr && read_enum(reader_, *j, at(key), out, names);
@@ -401,17 +401,16 @@ MeshShape read_mesh_shape(Object& o) {
   return m;
 }
 
-enum class ShapeKind { Box, Cylinder, Mesh };
+// The platform's shape is a box or a mesh: the shape names without the cylinder.
+constexpr std::array<EnumName<ShapeType>, 2> kPlatformShapeNames{
+    {kShapeTypeNames[static_cast<std::size_t>(ShapeType::Box)],
+     kShapeTypeNames[static_cast<std::size_t>(ShapeType::Mesh)]}};
 
 template <typename ShapeVariant>
 void read_shape(Object& o, ShapeVariant& out, bool cylinders_allowed) {
-  ShapeKind kind = ShapeKind::Box;
-  const bool known =
-      cylinders_allowed
-          ? o.enumeration(
-                "type", kind,
-                {{"box", ShapeKind::Box}, {"cylinder", ShapeKind::Cylinder}, {"mesh", ShapeKind::Mesh}})
-          : o.enumeration("type", kind, {{"box", ShapeKind::Box}, {"mesh", ShapeKind::Mesh}});
+  ShapeType kind = ShapeType::Box;
+  const bool known = cylinders_allowed ? o.enumeration("type", kind)
+                                       : o.enumeration<ShapeType>("type", kind, kPlatformShapeNames);
   if (!known) {
     // Without a type the other fields cannot be judged; mark them known so they are not reported.
     for (const char* key :
@@ -420,9 +419,9 @@ void read_shape(Object& o, ShapeVariant& out, bool cylinders_allowed) {
     }
     return;
   }
-  if (kind == ShapeKind::Box) {
+  if (kind == ShapeType::Box) {
     out = read_box(o);
-  } else if (kind == ShapeKind::Mesh) {
+  } else if (kind == ShapeType::Mesh) {
     out = read_mesh_shape(o);
   } else if constexpr (std::is_same_v<ShapeVariant, Shape>) {
     out = read_cylinder(o);
@@ -496,7 +495,7 @@ void read_cell(Object& root, Cell& c) {
     o.string("coupling_group", p.coupling_group, Need::Optional);
     o.objects("drives", Need::Required, [&](Object& d) {
       Drive drive;
-      d.enumeration("target", drive.target, {{"base", Drive::Target::Base}, {"crane", Drive::Target::Crane}});
+      d.enumeration("target", drive.target);
       d.string("target_id", drive.id);
       d.number("origin", drive.origin);
       d.number("direction", drive.direction);
@@ -580,11 +579,7 @@ void read_cell(Object& root, Cell& c) {
 
   root.object("analysis", Need::Optional, [&](Object& o) {
     auto& a = c.analysis;
-    o.enumeration("cable_model", a.cable_model,
-                  {{"straight", CableModel::Straight},
-                   {"hefty", CableModel::Hefty},
-                   {"catenary", CableModel::Catenary}},
-                  Need::Optional);
+    o.enumeration("cable_model", a.cable_model, enum_names<CableModel>(), Need::Optional);
     o.number("bound_step", a.bound_step, Need::Optional);
     o.number("bound_tolerance", a.bound_tolerance, Need::Optional);
     o.number("online_step", a.online_step, Need::Optional);
@@ -593,11 +588,7 @@ void read_cell(Object& root, Cell& c) {
     o.number("cable_clearance", a.cable_clearance, Need::Optional);
     o.number("obstacle_clearance", a.obstacle_clearance, Need::Optional);
     o.integer("certification_samples", a.certification_samples, Need::Optional);
-    o.enumeration("energy_mode", a.energy_mode,
-                  {{"absolute", EnergyMode::Absolute},
-                   {"motoring", EnergyMode::Motoring},
-                   {"regenerative", EnergyMode::Regenerative}},
-                  Need::Optional);
+    o.enumeration("energy_mode", a.energy_mode, enum_names<EnergyMode>(), Need::Optional);
   });
 }
 
@@ -733,13 +724,13 @@ ordered_json range_json(const Range& r, bool angle) {
 }
 
 ordered_json box_json(const BoxShape& b) {
-  return ordered_json{{"type", "box"},
+  return ordered_json{{"type", name_of(ShapeType::Box)},
                       {"center", numbers(b.center)},
                       {"size", numbers(b.size)},
                       {"rotation", degrees(b.rotation)}};
 }
 ordered_json mesh_json(const MeshShape& m) {
-  return ordered_json{{"type", "mesh"},
+  return ordered_json{{"type", name_of(ShapeType::Mesh)},
                       {"path", m.path},
                       {"translation", numbers(m.translation)},
                       {"rotation", degrees(m.rotation)},
@@ -749,7 +740,7 @@ ordered_json shape_json(const Shape& s) {
   if (const auto* box = std::get_if<BoxShape>(&s)) return box_json(*box);
   if (const auto* mesh = std::get_if<MeshShape>(&s)) return mesh_json(*mesh);
   const auto& c = std::get<CylinderShape>(s);
-  return ordered_json{{"type", "cylinder"},
+  return ordered_json{{"type", name_of(ShapeType::Cylinder)},
                       {"center", numbers(c.center)},
                       {"radius", c.radius},
                       {"height", c.height},
@@ -805,7 +796,7 @@ ordered_json to_ordered_json(const Cell& c) {
   for (const auto& p : c.parameters) {
     ordered_json drives = ordered_json::array();
     for (const auto& d : p.drives) {
-      drives.push_back(ordered_json{{"target", d.target == Drive::Target::Base ? "base" : "crane"},
+      drives.push_back(ordered_json{{"target", name_of(d.target)},
                                     {"target_id", d.id},
                                     {"origin", d.origin},
                                     {"direction", d.direction}});
