@@ -1,6 +1,7 @@
 #include "cablecell/compute/cell_geometry.hpp"
 
 #include "cablecell/compute/rotation.hpp"
+#include "cablecell/model/drive_rule.hpp"
 
 #include <map>
 #include <stdexcept>
@@ -19,12 +20,6 @@ CellGeometry::CellGeometry(const model::Cell& cell) {
     fail("the cell has " + std::to_string(p) + " parameters (at most " + std::to_string(kMaxParameters) +
          ")");
 
-  // Which parameter (and how) moves each base and crane.
-  struct Driver {
-    int parameter = -1;
-    double origin = 0, direction = 0;
-  };
-  std::map<std::string, Driver, std::less<>> base_driver, crane_driver;
   lower_.resize(p);
   upper_.resize(p);
   std::map<std::string, std::vector<int>, std::less<>> groups;
@@ -37,10 +32,6 @@ CellGeometry::CellGeometry(const model::Cell& cell) {
       groups_.push_back({static_cast<int>(k)});
     } else {
       groups[param.coupling_group].push_back(static_cast<int>(k));
-    }
-    for (const auto& drive : param.drives) {
-      auto& table = drive.target == model::Drive::Target::Base ? base_driver : crane_driver;
-      table[drive.id] = Driver{static_cast<int>(k), drive.origin, drive.direction};
     }
   }
   for (auto& [name, members] : groups) groups_.push_back(members);
@@ -60,23 +51,10 @@ CellGeometry::CellGeometry(const model::Cell& cell) {
     const auto* crane = cell.find_crane(base->crane);
     if (crane == nullptr) fail("base " + base->id + ": unknown crane " + base->crane);
 
-    const Vec3 along = crane->bridge_direction.normalized();
-    const Vec3 rail = crane->rail_direction.normalized();
-    const Vec3 up = Vec3::UnitZ();
     // A = bridge_origin + p·rail + s·along + offset (bridge frame), with p and s affine in r.
-    double s0 = base->position;
-    double p0 = crane->rail_position;
-    Vec3 origin =
-        crane->bridge_origin + exit->offset.x() * along + exit->offset.y() * rail + exit->offset.z() * up;
-    if (const auto it = base_driver.find(base->id); it != base_driver.end()) {
-      s0 = it->second.origin;
-      derivative_[static_cast<std::size_t>(it->second.parameter)].col(i) += it->second.direction * along;
-    }
-    if (const auto it = crane_driver.find(crane->id); it != crane_driver.end()) {
-      p0 = it->second.origin;
-      derivative_[static_cast<std::size_t>(it->second.parameter)].col(i) += it->second.direction * rail;
-    }
-    exit_origin_.col(i) = origin + s0 * along + p0 * rail;
+    const model::ExitPointMotion motion = model::exit_point_motion(cell, *base, *exit);
+    exit_origin_.col(i) = motion.at_zero;
+    for (std::size_t k = 0; k < motion.rate.size(); ++k) derivative_[k].col(i) = motion.rate[k];
     anchors_.col(i) = anchor->position;
     cables_.push_back(CableProperties{type->young_modulus, type->area, type->weight_per_length,
                                       type->diameter, type->tension_min, type->tension_max});
@@ -88,11 +66,7 @@ CellGeometry::CellGeometry(const model::Cell& cell) {
 
 CablePoints CellGeometry::exit_points(const ParameterVector& r) const {
   const auto p = static_cast<Eigen::Index>(derivative_.size());
-  // A shorter r would silently leave parameters at zero, a longer one ignore some.
-  if (r.size() != p) {
-    throw std::invalid_argument("exit points: r has " + std::to_string(r.size()) + " values, the cell has " +
-                                std::to_string(p) + " parameters");
-  }
+  model::require_parameter_count(static_cast<std::size_t>(r.size()), static_cast<std::size_t>(p));
   CablePoints a = exit_origin_;
   for (Eigen::Index k = 0; k < p; ++k) a.noalias() += r[k] * derivative_[static_cast<std::size_t>(k)];
   return a;

@@ -1,5 +1,6 @@
 #include "cablecell/model/validation.hpp"
 
+#include "cablecell/model/drive_rule.hpp"
 #include "cablecell/model/units.hpp"
 
 #include "cablecell/model/mesh.hpp"
@@ -524,7 +525,7 @@ void check_parameters(Checker& check, const Cell& cell) {
       constexpr double slack = 1e-9;
       for (const auto& [field, r] :
            {std::pair<const char*, double>{"/lower", p.lower}, {"/upper", p.upper}}) {
-        const double coordinate = drive.origin + drive.direction * r;
+        const double coordinate = drive_coordinate(drive, r);
         if (coordinate < stop_min - slack || coordinate > stop_max + slack) {
           check.add(pointer + field, number_text(r),
                     "moves " + drive.id + " to " + number_text(coordinate) + " m, outside " + interval +
@@ -691,9 +692,7 @@ void check_exit_point_heights(Checker& check, const Cell& cell) {
       double lowest = INFINITY;
       for (double s : {b.travel_min, b.travel_max, b.position}) {
         for (double rail : {crane->rail_min, crane->rail_max, crane->rail_position}) {
-          const double z = crane->bridge_origin.z() + rail * crane->rail_direction.z() +
-                           (s + offset.x()) * crane->bridge_direction.z() +
-                           offset.y() * crane->rail_direction.z() + offset.z();
+          const double z = bridge_point(*crane, s, rail, offset).z();
           lowest = std::min(lowest, z);
         }
       }

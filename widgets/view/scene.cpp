@@ -1,6 +1,7 @@
 #include "widgets/view/scene.hpp"
 
 #include "cablecell/compute/rotation.hpp"
+#include "cablecell/model/drive_rule.hpp"
 
 #include <vtkActor.h>
 #include <vtkAlgorithmOutput.h>
@@ -50,18 +51,16 @@ constexpr double kExitPointRadius = 0.09;
 constexpr double kAnchorRadius = 0.07;
 constexpr double kDeg = 180.0 / std::numbers::pi;
 
-std::optional<double> driven_value(const model::Cell& cell, model::Drive::Target target,
-                                   const std::string& id, const compute::ParameterVector& r) {
+// The scene may hold an r from before an edit added or removed parameters: the missing values
+// are the parameters' initial ones, extra values are dropped.
+std::vector<double> full_r(const model::Cell& cell, const compute::ParameterVector& r) {
+  std::vector<double> out;
+  out.reserve(cell.parameters.size());
   for (std::size_t k = 0; k < cell.parameters.size(); ++k) {
-    for (const auto& drive : cell.parameters[k].drives) {
-      if (drive.target == target && drive.id == id) {
-        const double value = static_cast<Eigen::Index>(k) < r.size() ? r[static_cast<Eigen::Index>(k)]
-                                                                     : cell.parameters[k].initial;
-        return drive.origin + drive.direction * value;
-      }
-    }
+    const auto K = static_cast<Eigen::Index>(k);
+    out.push_back(K < r.size() ? r[K] : cell.parameters[k].initial);
   }
-  return std::nullopt;
+  return out;
 }
 
 vtkSmartPointer<vtkActor> actor_for(vtkAlgorithmOutput* port) {
@@ -172,39 +171,31 @@ vtkSmartPointer<vtkActor> mesh_actor(const std::filesystem::path& file) {
 }  // namespace
 
 double crane_rail_position(const model::Cell& cell, std::size_t crane, const compute::ParameterVector& r) {
-  const auto& c = cell.cranes[crane];
-  return driven_value(cell, model::Drive::Target::Crane, c.id, r).value_or(c.rail_position);
+  return model::crane_rail_position(cell, cell.cranes[crane], full_r(cell, r));
 }
 
 double base_bridge_position(const model::Cell& cell, std::size_t base, const compute::ParameterVector& r) {
-  const auto& b = cell.bases[base];
-  return driven_value(cell, model::Drive::Target::Base, b.id, r).value_or(b.position);
+  return model::base_bridge_position(cell, cell.bases[base], full_r(cell, r));
 }
 
 Vec3 bridge_start(const model::Cell& cell, std::size_t crane, const compute::ParameterVector& r) {
-  const auto& c = cell.cranes[crane];
-  return c.bridge_origin + crane_rail_position(cell, crane, r) * c.rail_direction;
+  return model::bridge_start(cell.cranes[crane], crane_rail_position(cell, crane, r));
 }
 
+// A cell being edited may still name a crane that is gone: its base is then not drawn, and its
+// exit points sit at their offsets from the origin so their cables still show.
 Vec3 base_reference_point(const model::Cell& cell, std::size_t base, const compute::ParameterVector& r) {
   const auto& b = cell.bases[base];
-  for (std::size_t k = 0; k < cell.cranes.size(); ++k) {
-    if (cell.cranes[k].id == b.crane) {
-      return bridge_start(cell, k, r) + base_bridge_position(cell, base, r) * cell.cranes[k].bridge_direction;
-    }
-  }
-  return Vec3::Zero();
+  if (cell.find_crane(b.crane) == nullptr) return Vec3::Zero();
+  return model::base_reference_point(cell, b, full_r(cell, r));
 }
 
 Vec3 exit_point_world(const model::Cell& cell, std::size_t base, std::size_t exit_point,
                       const compute::ParameterVector& r) {
   const auto& b = cell.bases[base];
-  const model::Crane* crane = cell.find_crane(b.crane);
-  const Vec3 along = crane ? crane->bridge_direction : Vec3::UnitX();
-  const Vec3 across = crane ? crane->rail_direction : Vec3::UnitY();
-  const Vec3& offset = b.exit_points[exit_point].offset;
-  return base_reference_point(cell, base, r) + offset.x() * along + offset.y() * across +
-         offset.z() * Vec3::UnitZ();
+  const auto& e = b.exit_points[exit_point];
+  if (cell.find_crane(b.crane) == nullptr) return e.offset;
+  return model::exit_point_position(cell, b, e, full_r(cell, r));
 }
 
 Vec3 anchor_world(const model::Anchor& anchor, const compute::Pose& pose) {
@@ -684,17 +675,17 @@ std::optional<std::pair<Vec3, Vec3>> CellScene::driveLine(const model::Drive& dr
     if (!base) return std::nullopt;
     for (std::size_t c = 0; c < cell_.cranes.size(); ++c) {
       if (cell_.cranes[c].id == base->crane)
-        return std::pair{bridge_start(cell_, c, r_), cell_.cranes[c].bridge_direction};
+        return std::pair{bridge_start(cell_, c, r_), model::bridge_axis(cell_.cranes[c])};
     }
     return std::nullopt;
   }
   const model::Crane* crane = cell_.find_crane(drive.id);
   if (!crane) return std::nullopt;
-  return std::pair{crane->bridge_origin, crane->rail_direction};
+  return std::pair{crane->bridge_origin, model::rail_axis(*crane)};
 }
 
 Vec3 CellScene::overlayPoint(const model::Drive& drive, const std::pair<Vec3, Vec3>& line, double value) {
-  return line.first + (drive.origin + drive.direction * value) * line.second + Vec3(0, 0, kBoundsLift);
+  return line.first + model::drive_coordinate(drive, value) * line.second + Vec3(0, 0, kBoundsLift);
 }
 
 void CellScene::buildBounds() {

@@ -32,8 +32,9 @@
 
 namespace cablecell::widgets {
 
-// Where the moving parts are for a configuration r (the same rules as compute::CellGeometry:
-// a parameter's drive sets a base's s or a crane's p; otherwise the fixed value).
+// Where the moving parts are for a configuration r, by model/drive_rule.hpp (the rule
+// compute::CellGeometry places exit points by). Values missing from r are the parameters'
+// initial ones.
 double crane_rail_position(const model::Cell& cell, std::size_t crane, const compute::ParameterVector& r);
 double base_bridge_position(const model::Cell& cell, std::size_t base, const compute::ParameterVector& r);
 model::Vec3 bridge_start(const model::Cell& cell, std::size_t crane, const compute::ParameterVector& r);
