@@ -1,6 +1,7 @@
 #include "cablecell/model/validation.hpp"
 
 #include "cablecell/model/drive_rule.hpp"
+#include "cablecell/model/field_table.hpp"
 #include "cablecell/model/units.hpp"
 
 #include "cablecell/model/mesh.hpp"
@@ -144,11 +145,13 @@ class Checker {
 
   // The 3x3 inertia about the centre of mass must be symmetric positive definite.
   void inertia(const std::string& pointer, const Mat3& m) {
+    // The table limits the diagonal the editor offers; every entry has the same bound.
+    const double max = field_spec(FieldGroup::Platform, "inertia.xx").limits.max;
     bool ok = true;
     for (int r = 0; r < 3; ++r) {
       for (int c = 0; c < 3; ++c) {
         ok = bounded(pointer + index(static_cast<std::size_t>(r)) + index(static_cast<std::size_t>(c)),
-                     m(r, c), kMaxInertia, "an inertia in kg m²") &&
+                     m(r, c), max, "an inertia in kg m²") &&
              ok;
       }
     }
@@ -539,7 +542,8 @@ void check_parameters(Checker& check, const Cell& cell) {
 void check_platform(Checker& check, const Cell& cell, const std::filesystem::path& base_dir) {
   const auto& p = cell.platform;
   check.id("/platform/id", p.id);
-  if (check.positive("/platform/mass", p.mass, "a mass in kg") && p.mass > kMaxMass) {
+  if (check.positive("/platform/mass", p.mass, "a mass in kg") &&
+      p.mass > field_spec(FieldGroup::Platform, "mass").limits.max) {
     check.add("/platform/mass", number_text(p.mass), "must be at most 1e7 kg (a mass in kg, not g)");
   }
   check.coordinates("/platform/center_of_mass", p.center_of_mass);
@@ -562,19 +566,25 @@ void check_cables(Checker& check, const Cell& cell) {
     const auto& t = cell.cable_types[k];
     const std::string pointer = "/cable_types" + index(k);
     check.id(pointer + "/id", t.id);
-    if (check.positive(pointer + "/young_modulus", t.young_modulus, "Young's modulus in Pa"))
-      check.bounded(pointer + "/young_modulus", t.young_modulus, kMaxYoungModulus, "Young's modulus in Pa");
+    const auto max = [](const char* key) { return field_spec(FieldGroup::CableType, key).limits.max; };
+    if (check.positive(pointer + "/young_modulus", t.young_modulus, "Young's modulus in Pa")) {
+      check.bounded(pointer + "/young_modulus", t.young_modulus, max("young_modulus"),
+                    "Young's modulus in Pa");
+    }
     if (check.positive(pointer + "/area", t.area, "a cross-section in m²"))
-      check.bounded(pointer + "/area", t.area, kMaxCableArea, "a cross-section in m²");
+      check.bounded(pointer + "/area", t.area, max("area"), "a cross-section in m²");
     if (check.positive(pointer + "/weight_per_length", t.weight_per_length, "a weight per length in N/m")) {
-      check.bounded(pointer + "/weight_per_length", t.weight_per_length, kMaxWeightPerLength,
+      check.bounded(pointer + "/weight_per_length", t.weight_per_length, max("weight_per_length"),
                     "a weight per length in N/m");
     }
     check.length(pointer + "/diameter", t.diameter);
-    const bool low = check.non_negative(pointer + "/tension_min", t.tension_min, "a tension in N") &&
-                     check.bounded(pointer + "/tension_min", t.tension_min, kMaxTension, "a tension in N");
-    const bool high = check.positive(pointer + "/tension_max", t.tension_max, "a tension in N") &&
-                      check.bounded(pointer + "/tension_max", t.tension_max, kMaxTension, "a tension in N");
+    // The minimum's limit is exclusive only because it must stay below the maximum's.
+    const bool low =
+        check.non_negative(pointer + "/tension_min", t.tension_min, "a tension in N") &&
+        check.bounded(pointer + "/tension_min", t.tension_min, max("tension_min"), "a tension in N");
+    const bool high =
+        check.positive(pointer + "/tension_max", t.tension_max, "a tension in N") &&
+        check.bounded(pointer + "/tension_max", t.tension_max, max("tension_max"), "a tension in N");
     if (low && high && t.tension_min >= t.tension_max) {
       check.add(pointer + "/tension_min", number_text(t.tension_min),
                 "must be < tension_max (" + number_text(t.tension_max) + " N)");
@@ -741,13 +751,15 @@ void check_analysis(Checker& check, const Cell& cell) {
     if (check.length(pointer, v) && v < min)
       check.add(pointer, number_text(v), "must be at least " + number_text(min) + " m: " + why);
   };
-  at_least("/analysis/bound_step", a.bound_step, kMinBoundStep,
+  const auto limits = [](const char* key) { return field_spec(FieldGroup::Analysis, key).limits; };
+  const double min_bound_step = limits("bound_step").min;
+  at_least("/analysis/bound_step", a.bound_step, min_bound_step,
            "a finer step is below what any drive can position");
-  at_least("/analysis/bound_tolerance", a.bound_tolerance, kMinBoundTolerance,
+  at_least("/analysis/bound_tolerance", a.bound_tolerance, limits("bound_tolerance").min,
            "a finer tolerance is below what any drive can position");
-  at_least("/analysis/online_step", a.online_step, kMinOnlineStep,
+  at_least("/analysis/online_step", a.online_step, limits("online_step").min,
            "a finer step is below what any drive can position");
-  if (std::isfinite(a.bound_step) && a.bound_step >= kMinBoundStep) {
+  if (std::isfinite(a.bound_step) && a.bound_step >= min_bound_step) {
     for (std::size_t k = 0; k < cell.parameters.size(); ++k) {
       const auto& p = cell.parameters[k];
       const double steps = (p.upper - p.lower) / a.bound_step;
@@ -760,16 +772,18 @@ void check_analysis(Checker& check, const Cell& cell) {
       }
     }
   }
-  if (a.online_iterations < 1)
+  if (!limits("online_iterations").admits(a.online_iterations))
     check.add("/analysis/online_iterations", std::to_string(a.online_iterations), "must be >= 1");
-  if (a.offline_max_evaluations < 1) {
+  if (!limits("offline_max_evaluations").admits(a.offline_max_evaluations)) {
     check.add("/analysis/offline_max_evaluations", std::to_string(a.offline_max_evaluations), "must be >= 1");
   }
   check.length("/analysis/cable_clearance", a.cable_clearance, true);
   check.length("/analysis/obstacle_clearance", a.obstacle_clearance, true);
-  if (a.certification_samples < 0 || a.certification_samples > kMaxCertificationSamples) {
+  const FieldLimits certification = limits("certification_samples");
+  if (!certification.admits(a.certification_samples)) {
     check.add("/analysis/certification_samples", std::to_string(a.certification_samples),
-              "must be 0 to " + std::to_string(kMaxCertificationSamples) +
+              "must be " + std::to_string(static_cast<int>(certification.min)) + " to " +
+                  std::to_string(static_cast<int>(certification.max)) +
                   " (each sample checks the whole performance set at every step of the box's bisection)");
   }
 }

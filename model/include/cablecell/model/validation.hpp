@@ -13,34 +13,6 @@
 
 namespace cablecell::model {
 
-// Limits every cell must respect, besides the counts in limits.hpp. They catch typos (a length
-// in mm, a mass in g) before they reach an optimiser.
-inline constexpr double kMaxPerformanceCases = 5e7;
-inline constexpr double kMaxLength = 1e4;  // m, any length or coordinate
-inline constexpr double kMaxMass = 1e7;    // kg
-inline constexpr std::size_t kMaxIdLength = 64;
-// Magnitudes far beyond any crane hall, small enough that every product the analysis forms
-// (mass times acceleration, inertia times ω², tension sums) stays finite.
-inline constexpr double kMaxTension = 1e9;          // N
-inline constexpr double kMaxYoungModulus = 1e13;    // Pa (steel: 2e11)
-inline constexpr double kMaxCableArea = 1.0;        // m²
-inline constexpr double kMaxWeightPerLength = 1e6;  // N/m
-inline constexpr double kMaxInertia = 1e10;         // kg m², any entry
-inline constexpr double kMaxAcceleration = 1e3;     // m/s² and rad/s²
-inline constexpr double kMaxAngularVelocity = 1e2;  // rad/s
-inline constexpr double kMaxForce = 1e9;            // N, external force
-inline constexpr double kMaxMoment = 1e10;          // N m, external moment
-// The bound search walks each parameter's range in steps and then bisects to the tolerance:
-// steps below these are finer than any drive positions, and a range of more than
-// kMaxBoundSteps steps would take hours of feasibility checks.
-inline constexpr double kMinBoundStep = 1e-4;       // m
-inline constexpr double kMinBoundTolerance = 1e-7;  // m
-inline constexpr double kMinOnlineStep = 1e-6;      // m per sample
-inline constexpr double kMaxBoundSteps = 1e4;
-// Each certification sample is one check of the whole performance set (about 1 ms on the paper
-// cell), made again at every step of the box's bisection.
-inline constexpr int kMaxCertificationSamples = 10000;
-
 // Every problem of the cell, with JSON pointers as the file format would name them.
 // `base_dir` resolves relative mesh paths; mesh files are checked for readability.
 // Ids must be 1 to kMaxIdLength ASCII letters, digits, '.', '_' or '-' (starting with a letter or
