@@ -1,5 +1,7 @@
 #include "widgets/document/properties.hpp"
 
+#include "cablecell/model/field_table.hpp"
+#include "cablecell/model/names.hpp"
 #include "cablecell/model/units.hpp"
 
 #include <cmath>
@@ -11,16 +13,7 @@ namespace cablecell::widgets {
 namespace {
 
 using model::Cell;
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-struct Limits {
-  double min = -kInf;
-  double max = kInf;
-  bool min_exclusive = false;
-};
-constexpr Limits kAny{};
-constexpr Limits kPositive{0.0, kInf, true};
-constexpr Limits kNonNegative{0.0, kInf, false};
+using model::FieldGroup;
 
 struct Field {
   PropertyInfo info;
@@ -32,88 +25,90 @@ using Fields = std::vector<Field>;
 template <class T>
 using Accessor = std::function<T&(Cell&)>;
 
-PropertyInfo make_info(QString key, QString label, PropertyType type, QString unit, QString pointer,
-                       Limits limits = kAny) {
+QString utf8(const std::string& text) {
+  return QString::fromUtf8(text.data(), static_cast<qsizetype>(text.size()));
+}
+
+PropertyType property_type(model::FieldType type) {
+  switch (type) {
+    case model::FieldType::Real:
+      return PropertyType::Number;
+    case model::FieldType::Integer:
+      return PropertyType::Integer;
+    case model::FieldType::Text:
+      return PropertyType::Text;
+    case model::FieldType::Choice:
+      return PropertyType::Choice;
+    case model::FieldType::Bool:
+      return PropertyType::Bool;
+  }
+  return PropertyType::Text;
+}
+
+// The field as model/field_table.hpp describes it, for the element at `index` (and `sub`).
+PropertyInfo info_of(FieldGroup group, std::string_view key, std::size_t index = 0, std::size_t sub = 0) {
+  const model::FieldSpec& spec = model::field_spec(group, key);
   PropertyInfo info;
-  info.key = std::move(key);
-  info.label = std::move(label);
-  info.type = type;
-  info.unit = std::move(unit);
-  info.pointer = std::move(pointer);
-  info.min = limits.min;
-  info.max = limits.max;
-  info.min_exclusive = limits.min_exclusive;
+  info.key = QString::fromStdString(spec.key);
+  info.label = utf8(spec.label);
+  info.type = property_type(spec.type);
+  info.unit = utf8(spec.unit);
+  info.degrees = spec.degrees;
+  info.min = spec.limits.min;
+  info.max = spec.limits.max;
+  info.min_exclusive = spec.limits.min_exclusive;
+  info.max_exclusive = spec.limits.max_exclusive;
+  for (const auto& choice : spec.choices) info.choices << utf8(choice);
+  info.pointer = QString::fromStdString(model::field_pointer(spec, index, sub));
   return info;
 }
 
-void number(Fields& out, QString key, QString label, QString unit, QString pointer, Accessor<double> at,
-            Limits limits = kAny) {
-  out.push_back({make_info(std::move(key), std::move(label), PropertyType::Number, std::move(unit),
-                           std::move(pointer), limits),
-                 [at](Cell& c) { return QVariant(at(c)); },
+void number(Fields& out, PropertyInfo info, Accessor<double> at) {
+  out.push_back({std::move(info), [at](Cell& c) { return QVariant(at(c)); },
                  [at](Cell& c, const QVariant& v) { at(c) = v.toDouble(); }});
 }
 
-void angle(Fields& out, QString key, QString label, QString pointer, Accessor<double> at,
-           Limits limits = kAny) {
-  number(out, std::move(key), std::move(label), QStringLiteral("°"), std::move(pointer), std::move(at),
-         limits);
-  out.back().info.degrees = true;
+void integer(Fields& out, PropertyInfo info, Accessor<int> at) {
+  out.push_back({std::move(info), [at](Cell& c) { return QVariant(at(c)); },
+                 [at](Cell& c, const QVariant& v) { at(c) = v.toInt(); }});
 }
 
-void integer(Fields& out, QString key, QString label, QString pointer, Accessor<int> at, Limits limits) {
-  out.push_back(
-      {make_info(std::move(key), std::move(label), PropertyType::Integer, {}, std::move(pointer), limits),
-       [at](Cell& c) { return QVariant(at(c)); }, [at](Cell& c, const QVariant& v) { at(c) = v.toInt(); }});
-}
-
-void text(Fields& out, QString key, QString label, QString pointer, Accessor<std::string> at) {
-  out.push_back({make_info(std::move(key), std::move(label), PropertyType::Text, {}, std::move(pointer)),
-                 [at](Cell& c) { return QVariant(QString::fromStdString(at(c))); },
+void text(Fields& out, PropertyInfo info, Accessor<std::string> at) {
+  out.push_back({std::move(info), [at](Cell& c) { return QVariant(QString::fromStdString(at(c))); },
                  [at](Cell& c, const QVariant& v) { at(c) = v.toString().toStdString(); }});
 }
 
-void choice(Fields& out, QString key, QString label, QString pointer, QStringList choices,
-            Accessor<std::string> at) {
-  PropertyInfo info =
-      make_info(std::move(key), std::move(label), PropertyType::Choice, {}, std::move(pointer));
+// A choice among ids of the cell.
+void choice(Fields& out, PropertyInfo info, QStringList choices, Accessor<std::string> at) {
   info.choices = std::move(choices);
-  out.push_back({info, [at](Cell& c) { return QVariant(QString::fromStdString(at(c))); },
-                 [at](Cell& c, const QVariant& v) { at(c) = v.toString().toStdString(); }});
+  text(out, std::move(info), std::move(at));
 }
 
-// An enum shown as a choice of words.
+// An enum shown as a choice of its names (model/names.hpp).
 template <class E>
-void enum_choice(Fields& out, QString key, QString label, QString pointer, QStringList words,
-                 Accessor<E> at) {
-  PropertyInfo info =
-      make_info(std::move(key), std::move(label), PropertyType::Choice, {}, std::move(pointer));
-  info.choices = words;
-  out.push_back({info, [at, words](Cell& c) { return QVariant(words.value(static_cast<int>(at(c)))); },
-                 [at, words](Cell& c, const QVariant& v) {
-                   const auto index = words.indexOf(v.toString());
-                   if (index >= 0) at(c) = static_cast<E>(index);
+void enum_choice(Fields& out, PropertyInfo info, Accessor<E> at) {
+  out.push_back({std::move(info),
+                 [at](Cell& c) {
+                   const std::string_view name = model::name_of(at(c));
+                   return QVariant(QString::fromUtf8(name.data(), static_cast<qsizetype>(name.size())));
+                 },
+                 [at](Cell& c, const QVariant& v) {
+                   if (const auto value = model::value_of<E>(v.toString().toStdString())) at(c) = *value;
                  }});
 }
 
-void boolean(Fields& out, QString key, QString label, QString pointer, Accessor<bool> at) {
-  out.push_back({make_info(std::move(key), std::move(label), PropertyType::Bool, {}, std::move(pointer)),
-                 [at](Cell& c) { return QVariant(at(c)); },
+void boolean(Fields& out, PropertyInfo info, Accessor<bool> at) {
+  out.push_back({std::move(info), [at](Cell& c) { return QVariant(at(c)); },
                  [at](Cell& c, const QVariant& v) { at(c) = v.toBool(); }});
 }
 
-void vec3(Fields& out, const QString& key, const QString& label, const QString& unit, const QString& pointer,
-          Accessor<model::Vec3> at, Limits limits = kAny, bool degrees = false) {
+// The three fields "key.x", "key.y", "key.z" of a vector.
+void vec3(Fields& out, FieldGroup group, const std::string& key, std::size_t index, Accessor<model::Vec3> at,
+          std::size_t sub = 0) {
   static const char* const axes[3] = {"x", "y", "z"};
   for (int k = 0; k < 3; ++k) {
-    const QString axis = QString::fromLatin1(axes[k]);
-    auto component = [at, k](Cell& c) -> double& { return at(c)[k]; };
-    if (degrees) {
-      angle(out, key + "." + axis, label + " " + axis, pointer + "/" + QString::number(k), component, limits);
-    } else {
-      number(out, key + "." + axis, label + " " + axis, unit, pointer + "/" + QString::number(k), component,
-             limits);
-    }
+    number(out, info_of(group, key + "." + axes[k], index, sub),
+           [at, k](Cell& c) -> double& { return at(c)[k]; });
   }
 }
 
@@ -141,21 +136,11 @@ QStringList ids_of(const auto& items) {
   return out;
 }
 
-void range_fields(Fields& out, const QString& key, const QString& label, const QString& unit, bool degrees,
-                  Accessor<model::Range> at) {
-  const QString pointer = "/performance/" + key;
-  auto min = [at](Cell& c) -> double& { return at(c).min; };
-  auto max = [at](Cell& c) -> double& { return at(c).max; };
-  if (degrees) {
-    angle(out, key + ".min", label + " min", pointer + "/min", min);
-    angle(out, key + ".max", label + " max", pointer + "/max", max);
-  } else {
-    number(out, key + ".min", label + " min", unit, pointer + "/min", min);
-    number(out, key + ".max", label + " max", unit, pointer + "/max", max);
-  }
-  integer(
-      out, key + ".samples", label + " samples", pointer + "/samples",
-      [at](Cell& c) -> int& { return at(c).samples; }, Limits{1.0, 1000.0, false});
+void range_fields(Fields& out, const std::string& key, Accessor<model::Range> at) {
+  number(out, info_of(FieldGroup::Performance, key + ".min"), [at](Cell& c) -> double& { return at(c).min; });
+  number(out, info_of(FieldGroup::Performance, key + ".max"), [at](Cell& c) -> double& { return at(c).max; });
+  integer(out, info_of(FieldGroup::Performance, key + ".samples"),
+          [at](Cell& c) -> int& { return at(c).samples; });
 }
 
 Fields fields_of(const Cell& cell, const ElementRef& ref) {
@@ -164,66 +149,50 @@ Fields fields_of(const Cell& cell, const ElementRef& ref) {
     case ElementKind::None:
       break;
     case ElementKind::Cell:
-      text(f, "name", "Name", "/name", [](Cell& c) -> std::string& { return c.name; });
-      text(f, "description", "Description", "/description",
+      text(f, info_of(FieldGroup::Cell, "name"), [](Cell& c) -> std::string& { return c.name; });
+      text(f, info_of(FieldGroup::Cell, "description"),
            [](Cell& c) -> std::string& { return c.description; });
       break;
     case ElementKind::Building:
-      vec3(f, "min_corner", "Min corner", "m", "/building/min_corner",
+      vec3(f, FieldGroup::Building, "min_corner", 0,
            [](Cell& c) -> model::Vec3& { return c.building.min_corner; });
-      vec3(
-          f, "size", "Size", "m", "/building/size", [](Cell& c) -> model::Vec3& { return c.building.size; },
-          kPositive);
+      vec3(f, FieldGroup::Building, "size", 0, [](Cell& c) -> model::Vec3& { return c.building.size; });
       break;
     case ElementKind::Obstacle: {
       const int i = index_of(cell.building.obstacles, ref.id);
       if (i < 0) break;
       const auto u = static_cast<std::size_t>(i);
-      const QString p = QString("/building/obstacles/%1").arg(i);
       auto obstacle = [u](Cell& c) -> model::Obstacle& { return c.building.obstacles[u]; };
-      text(f, "name", "Name", p + "/name", [obstacle](Cell& c) -> std::string& { return obstacle(c).name; });
       const auto& shape = cell.building.obstacles[u].shape;
       if (std::holds_alternative<model::BoxShape>(shape)) {
+        const FieldGroup g = FieldGroup::BoxObstacle;
         auto box = [obstacle](Cell& c) -> model::BoxShape& {
           return std::get<model::BoxShape>(obstacle(c).shape);
         };
-        vec3(f, "center", "Centre", "m", p + "/shape/center",
-             [box](Cell& c) -> model::Vec3& { return box(c).center; });
-        vec3(
-            f, "size", "Size", "m", p + "/shape/size", [box](Cell& c) -> model::Vec3& { return box(c).size; },
-            kPositive);
-        vec3(
-            f, "rotation", "Rotation", "°", p + "/shape/rotation",
-            [box](Cell& c) -> model::Vec3& { return box(c).rotation; }, kAny, true);
+        text(f, info_of(g, "name", u), [obstacle](Cell& c) -> std::string& { return obstacle(c).name; });
+        vec3(f, g, "center", u, [box](Cell& c) -> model::Vec3& { return box(c).center; });
+        vec3(f, g, "size", u, [box](Cell& c) -> model::Vec3& { return box(c).size; });
+        vec3(f, g, "rotation", u, [box](Cell& c) -> model::Vec3& { return box(c).rotation; });
       } else if (std::holds_alternative<model::CylinderShape>(shape)) {
+        const FieldGroup g = FieldGroup::CylinderObstacle;
         auto cyl = [obstacle](Cell& c) -> model::CylinderShape& {
           return std::get<model::CylinderShape>(obstacle(c).shape);
         };
-        vec3(f, "center", "Centre", "m", p + "/shape/center",
-             [cyl](Cell& c) -> model::Vec3& { return cyl(c).center; });
-        number(
-            f, "radius", "Radius", "m", p + "/shape/radius",
-            [cyl](Cell& c) -> double& { return cyl(c).radius; }, kPositive);
-        number(
-            f, "height", "Height", "m", p + "/shape/height",
-            [cyl](Cell& c) -> double& { return cyl(c).height; }, kPositive);
-        vec3(
-            f, "rotation", "Rotation", "°", p + "/shape/rotation",
-            [cyl](Cell& c) -> model::Vec3& { return cyl(c).rotation; }, kAny, true);
+        text(f, info_of(g, "name", u), [obstacle](Cell& c) -> std::string& { return obstacle(c).name; });
+        vec3(f, g, "center", u, [cyl](Cell& c) -> model::Vec3& { return cyl(c).center; });
+        number(f, info_of(g, "radius", u), [cyl](Cell& c) -> double& { return cyl(c).radius; });
+        number(f, info_of(g, "height", u), [cyl](Cell& c) -> double& { return cyl(c).height; });
+        vec3(f, g, "rotation", u, [cyl](Cell& c) -> model::Vec3& { return cyl(c).rotation; });
       } else {
+        const FieldGroup g = FieldGroup::MeshObstacle;
         auto mesh = [obstacle](Cell& c) -> model::MeshShape& {
           return std::get<model::MeshShape>(obstacle(c).shape);
         };
-        text(f, "path", "Mesh file", p + "/shape/path",
-             [mesh](Cell& c) -> std::string& { return mesh(c).path; });
-        vec3(f, "translation", "Translation", "m", p + "/shape/translation",
-             [mesh](Cell& c) -> model::Vec3& { return mesh(c).translation; });
-        vec3(
-            f, "rotation", "Rotation", "°", p + "/shape/rotation",
-            [mesh](Cell& c) -> model::Vec3& { return mesh(c).rotation; }, kAny, true);
-        number(
-            f, "scale", "Scale", "", p + "/shape/scale", [mesh](Cell& c) -> double& { return mesh(c).scale; },
-            kPositive);
+        text(f, info_of(g, "name", u), [obstacle](Cell& c) -> std::string& { return obstacle(c).name; });
+        text(f, info_of(g, "path", u), [mesh](Cell& c) -> std::string& { return mesh(c).path; });
+        vec3(f, g, "translation", u, [mesh](Cell& c) -> model::Vec3& { return mesh(c).translation; });
+        vec3(f, g, "rotation", u, [mesh](Cell& c) -> model::Vec3& { return mesh(c).rotation; });
+        number(f, info_of(g, "scale", u), [mesh](Cell& c) -> double& { return mesh(c).scale; });
       }
       break;
     }
@@ -231,37 +200,30 @@ Fields fields_of(const Cell& cell, const ElementRef& ref) {
       const int i = index_of(cell.cranes, ref.id);
       if (i < 0) break;
       const auto u = static_cast<std::size_t>(i);
-      const QString p = QString("/cranes/%1").arg(i);
+      const FieldGroup g = FieldGroup::Crane;
       auto crane = [u](Cell& c) -> model::Crane& { return c.cranes[u]; };
-      text(f, "name", "Name", p + "/name", [crane](Cell& c) -> std::string& { return crane(c).name; });
-      vec3(f, "bridge_origin", "Bridge origin", "m", p + "/bridge_origin",
-           [crane](Cell& c) -> model::Vec3& { return crane(c).bridge_origin; });
-      number(
-          f, "bridge_length", "Bridge length", "m", p + "/bridge_length",
-          [crane](Cell& c) -> double& { return crane(c).bridge_length; }, kPositive);
-      number(f, "rail_position", "Rail position", "m", p + "/rail_position",
+      text(f, info_of(g, "name", u), [crane](Cell& c) -> std::string& { return crane(c).name; });
+      vec3(f, g, "bridge_origin", u, [crane](Cell& c) -> model::Vec3& { return crane(c).bridge_origin; });
+      number(f, info_of(g, "bridge_length", u),
+             [crane](Cell& c) -> double& { return crane(c).bridge_length; });
+      number(f, info_of(g, "rail_position", u),
              [crane](Cell& c) -> double& { return crane(c).rail_position; });
-      number(f, "rail_min", "Rail min", "m", p + "/rail_min",
-             [crane](Cell& c) -> double& { return crane(c).rail_min; });
-      number(f, "rail_max", "Rail max", "m", p + "/rail_max",
-             [crane](Cell& c) -> double& { return crane(c).rail_max; });
+      number(f, info_of(g, "rail_min", u), [crane](Cell& c) -> double& { return crane(c).rail_min; });
+      number(f, info_of(g, "rail_max", u), [crane](Cell& c) -> double& { return crane(c).rail_max; });
       break;
     }
     case ElementKind::Base: {
       const int i = index_of(cell.bases, ref.id);
       if (i < 0) break;
       const auto u = static_cast<std::size_t>(i);
-      const QString p = QString("/bases/%1").arg(i);
+      const FieldGroup g = FieldGroup::Base;
       auto base = [u](Cell& c) -> model::MobileBase& { return c.bases[u]; };
-      text(f, "name", "Name", p + "/name", [base](Cell& c) -> std::string& { return base(c).name; });
-      choice(f, "crane", "Crane", p + "/crane", ids_of(cell.cranes),
+      text(f, info_of(g, "name", u), [base](Cell& c) -> std::string& { return base(c).name; });
+      choice(f, info_of(g, "crane", u), ids_of(cell.cranes),
              [base](Cell& c) -> std::string& { return base(c).crane; });
-      number(f, "position", "Position s", "m", p + "/position",
-             [base](Cell& c) -> double& { return base(c).position; });
-      number(f, "travel_min", "Travel min", "m", p + "/travel_min",
-             [base](Cell& c) -> double& { return base(c).travel_min; });
-      number(f, "travel_max", "Travel max", "m", p + "/travel_max",
-             [base](Cell& c) -> double& { return base(c).travel_max; });
+      number(f, info_of(g, "position", u), [base](Cell& c) -> double& { return base(c).position; });
+      number(f, info_of(g, "travel_min", u), [base](Cell& c) -> double& { return base(c).travel_min; });
+      number(f, info_of(g, "travel_max", u), [base](Cell& c) -> double& { return base(c).travel_max; });
       break;
     }
     case ElementKind::ExitPoint: {
@@ -269,50 +231,42 @@ Fields fields_of(const Cell& cell, const ElementRef& ref) {
       if (b < 0) break;
       const auto ub = static_cast<std::size_t>(b);
       const auto ue = static_cast<std::size_t>(e);
-      vec3(f, "offset", "Offset (bridge, rail, up)", "m",
-           QString("/bases/%1/exit_points/%2/offset").arg(b).arg(e),
-           [ub, ue](Cell& c) -> model::Vec3& { return c.bases[ub].exit_points[ue].offset; });
+      vec3(
+          f, FieldGroup::ExitPoint, "offset", ub,
+          [ub, ue](Cell& c) -> model::Vec3& { return c.bases[ub].exit_points[ue].offset; }, ue);
       break;
     }
     case ElementKind::Parameter: {
       const int i = index_of(cell.parameters, ref.id);
       if (i < 0) break;
       const auto u = static_cast<std::size_t>(i);
-      const QString p = QString("/parameters/%1").arg(i);
+      const FieldGroup g = FieldGroup::Parameter;
       auto par = [u](Cell& c) -> model::Parameter& { return c.parameters[u]; };
-      text(f, "name", "Name", p + "/name", [par](Cell& c) -> std::string& { return par(c).name; });
-      number(f, "initial", "Value r", "m", p + "/initial",
-             [par](Cell& c) -> double& { return par(c).initial; });
-      number(f, "lower", "Lower limit", "m", p + "/lower",
-             [par](Cell& c) -> double& { return par(c).lower; });
-      number(f, "upper", "Upper limit", "m", p + "/upper",
-             [par](Cell& c) -> double& { return par(c).upper; });
-      text(f, "coupling_group", "Coupling group", p + "/coupling_group",
+      text(f, info_of(g, "name", u), [par](Cell& c) -> std::string& { return par(c).name; });
+      number(f, info_of(g, "initial", u), [par](Cell& c) -> double& { return par(c).initial; });
+      number(f, info_of(g, "lower", u), [par](Cell& c) -> double& { return par(c).lower; });
+      number(f, info_of(g, "upper", u), [par](Cell& c) -> double& { return par(c).upper; });
+      text(f, info_of(g, "coupling_group", u),
            [par](Cell& c) -> std::string& { return par(c).coupling_group; });
       break;
     }
     case ElementKind::Platform: {
+      const FieldGroup g = FieldGroup::Platform;
       auto pl = [](Cell& c) -> model::Platform& { return c.platform; };
-      text(f, "name", "Name", "/platform/name", [pl](Cell& c) -> std::string& { return pl(c).name; });
-      number(
-          f, "mass", "Mass", "kg", "/platform/mass", [pl](Cell& c) -> double& { return pl(c).mass; },
-          kPositive);
-      vec3(f, "center_of_mass", "Centre of mass", "m", "/platform/center_of_mass",
-           [pl](Cell& c) -> model::Vec3& { return pl(c).center_of_mass; });
+      text(f, info_of(g, "name"), [pl](Cell& c) -> std::string& { return pl(c).name; });
+      number(f, info_of(g, "mass"), [pl](Cell& c) -> double& { return pl(c).mass; });
+      vec3(f, g, "center_of_mass", 0, [pl](Cell& c) -> model::Vec3& { return pl(c).center_of_mass; });
       static const char* const names[3] = {"xx", "yy", "zz"};
       for (int k = 0; k < 3; ++k) {
-        number(
-            f, QString("inertia.%1").arg(names[k]), QString("Inertia I%1").arg(names[k]),
-            QStringLiteral("kg m²"), QString("/platform/inertia/%1/%1").arg(k),
-            [k](Cell& c) -> double& { return c.platform.inertia(k, k); }, kPositive);
+        number(f, info_of(g, std::string("inertia.") + names[k]),
+               [k](Cell& c) -> double& { return c.platform.inertia(k, k); });
       }
       if (std::holds_alternative<model::BoxShape>(cell.platform.shape)) {
         auto box = [](Cell& c) -> model::BoxShape& { return std::get<model::BoxShape>(c.platform.shape); };
-        vec3(f, "shape.center", "Shape centre", "m", "/platform/shape/center",
+        vec3(f, FieldGroup::PlatformBox, "shape.center", 0,
              [box](Cell& c) -> model::Vec3& { return box(c).center; });
-        vec3(
-            f, "shape.size", "Shape size", "m", "/platform/shape/size",
-            [box](Cell& c) -> model::Vec3& { return box(c).size; }, kPositive);
+        vec3(f, FieldGroup::PlatformBox, "shape.size", 0,
+             [box](Cell& c) -> model::Vec3& { return box(c).size; });
       }
       break;
     }
@@ -320,7 +274,7 @@ Fields fields_of(const Cell& cell, const ElementRef& ref) {
       const int i = index_of(cell.platform.anchors, ref.id);
       if (i < 0) break;
       const auto u = static_cast<std::size_t>(i);
-      vec3(f, "position", "Position (platform frame)", "m", QString("/platform/anchors/%1/position").arg(i),
+      vec3(f, FieldGroup::Anchor, "position", u,
            [u](Cell& c) -> model::Vec3& { return c.platform.anchors[u].position; });
       break;
     }
@@ -328,75 +282,55 @@ Fields fields_of(const Cell& cell, const ElementRef& ref) {
       const int i = index_of(cell.cable_types, ref.id);
       if (i < 0) break;
       const auto u = static_cast<std::size_t>(i);
-      const QString p = QString("/cable_types/%1").arg(i);
+      const FieldGroup g = FieldGroup::CableType;
       auto t = [u](Cell& c) -> model::CableType& { return c.cable_types[u]; };
-      text(f, "name", "Name", p + "/name", [t](Cell& c) -> std::string& { return t(c).name; });
-      number(
-          f, "young_modulus", "Young's modulus E", "Pa", p + "/young_modulus",
-          [t](Cell& c) -> double& { return t(c).young_modulus; }, kPositive);
-      number(
-          f, "area", "Section A0", QStringLiteral("m²"), p + "/area",
-          [t](Cell& c) -> double& { return t(c).area; }, kPositive);
-      number(
-          f, "weight_per_length", "Weight per length w", "N/m", p + "/weight_per_length",
-          [t](Cell& c) -> double& { return t(c).weight_per_length; }, kNonNegative);
-      number(
-          f, "diameter", "Diameter", "m", p + "/diameter", [t](Cell& c) -> double& { return t(c).diameter; },
-          kPositive);
-      number(
-          f, "tension_min", "Minimum tension", "N", p + "/tension_min",
-          [t](Cell& c) -> double& { return t(c).tension_min; }, kNonNegative);
-      number(
-          f, "tension_max", "Maximum tension", "N", p + "/tension_max",
-          [t](Cell& c) -> double& { return t(c).tension_max; }, kPositive);
+      text(f, info_of(g, "name", u), [t](Cell& c) -> std::string& { return t(c).name; });
+      number(f, info_of(g, "young_modulus", u), [t](Cell& c) -> double& { return t(c).young_modulus; });
+      number(f, info_of(g, "area", u), [t](Cell& c) -> double& { return t(c).area; });
+      number(f, info_of(g, "weight_per_length", u),
+             [t](Cell& c) -> double& { return t(c).weight_per_length; });
+      number(f, info_of(g, "diameter", u), [t](Cell& c) -> double& { return t(c).diameter; });
+      number(f, info_of(g, "tension_min", u), [t](Cell& c) -> double& { return t(c).tension_min; });
+      number(f, info_of(g, "tension_max", u), [t](Cell& c) -> double& { return t(c).tension_max; });
       break;
     }
     case ElementKind::Cable: {
       const int i = index_of(cell.cables, ref.id);
       if (i < 0) break;
       const auto u = static_cast<std::size_t>(i);
-      const QString p = QString("/cables/%1").arg(i);
+      const FieldGroup g = FieldGroup::Cable;
       QStringList exits;
       for (const auto& b : cell.bases) exits << ids_of(b.exit_points);
-      choice(f, "exit_point", "Exit point", p + "/exit_point", exits,
+      choice(f, info_of(g, "exit_point", u), exits,
              [u](Cell& c) -> std::string& { return c.cables[u].exit_point; });
-      choice(f, "anchor", "Anchor", p + "/anchor", ids_of(cell.platform.anchors),
+      choice(f, info_of(g, "anchor", u), ids_of(cell.platform.anchors),
              [u](Cell& c) -> std::string& { return c.cables[u].anchor; });
-      choice(f, "type", "Cable type", p + "/type", ids_of(cell.cable_types),
+      choice(f, info_of(g, "type", u), ids_of(cell.cable_types),
              [u](Cell& c) -> std::string& { return c.cables[u].type; });
       break;
     }
     case ElementKind::Performance: {
       auto perf = [](Cell& c) -> model::PerformanceSet& { return c.performance; };
-      range_fields(f, "x", "x", "m", false, [perf](Cell& c) -> model::Range& { return perf(c).x; });
-      range_fields(f, "y", "y", "m", false, [perf](Cell& c) -> model::Range& { return perf(c).y; });
-      range_fields(f, "z", "z", "m", false, [perf](Cell& c) -> model::Range& { return perf(c).z; });
-      range_fields(f, "theta_x", QStringLiteral("θx"), {}, true,
-                   [perf](Cell& c) -> model::Range& { return perf(c).theta_x; });
-      range_fields(f, "theta_y", QStringLiteral("θy"), {}, true,
-                   [perf](Cell& c) -> model::Range& { return perf(c).theta_y; });
-      range_fields(f, "theta_z", QStringLiteral("θz"), {}, true,
-                   [perf](Cell& c) -> model::Range& { return perf(c).theta_z; });
-      const QString acc = QStringLiteral("m/s²");
-      const QString alpha = QStringLiteral("rad/s²");
-      range_fields(f, "acc_x", "Acceleration x", acc, false,
-                   [perf](Cell& c) -> model::Range& { return perf(c).acc_x; });
-      range_fields(f, "acc_y", "Acceleration y", acc, false,
-                   [perf](Cell& c) -> model::Range& { return perf(c).acc_y; });
-      range_fields(f, "acc_z", "Acceleration z", acc, false,
-                   [perf](Cell& c) -> model::Range& { return perf(c).acc_z; });
-      range_fields(f, "alpha_x", QStringLiteral("Angular acc. x"), alpha, false,
-                   [perf](Cell& c) -> model::Range& { return perf(c).alpha_x; });
-      range_fields(f, "alpha_y", QStringLiteral("Angular acc. y"), alpha, false,
-                   [perf](Cell& c) -> model::Range& { return perf(c).alpha_y; });
-      range_fields(f, "alpha_z", QStringLiteral("Angular acc. z"), alpha, false,
-                   [perf](Cell& c) -> model::Range& { return perf(c).alpha_z; });
-      vec3(f, "angular_velocity", "Angular velocity", "rad/s", "/performance/angular_velocity",
+      using Member = model::Range model::PerformanceSet::*;
+      static const std::pair<const char*, Member> ranges[12] = {{"x", &model::PerformanceSet::x},
+                                                                {"y", &model::PerformanceSet::y},
+                                                                {"z", &model::PerformanceSet::z},
+                                                                {"theta_x", &model::PerformanceSet::theta_x},
+                                                                {"theta_y", &model::PerformanceSet::theta_y},
+                                                                {"theta_z", &model::PerformanceSet::theta_z},
+                                                                {"acc_x", &model::PerformanceSet::acc_x},
+                                                                {"acc_y", &model::PerformanceSet::acc_y},
+                                                                {"acc_z", &model::PerformanceSet::acc_z},
+                                                                {"alpha_x", &model::PerformanceSet::alpha_x},
+                                                                {"alpha_y", &model::PerformanceSet::alpha_y},
+                                                                {"alpha_z", &model::PerformanceSet::alpha_z}};
+      for (const auto& [key, member] : ranges) {
+        range_fields(f, key, [perf, member](Cell& c) -> model::Range& { return perf(c).*member; });
+      }
+      vec3(f, FieldGroup::Performance, "angular_velocity", 0,
            [perf](Cell& c) -> model::Vec3& { return perf(c).angular_velocity; });
-      static const char* const wrench[6] = {"Fx", "Fy", "Fz", "Mx", "My", "Mz"};
       for (int k = 0; k < 6; ++k) {
-        number(f, QString("external_wrench.%1").arg(k), QString("External %1").arg(wrench[k]),
-               k < 3 ? "N" : "N m", QString("/performance/external_wrench/%1").arg(k),
+        number(f, info_of(FieldGroup::Performance, "external_wrench." + std::to_string(k)),
                [k](Cell& c) -> double& { return c.performance.external_wrench[k]; });
       }
       break;
@@ -405,52 +339,33 @@ Fields fields_of(const Cell& cell, const ElementRef& ref) {
       const int i = index_of(cell.trajectories, ref.id);
       if (i < 0) break;
       const auto u = static_cast<std::size_t>(i);
-      const QString p = QString("/trajectories/%1").arg(i);
+      const FieldGroup g = FieldGroup::Trajectory;
       auto t = [u](Cell& c) -> model::Trajectory& { return c.trajectories[u]; };
-      text(f, "name", "Name", p + "/name", [t](Cell& c) -> std::string& { return t(c).name; });
-      number(
-          f, "time_to_max_velocity", "Time to max velocity", "s", p + "/time_to_max_velocity",
-          [t](Cell& c) -> double& { return t(c).time_to_max_velocity; }, kPositive);
-      number(
-          f, "smoothing_time", "Smoothing time", "s", p + "/smoothing_time",
-          [t](Cell& c) -> double& { return t(c).smoothing_time; }, kNonNegative);
-      number(
-          f, "sample_time", "Sample time", "s", p + "/sample_time",
-          [t](Cell& c) -> double& { return t(c).sample_time; }, kPositive);
-      boolean(f, "blend", "Blend via points", p + "/blend", [t](Cell& c) -> bool& { return t(c).blend; });
+      text(f, info_of(g, "name", u), [t](Cell& c) -> std::string& { return t(c).name; });
+      number(f, info_of(g, "time_to_max_velocity", u),
+             [t](Cell& c) -> double& { return t(c).time_to_max_velocity; });
+      number(f, info_of(g, "smoothing_time", u), [t](Cell& c) -> double& { return t(c).smoothing_time; });
+      number(f, info_of(g, "sample_time", u), [t](Cell& c) -> double& { return t(c).sample_time; });
+      boolean(f, info_of(g, "blend", u), [t](Cell& c) -> bool& { return t(c).blend; });
       break;
     }
     case ElementKind::Analysis: {
+      const FieldGroup g = FieldGroup::Analysis;
       auto a = [](Cell& c) -> model::AnalysisSettings& { return c.analysis; };
-      enum_choice<model::CableModel>(f, "cable_model", "Cable model", "/analysis/cable_model",
-                                     {"straight", "hefty", "catenary"},
+      enum_choice<model::CableModel>(f, info_of(g, "cable_model"),
                                      [a](Cell& c) -> model::CableModel& { return a(c).cable_model; });
-      number(
-          f, "bound_step", "Bound step dr", "m", "/analysis/bound_step",
-          [a](Cell& c) -> double& { return a(c).bound_step; }, kPositive);
-      number(
-          f, "bound_tolerance", "Bound tolerance", "m", "/analysis/bound_tolerance",
-          [a](Cell& c) -> double& { return a(c).bound_tolerance; }, kPositive);
-      number(
-          f, "online_step", QStringLiteral("Online step Δr"), "m", "/analysis/online_step",
-          [a](Cell& c) -> double& { return a(c).online_step; }, kPositive);
-      integer(
-          f, "online_iterations", "Online iterations", "/analysis/online_iterations",
-          [a](Cell& c) -> int& { return a(c).online_iterations; }, Limits{1.0, 1000.0, false});
-      integer(
-          f, "offline_max_evaluations", "Offline max evaluations", "/analysis/offline_max_evaluations",
-          [a](Cell& c) -> int& { return a(c).offline_max_evaluations; }, Limits{1.0, 1e8, false});
-      number(
-          f, "cable_clearance", "Cable clearance", "m", "/analysis/cable_clearance",
-          [a](Cell& c) -> double& { return a(c).cable_clearance; }, kNonNegative);
-      number(
-          f, "obstacle_clearance", "Obstacle clearance", "m", "/analysis/obstacle_clearance",
-          [a](Cell& c) -> double& { return a(c).obstacle_clearance; }, kNonNegative);
-      integer(
-          f, "certification_samples", "Certification samples", "/analysis/certification_samples",
-          [a](Cell& c) -> int& { return a(c).certification_samples; }, Limits{0.0, 1e7, false});
-      enum_choice<model::EnergyMode>(f, "energy_mode", "Energy mode", "/analysis/energy_mode",
-                                     {"absolute", "motoring", "regenerative"},
+      number(f, info_of(g, "bound_step"), [a](Cell& c) -> double& { return a(c).bound_step; });
+      number(f, info_of(g, "bound_tolerance"), [a](Cell& c) -> double& { return a(c).bound_tolerance; });
+      number(f, info_of(g, "online_step"), [a](Cell& c) -> double& { return a(c).online_step; });
+      integer(f, info_of(g, "online_iterations"), [a](Cell& c) -> int& { return a(c).online_iterations; });
+      integer(f, info_of(g, "offline_max_evaluations"),
+              [a](Cell& c) -> int& { return a(c).offline_max_evaluations; });
+      number(f, info_of(g, "cable_clearance"), [a](Cell& c) -> double& { return a(c).cable_clearance; });
+      number(f, info_of(g, "obstacle_clearance"),
+             [a](Cell& c) -> double& { return a(c).obstacle_clearance; });
+      integer(f, info_of(g, "certification_samples"),
+              [a](Cell& c) -> int& { return a(c).certification_samples; });
+      enum_choice<model::EnergyMode>(f, info_of(g, "energy_mode"),
                                      [a](Cell& c) -> model::EnergyMode& { return a(c).energy_mode; });
       break;
     }
@@ -589,8 +504,11 @@ bool set_property_value(Cell& cell, const ElementRef& ref, const QString& key, c
                         .arg(where, shown(info, v), QString::fromLatin1(info.min_exclusive ? ">" : ">="),
                              shown(info, info.min)));
       }
-      if (!(v <= info.max))
-        return fail(QString("%1: %2 must be <= %3").arg(where, shown(info, v), shown(info, info.max)));
+      if (info.max_exclusive ? !(v < info.max) : !(v <= info.max)) {
+        return fail(QString("%1: %2 must be %3 %4")
+                        .arg(where, shown(info, v), QString::fromLatin1(info.max_exclusive ? "<" : "<="),
+                             shown(info, info.max)));
+      }
       field->set(cell, info.type == PropertyType::Integer ? QVariant(static_cast<int>(v)) : QVariant(v));
       return true;
     }

@@ -1,6 +1,7 @@
-// The editable properties of each kind of cell element: label, unit, limits and the field of
-// model::Cell behind them. The property editor, the undo commands and the tests all go through
-// these functions, so a value is range-checked the same way wherever it comes from.
+// The editable properties of each kind of cell element: label, unit, limits and pointer from
+// the model's field table (model/field_table.hpp), and the field of model::Cell behind them. The
+// property editor, the undo commands and the tests all go through these functions, so a value is
+// range-checked the same way wherever it comes from.
 #pragma once
 
 #include "cablecell/model/cell.hpp"
@@ -27,6 +28,7 @@ struct PropertyInfo {
   double min = -std::numeric_limits<double>::infinity();  // SI
   double max = std::numeric_limits<double>::infinity();
   bool min_exclusive = false;  // value must be > min rather than >= min
+  bool max_exclusive = false;  // value must be < max rather than <= max
   QStringList choices;         // for Choice: the values offered
   QString pointer;             // JSON pointer of the field in the cell file
 };

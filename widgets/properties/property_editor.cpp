@@ -89,6 +89,19 @@ QString PropertyEditor::displayText(const PropertyInfo& info, const QVariant& va
   }
 }
 
+QString PropertyEditor::limitsText(const PropertyInfo& info) {
+  const auto shown = [&](double si) {
+    return QString::number(info.degrees ? model::degrees_from_radians(si) : si, 'g', 10);
+  };
+  QString text;
+  if (std::isfinite(info.min)) text += QString("%1 %2").arg(info.min_exclusive ? ">" : ">=", shown(info.min));
+  if (std::isfinite(info.max)) {
+    if (!text.isEmpty()) text += ", ";
+    text += QString("%1 %2").arg(info.max_exclusive ? "<" : "<=", shown(info.max));
+  }
+  return text.isEmpty() ? text : "\n" + tr("must be %1").arg(text);
+}
+
 void PropertyEditor::rebuild() {
   while (form_->rowCount() > 0) form_->removeRow(0);
   editors_.clear();
@@ -136,12 +149,7 @@ void PropertyEditor::rebuild() {
     }
     editor->setObjectName(key);
     QString tip = info.pointer;
-    if (std::isfinite(info.min) || std::isfinite(info.max)) {
-      tip += QString("\n%1 %2")
-                 .arg(info.min_exclusive ? tr("must be >") : tr("must be >="))
-                 .arg(info.degrees ? model::degrees_from_radians(info.min) : info.min);
-      if (std::isfinite(info.max)) tip += QString(", <= %1").arg(info.max);
-    }
+    tip += limitsText(info);
     editor->setToolTip(tip);
     editors_[key] = editor;
     QWidget* field = editor;

@@ -31,6 +31,9 @@ class PropertyEditor : public QWidget {
   // Applies text as typed (degrees for angles); false and the reason when refused.
   bool commit(const QString& key, const QString& text, QString* error = nullptr);
   [[nodiscard]] QString lastError() const;
+  // The limits as each field's tooltip states them, in the unit typed ("\nmust be > 0, <= 10000");
+  // empty for a field without limits.
+  [[nodiscard]] static QString limitsText(const PropertyInfo& info);
 
  public slots:
   void setElement(const cablecell::widgets::ElementRef& ref);
