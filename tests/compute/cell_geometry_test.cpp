@@ -1,12 +1,14 @@
 #include "cablecell/compute/cell_geometry.hpp"
 
 #include "cablecell/compute/rotation.hpp"
+#include "cablecell/model/drive_rule.hpp"
 #include "paper_cell.hpp"
 
 #include <gtest/gtest.h>
 
 #include <array>
 #include <stdexcept>
+#include <vector>
 
 namespace cablecell::compute {
 namespace {
@@ -53,6 +55,24 @@ TEST(CellGeometry, AConfigurationOfTheWrongLengthIsRefused) {
   EXPECT_THROW((void)g.exit_points(three), std::invalid_argument);
   EXPECT_THROW((void)g.exit_points(five), std::invalid_argument);
   EXPECT_NO_THROW((void)g.exit_points(ParameterVector::Constant(4, 4.0)));
+}
+
+// The flattened geometry places exit points by the model's drive rule, to the last bit.
+TEST(CellGeometry, ExitPointsAreTheDriveRulesBitForBit) {
+  for (const bool movable : {false, true}) {
+    const model::Cell cell = testing::paper_cell(movable);
+    const CellGeometry g(cell);
+    std::vector<double> r;
+    for (const auto& p : cell.parameters) r.push_back(0.37 * p.lower + 0.63 * p.upper + 0.1);
+    ParameterVector rv(static_cast<Eigen::Index>(r.size()));
+    for (std::size_t k = 0; k < r.size(); ++k) rv[static_cast<Eigen::Index>(k)] = r[k];
+    const CablePoints a = g.exit_points(rv);
+    for (int i = 0; i < g.cable_count(); ++i) {
+      const auto [base, exit] = cell.find_exit_point(cell.cables[static_cast<std::size_t>(i)].exit_point);
+      const Vec3 expected = model::exit_point_position(cell, *base, *exit, r);
+      for (int j = 0; j < 3; ++j) EXPECT_EQ(a(j, i), expected[j]) << "cable " << i << " axis " << j;
+    }
+  }
 }
 
 TEST(CellGeometry, MovableCranesMoveTheExitPointsAcross) {
