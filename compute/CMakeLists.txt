@@ -1,6 +1,8 @@
 # Kinematics, dynamics, cable models, tension distribution, interference, bounds, offline and
 # online optimisation, trajectories, energy. C++20 + Eigen + NLopt + FCL + oneTBB. No Qt, no VTK.
-file(GLOB CABLECELL_COMPUTE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# The tension distribution, one file per algorithm, in src/tension/ with its private headers.
+file(GLOB CABLECELL_COMPUTE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/tension/*.cpp)
 add_library(cablecell_compute STATIC ${CABLECELL_COMPUTE_SOURCES})
 add_library(Cablecell::compute ALIAS cablecell_compute)
 target_include_directories(cablecell_compute PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -4,14 +4,14 @@ include(GoogleTest)
 # One executable per test file: a newcomer finds a failing test by its file name, and a broken
 # file does not stop the others from building.
 function(cablecell_add_tests folder)
-  cmake_parse_arguments(ARG "" "LABEL" "LIBRARIES;ENVIRONMENT" ${ARGN})
+  cmake_parse_arguments(ARG "" "LABEL" "LIBRARIES;ENVIRONMENT;INCLUDES" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp)
   foreach(source IN LISTS sources)
     get_filename_component(stem ${source} NAME_WE)
     set(target ${folder}_${stem})
     add_executable(${target} ${source})
     target_link_libraries(${target} PRIVATE ${ARG_LIBRARIES} GTest::gtest GTest::gmock GTest::gtest_main)
-    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support ${ARG_INCLUDES})
     target_compile_definitions(${target} PRIVATE
       CABLECELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       CABLECELL_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -24,7 +24,10 @@ function(cablecell_add_tests folder)
 endfunction()
 
 cablecell_add_tests(model LABEL model LIBRARIES cablecell_model)
-cablecell_add_tests(compute LABEL compute LIBRARIES cablecell_compute TBB::tbb fcl NLopt::nlopt)
+# The compute tests also check what the library keeps private: the tension distribution's building
+# blocks (compute/src/tension/*.hpp) and the parallel loop (compute/src/parallel_for.hpp).
+cablecell_add_tests(compute LABEL compute LIBRARIES cablecell_compute TBB::tbb fcl NLopt::nlopt
+  INCLUDES ${PROJECT_SOURCE_DIR}/compute/src)
 cablecell_add_tests(cli LABEL cli LIBRARIES cablecell_cli)
 if(CABLECELL_GUI)
   cablecell_add_tests(widgets LABEL widgets LIBRARIES cablecell_widgets Qt6::Test

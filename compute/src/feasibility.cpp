@@ -1,9 +1,9 @@
 #include "cablecell/compute/feasibility.hpp"
 
 #include "cablecell/compute/dynamics.hpp"
-#include "cablecell/compute/parallel_for.hpp"
 #include "cablecell/compute/rotation.hpp"
 #include "cablecell/compute/wrench_matrix.hpp"
+#include "parallel_for.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,7 +1,7 @@
 #include "cablecell/compute/offline.hpp"
 
 #include "cablecell/compute/feasibility.hpp"
-#include "cablecell/compute/parallel_for.hpp"
+#include "parallel_for.hpp"
 
 #include <nlopt.hpp>
 

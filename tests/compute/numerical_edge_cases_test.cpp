@@ -9,6 +9,7 @@
 #include "cablecell/compute/tension_distribution.hpp"
 #include "cablecell/compute/wrench_matrix.hpp"
 #include "paper_cell.hpp"
+#include "tension/common.hpp"
 
 #include <gtest/gtest.h>
 #include <Eigen/SVD>

@@ -1,4 +1,4 @@
-#include "cablecell/compute/parallel_for.hpp"
+#include "parallel_for.hpp"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>

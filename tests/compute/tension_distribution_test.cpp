@@ -6,6 +6,7 @@
 #include "cablecell/compute/rotation.hpp"
 #include "cablecell/compute/wrench_matrix.hpp"
 #include "paper_cell.hpp"
+#include "tension/common.hpp"
 
 #include <gtest/gtest.h>
 #include <Eigen/Dense>

@@ -13,6 +13,7 @@
 #include "cablecell/compute/types.hpp"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <span>
 
@@ -70,31 +71,14 @@ struct TensionSummary {
   [[nodiscard]] bool feasible() const { return status == TensionStatus::Feasible; }
 };
 
-class PolygonHint;
-
 namespace detail {
 struct HintAccess;
-// One bound line of the polygon walk: normal · λ <= offset, the normal of unit length.
-// Plain members, no initialisers: a solver is built per pose and only `count` lines are used.
-struct BoundLine {
-  Vec2 normal;
-  std::int8_t cable;   // -1 for the four lines of the bounding box
-  std::int8_t source;  // offset from slot `source` of [upper + δ (m), δ - lower (m), box]
-  bool upper;          // τ_i <= τ_max,i (else τ_i >= τ_min,i)
-};
-// The 2m bound lines of the strips lower_i <= n_i · λ <= upper_i and 4 box lines, in increasing
-// angle of their outward normals. Depends on the rows n_i of N only (the pose).
-struct BoundLines {
-  std::array<BoundLine, 2 * kMaxCables + 4> lines;  // the first `count` are set
-  int count = 0;
-  std::uint32_t constant = 0;  // cables whose row of N vanishes: τ_i = τ_p,i whatever λ
-  // The two most independent rows: their parallelogram bounds the polygon (sets the box).
-  int box_a = -1, box_b = -1;
-  double box_gain = 0;                     // || [n_a; n_b]⁻¹ ||_∞
-  std::array<double, 4> box_inverse{};     // [n_a; n_b]⁻¹, row-major
-  std::array<double, kMaxCables> scale{};  // 1 / |n_i| of each cable (0 when constant)
-  std::uint64_t cable_lines = 0;           // bit k: line k bounds a cable's tension (not the box)
-};
+// The private state of PolygonHint (the remembered cycles) and of TensionSolver (the bound lines
+// of the walk) is laid out in compute/src/tension/; callers keep both by value, off the heap.
+inline constexpr std::size_t kPolygonHintBytes = 5984;
+inline constexpr std::size_t kPolygonHintAlignment = 16;
+inline constexpr std::size_t kBoundLinesBytes = 1344;
+inline constexpr std::size_t kBoundLinesAlignment = 16;
 }  // namespace detail
 
 // Warm start for the m = n + 2 walk at one pose: the edge cycles of the last few polygons found,
@@ -110,55 +94,25 @@ struct BoundLines {
 class PolygonHint {
  public:
   static constexpr int kCycles = 4;
-  void clear() { cycles_ = 0; }
-  [[nodiscard]] bool empty() const { return cycles_ == 0; }
+  PolygonHint() noexcept;  // empty
+  void clear();
+  [[nodiscard]] bool empty() const;
   // How many solves a remembered cycle decided (hits) and how many needed the walk (misses).
-  [[nodiscard]] std::uint32_t hits() const { return hits_; }
-  [[nodiscard]] std::uint32_t misses() const { return misses_; }
+  [[nodiscard]] std::uint32_t hits() const;
+  [[nodiscard]] std::uint32_t misses() const;
   // Of the misses, how many a shorter walk decided: over the most recent cycle's edges and the
   // lines that cut its polygon, instead of every line.
-  [[nodiscard]] std::uint32_t repairs() const { return repairs_; }
+  [[nodiscard]] std::uint32_t repairs() const;
 
  private:
   friend struct detail::HintAccess;
-  static constexpr int kLines = 2 * 8 + 4;  // the walk's lines for 8 cables, the only m it serves
-  // Vertex k, where edge k (line a) meets edge k + 1 (line b): λ = (c_a from_a + c_b from_b) / (a x b)
-  // with from_a = (b_y, -b_x) and from_b = (-a_y, a_x), which is meet()'s arithmetic, two lanes at
-  // a time. from_b also gives edge k's direction for the test that its length is not negative.
-  struct Corner {
-    alignas(16) double from_a[2];
-    alignas(16) double from_b[2];
-    double inverse;              // 1 / (a x b)
-    std::int8_t slot_a, slot_b;  // the offset slots of lines a and b
-    std::int8_t checks;          // entries of Cycle::check at this vertex (they follow the previous ones')
-  };
-  // A cable line that is not an edge, checked at the vertex farthest along its normal.
-  struct Check {
-    alignas(16) double normal[2];
-    std::int8_t slot;
-    std::int8_t line;  // its index in the pose's lines
-  };
-  struct Cycle {
-    std::array<Corner, kLines> corner;
-    std::array<Check, 2 * 8> check;  // by vertex: tested as soon as their vertex is known
-    std::uint32_t binding_mask;      // the cables whose lines are edges
-    std::uint32_t edges;             // bit k: line k is an edge
-    std::int8_t count;               // edges (>= 3)
-    std::uint32_t serial;            // which build of this slot (copies of a cycle can tell)
-  };
-  std::array<Cycle, kCycles> cycle_{};
-  std::array<std::int8_t, kCycles> order_{0, 1, 2, 3};  // slots of cycle_, most recent first
-  int cycles_ = 0;
-  std::uint64_t solver_ = 0;  // TensionSolver::factor() call the cycles belong to
-  std::uint32_t hits_ = 0;
-  std::uint32_t misses_ = 0;
-  std::uint32_t repairs_ = 0;
-  std::uint32_t builds_ = 0;
+  alignas(detail::kPolygonHintAlignment) std::byte state_[detail::kPolygonHintBytes];
 };
 
 // W factored once per pose, then solved for many wrenches (the 64 acceleration cases of a pose).
 class TensionSolver {
  public:
+  TensionSolver() noexcept;  // not factored: solve() reports RankDeficient
   // Returns false when W is rank deficient: fewer than 6 cables, a zero-length chord (a zero
   // force column), non-finite entries, or rank W < 6 (then solve() reports RankDeficient).
   bool factor(const WrenchMatrix& w);
@@ -203,7 +157,7 @@ class TensionSolver {
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCables, kMaxCables> null_basis_;
   // m = n + 2: the bound lines in angular order, fixed per pose so that each wrench costs one
   // linear walk.
-  detail::BoundLines lines_;
+  alignas(detail::kBoundLinesAlignment) std::byte lines_[detail::kBoundLinesBytes];
   int cable_count_ = 0;
   int null_dimension_ = 0;
   bool full_rank_ = false;
@@ -221,55 +175,4 @@ class TensionSolver {
 TensionDistribution distribute_tensions(const WrenchMatrix& w, const Vec6& wrench,
                                         const CableVector& tension_min, const CableVector& tension_max);
 
-// Building blocks, exposed for tests and cross-checks.
-namespace detail {
-
-// A convex polygon in λ-space (counter-clockwise) with the cables whose lines are its edges.
-struct Polygon {
-  std::array<Vec2, 2 * kMaxCables + 4> vertices;  // the first vertex_count are set
-  int vertex_count = 0;
-  std::uint32_t binding_mask = 0;
-};
-
-// The polygon {λ : lower_i <= rows_i · λ <= upper_i, i < m} by the edge walk (rows of length
-// > 0). Returns false when it is empty.
-bool feasible_polygon(const Vec2* rows, const double* lower, const double* upper, int m, Polygon& polygon);
-// The same polygon by clipping a large square with the 2m half-planes (Sutherland-Hodgman):
-// slower, simpler, the cross-check for the edge walk.
-bool clipped_polygon(const Vec2* rows, const double* lower, const double* upper, int m, Polygon& polygon);
-// The smallest δ such that lower_i - δ <= rows_i · λ <= upper_i + δ (i < m) holds for some λ:
-// every limit widened by δ makes the polygon non-empty, so the least-violating τ misses its
-// limits by δ. The linear program in (λ, δ) by the simplex method (from λ = 0 along the edges of
-// its feasible region, Bland's rule against cycling). A zero row is a cable no λ moves. Returns
-// false when it does not settle (a singular vertex): the caller then bisects.
-bool least_widening(const Vec2* rows, const double* lower, const double* upper, int m, double& widening);
-// Area (shoelace, closing edge included) and area centroid of a polygon. When the area is zero
-// (a point or a segment) the centroid is the centre of the perimeter (the midpoint of a segment).
-Vec2 area_centroid(const Vec2* vertices, int count, double& area);
-
-// The m = n + 2 distribution for a given particular solution τ_p and any basis N (m x 2) of
-// ker W, orthonormal or not: the centroid (hence τ) does not depend on the basis.
-TensionDistribution polygon_distribution(
-    const CableVector& particular, const Eigen::Matrix<double, Eigen::Dynamic, 2, 0, kMaxCables, 2>& basis,
-    const CableVector& tension_min, const CableVector& tension_max);
-// The general method for any m >= 6 from τ_p and an orthonormal N (m x (m - 6)): the feasible
-// τ nearest to the middle of the limits.
-TensionDistribution nearest_distribution(
-    const CableVector& particular,
-    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxCables, kMaxCables>& basis,
-    const CableVector& tension_min, const CableVector& tension_max);
-
-// TensionSolver::summarise() and solve() of many wrenches run vector kernels built for AVX2 where
-// the CPU has it, else for the x86-64 baseline. Both give the same bits; tests run the baseline
-// ones on any CPU with this switch (it applies to later calls, in every thread).
-void use_baseline_vector_kernels(bool baseline);
-[[nodiscard]] bool avx2_vector_kernels();  // whether those calls run the AVX2 build now
-
-// distribute_tensions()'s own path for one wrench at 8 cables: true when it answered (a polygon
-// plainly not degenerate whose centroid meets the limits) and `out` holds the answer; false leaves
-// the case to TensionSolver (out is then unspecified). std::invalid_argument as solve().
-bool single_wrench_eight_cables(const WrenchMatrix& w, const Vec6& wrench, const CableVector& tension_min,
-                                const CableVector& tension_max, TensionDistribution& out);
-
-}  // namespace detail
 }  // namespace cablecell::compute
