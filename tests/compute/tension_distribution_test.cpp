@@ -823,6 +823,111 @@ TEST(TensionSolver, BadInputsNameTheField) {
   EXPECT_EQ(hint.hits(), 1U);  // none of them was answered from the hint
 }
 
+// ------------------------------------------------------------- wrenches no cable can hold
+
+// Wrenches far beyond any limit: a platform acceleration of up to 1e8 m/s² and wrenches of
+// 1e12, 1e15 and 1e300 N. The least widening of the limits is then so large that doubles next to
+// it lie farther apart than the tolerance, which the search for it must not wait for: every entry
+// point answers Infeasible, with a finite margin far below zero.
+std::vector<Vec6> huge_wrenches(std::mt19937& rng, int m) {
+  std::vector<Vec6> out;
+  out.push_back(random_case(rng, m, 1e8).wrench);  // about 2e11 N
+  const Vec6 direction = random_case(rng, m).wrench.normalized();
+  for (const double size : {1e12, 1e15, 1e300}) out.push_back(size * direction);
+  out.push_back((Vec6() << 0, 0, 1e15, 0, 0, 0).finished());
+  out.push_back((Vec6() << 0, 0, -1e15, 0, 0, 0).finished());
+  out.push_back((Vec6() << 1e300, -1e300, 1e300, 1e300, -1e300, 1e300).finished());
+  return out;
+}
+
+void expect_far_out(const TensionDistribution& d, const std::string& where) {
+  EXPECT_EQ(d.status, TensionStatus::Infeasible) << where;
+  EXPECT_TRUE(std::isfinite(d.margin)) << where << ": margin " << d.margin;
+  EXPECT_LT(d.margin, -1e6) << where;
+  EXPECT_NE(d.conflict_mask, 0U) << where;
+  EXPECT_TRUE(d.tension.allFinite()) << where << ": " << d.tension.transpose();
+}
+
+void expect_far_out(const TensionSummary& s, const std::string& where) {
+  EXPECT_EQ(s.status, TensionStatus::Infeasible) << where;
+  EXPECT_TRUE(std::isfinite(s.margin)) << where << ": margin " << s.margin;
+  EXPECT_LT(s.margin, -1e6) << where;
+  EXPECT_NE(s.conflict_mask, 0U) << where;
+}
+
+TEST(HugeWrench, EightCablesEveryEntryPointAnswersInfeasible) {
+  std::mt19937 rng(77);
+  for (int trial = 0; trial < 20; ++trial) {
+    const RandomCase c = random_case(rng, 8);
+    const std::vector<Vec6> wrenches = huge_wrenches(rng, 8);
+    TensionSolver solver;
+    ASSERT_TRUE(solver.factor(c.w));
+    PolygonHint hint;
+    for (std::size_t k = 0; k < wrenches.size(); ++k) {
+      const Vec6& f = wrenches[k];
+      const std::string where = "trial " + std::to_string(trial) + " wrench " + std::to_string(k);
+      expect_far_out(solver.solve(f, c.tmin, c.tmax), where + " solve");
+      expect_far_out(solver.solve(f, c.tmin, c.tmax, &hint), where + " hinted solve");
+      expect_far_out(solver.summarise(f, c.tmin, c.tmax), where + " summarise");
+      expect_far_out(solver.summarise(f, c.tmin, c.tmax, &hint), where + " hinted summarise");
+      expect_far_out(distribute_tensions(c.w, f, c.tmin, c.tmax), where + " distribute_tensions");
+      EXPECT_FALSE(solver.feasible(f, c.tmin, c.tmax)) << where;
+    }
+    std::vector<TensionSummary> summaries(wrenches.size());
+    std::vector<TensionDistribution> distributions(wrenches.size());
+    solver.summarise(wrenches, c.tmin, c.tmax, summaries, &hint);
+    solver.solve(wrenches, c.tmin, c.tmax, distributions);
+    for (std::size_t k = 0; k < wrenches.size(); ++k) {
+      const std::string where = "trial " + std::to_string(trial) + " wrench " + std::to_string(k);
+      expect_far_out(summaries[k], where + " summaries");
+      expect_far_out(distributions[k], where + " distributions");
+    }
+  }
+}
+
+TEST(HugeWrench, OtherCableCountsAnswerInfeasible) {
+  std::mt19937 rng(78);
+  for (const int m : {6, 7, 10}) {
+    for (int trial = 0; trial < 10; ++trial) {
+      const RandomCase c = random_case(rng, m);
+      TensionSolver solver;
+      ASSERT_TRUE(solver.factor(c.w));
+      const std::vector<Vec6> wrenches = huge_wrenches(rng, m);
+      for (std::size_t k = 0; k < wrenches.size(); ++k) {
+        const std::string where =
+            "m " + std::to_string(m) + " trial " + std::to_string(trial) + " wrench " + std::to_string(k);
+        expect_far_out(solver.solve(wrenches[k], c.tmin, c.tmax), where);
+        expect_far_out(distribute_tensions(c.w, wrenches[k], c.tmin, c.tmax), where + " distribute_tensions");
+        EXPECT_FALSE(solver.feasible(wrenches[k], c.tmin, c.tmax)) << where;
+      }
+    }
+  }
+}
+
+TEST(HugeWrench, WrenchesNotFiniteAreRefused) {
+  std::mt19937 rng(79);
+  for (const int m : {6, 8, 10}) {
+    const RandomCase c = random_case(rng, m);
+    TensionSolver solver;
+    ASSERT_TRUE(solver.factor(c.w));
+    for (const double bad :
+         {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+          std::numeric_limits<double>::quiet_NaN()}) {
+      Vec6 f = c.wrench;
+      f[3] = bad;
+      PolygonHint hint;
+      EXPECT_THROW((void)solver.solve(f, c.tmin, c.tmax), std::invalid_argument) << "m " << m;
+      EXPECT_THROW((void)solver.solve(f, c.tmin, c.tmax, &hint), std::invalid_argument) << "m " << m;
+      EXPECT_THROW((void)solver.summarise(f, c.tmin, c.tmax, &hint), std::invalid_argument) << "m " << m;
+      EXPECT_THROW((void)solver.feasible(f, c.tmin, c.tmax), std::invalid_argument) << "m " << m;
+      EXPECT_THROW((void)distribute_tensions(c.w, f, c.tmin, c.tmax), std::invalid_argument) << "m " << m;
+      std::vector<TensionSummary> out(1);
+      EXPECT_THROW(solver.summarise(std::vector<Vec6>{f}, c.tmin, c.tmax, out), std::invalid_argument)
+          << "m " << m;
+    }
+  }
+}
+
 // ----------------------------------------------------------------------- centroid properties
 
 TEST(TensionSolver, CentroidDoesNotDependOnTheNullSpaceBasis) {

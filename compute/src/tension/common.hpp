@@ -30,6 +30,12 @@ inline constexpr double kNegligibleRow = 1e-12;
 inline constexpr double kRankThreshold = 1e-10;
 // Two unit normals closer than this (|sin|) are parallel for the walk.
 inline constexpr double kParallel = 1e-13;
+// Offsets τ_lim,i - τ_p,i larger than this (N; a wrench some 90 orders of magnitude beyond any
+// cable) are solved scaled down by a power of two: the walk and the centroid multiply offsets
+// together, which would overflow at full size. (x · kOverflowProbe) · 0 is NaN for those
+// x (and for x not finite), 0 otherwise: the fast paths test it with their finiteness probe.
+inline constexpr double kLargestOffset = 1e100;
+inline constexpr double kOverflowProbe = std::numeric_limits<double>::max() / kLargestOffset;
 
 // Two-lane generic vectors (GCC and Clang; SSE2 on x86-64, NEON on arm64) for the 8-cable
 // factor and the line sort: the auto-vectoriser leaves them scalar (aliasing, selects).
@@ -69,6 +75,8 @@ inline double limit_scale(const CableVector& tmin, const CableVector& tmax) {
 
 // std::invalid_argument naming the first entry that is not finite, or the sizes that do not match.
 [[noreturn]] void reject_inputs(int m, const Vec6& wrench, const CableVector& tmin, const CableVector& tmax);
+// std::invalid_argument for a finite wrench whose τ_p = W⁺ f is not (beyond the range of doubles).
+[[noreturn]] void reject_overflow(const CableVector& particular);
 
 // W can be factored: finite, and every force column u_i a unit vector (a zero one is a
 // zero-length chord). x * 0 is 0 for finite x and NaN otherwise: one test for all the entries.

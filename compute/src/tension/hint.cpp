@@ -136,13 +136,14 @@ bool hinted_eight_cables(const BoundLines& set, std::uint64_t solver, const doub
   const Lanes zero{0.0, 0.0};
   // usable_inputs() and limit_scale() folded into the one pass over the limits: lo * 0 is NaN
   // unless tmin and τ_p are finite, and every column of W⁺ is non-zero (W W⁺ = I), so a wrench
-  // entry that is not finite makes some τ_p,i not finite.
+  // entry that is not finite makes some τ_p,i not finite. The probe also leaves offsets beyond
+  // kLargestOffset to polygon_solve().
   Lanes probe = zero, largest{1.0, 1.0};
   for (int j = 0; j < m; j += 2) {
     const Lanes p = load_lanes(&particular[static_cast<std::size_t>(j)]);
     const Lanes tl = load_lanes(&tmin[j]), th = load_lanes(&tmax[j]);
     const Lanes lo = tl - p, up = th - p;
-    probe += lo * 0.0 + up * 0.0;
+    probe += (lo * kOverflowProbe) * 0.0 + (up * kOverflowProbe) * 0.0;
     const Lanes al = lane_abs(tl), ah = lane_abs(th);
     largest = largest < al ? al : largest;
     largest = largest < ah ? ah : largest;

@@ -202,7 +202,8 @@ template <class Isa>
       p = p + f[static_cast<std::size_t>(c)] * job.pinv[at + static_cast<std::size_t>(c * m)];
     g.particular[at] = p;
     const Quad lo = job.tmin[at] - p, up = job.tmax[at] - p;
-    probe += lo * 0.0 + up * 0.0;  // NaN unless τ_p and the limits are finite
+    // NaN unless τ_p and the limits are finite and the offsets within kLargestOffset
+    probe += (lo * kOverflowProbe) * 0.0 + (up * kOverflowProbe) * 0.0;
     g.slot[at] = (up + 0.0) * job.scale[at];
     g.slot[at + m] = (0.0 - lo) * job.scale[at];
     if (i == job.box_a || i == job.box_b) {

@@ -17,6 +17,10 @@
 namespace cablecell::compute::detail {
 namespace {
 
+template <int M>
+TensionDistribution rescaled_polygon_solve(const BoundLines& set, const CableVector& particular,
+                                           PlaneView basis, const CableVector& tmin, const CableVector& tmax);
+
 // The m = n + 2 distribution once the lines are known (the solver caches them per pose).
 // M > 0 fixes the cable count at compile time (the solver's 8-cable path); 0 reads it from τ_p.
 template <int M>
@@ -26,10 +30,14 @@ TensionDistribution polygon_solve(const BoundLines& set, const CableVector& part
   const int m = M > 0 ? M : static_cast<int>(particular.size());
   const double tol = kTensionTolerance * limit_scale(tmin, tmax);
   std::array<double, kMaxCables> lower, upper;
+  bool modest = true;  // every offset within kLargestOffset (false for one not finite)
   for (int i = 0; i < m; ++i) {
     lower[static_cast<std::size_t>(i)] = tmin[i] - particular[i];
     upper[static_cast<std::size_t>(i)] = tmax[i] - particular[i];
+    modest = modest && std::abs(lower[static_cast<std::size_t>(i)]) <= kLargestOffset &&
+             std::abs(upper[static_cast<std::size_t>(i)]) <= kLargestOffset;
   }
+  if (!modest) return rescaled_polygon_solve<M>(set, particular, basis, tmin, tmax);
   std::array<double, kMaxLines> offset;
   Extent extent;
   WalkResult w;
@@ -116,8 +124,13 @@ TensionDistribution polygon_solve(const BoundLines& set, const CableVector& part
     }
   }
   if (!kept && nonempty(hi)) keep();
+  // A midpoint that is not strictly inside the bracket ends the bisection: far from the limits
+  // (a wrench no cable can hold) adjacent doubles near the widening lie farther apart than
+  // 0.25 tol, and the bracket cannot narrow further. Each step halves the bracket until then, so
+  // it ends within the exponent range and 53 bits of steps (tol >= 1e-9 N).
   while (hi - lo > 0.25 * tol) {
     const double mid = 0.5 * (lo + hi);
+    if (!(mid > lo && mid < hi)) break;
     if (nonempty(mid)) {
       hi = mid;
       keep();
@@ -128,6 +141,32 @@ TensionDistribution polygon_solve(const BoundLines& set, const CableVector& part
   tension_at(best);
   result.status = TensionStatus::Infeasible;
   result.margin = tension_margin(result.tension, tmin, tmax, tol, result.conflict_mask);
+  return result;
+}
+
+// polygon_solve() of offsets beyond kLargestOffset: the same problem with every tension scaled
+// down by a power of two (exactly), so that the largest offset is about 1 N, and the answer
+// scaled back. The margin and the conflict mask are those of the tensions at full size.
+template <int M>
+TensionDistribution rescaled_polygon_solve(const BoundLines& set, const CableVector& particular,
+                                           PlaneView basis, const CableVector& tmin,
+                                           const CableVector& tmax) {
+  double largest = 0;
+  for (int i = 0; i < particular.size(); ++i) {
+    largest = std::max({largest, std::abs(tmin[i] - particular[i]), std::abs(tmax[i] - particular[i])});
+  }
+  if (!std::isfinite(largest) || !particular.allFinite()) reject_overflow(particular);
+  const double down = std::ldexp(1.0, -std::ilogb(largest));  // largest · down in [1, 2)
+  const double up = 1.0 / down;
+  const CableVector small_particular = particular * down, small_min = tmin * down, small_max = tmax * down;
+  TensionDistribution result = polygon_solve<M>(set, small_particular, basis, small_min, small_max);
+  result.tension *= up;
+  for (int k = 0; k < result.vertex_count; ++k) result.vertices[static_cast<std::size_t>(k)] *= up;
+  result.area *= up * up;
+  std::uint32_t violated = 0;
+  result.margin =
+      tension_margin(result.tension, tmin, tmax, kTensionTolerance * limit_scale(tmin, tmax), violated);
+  if (result.status == TensionStatus::Infeasible) result.conflict_mask = violated;
   return result;
 }
 

@@ -137,6 +137,7 @@ TensionDistribution nearest_distribution(const CableVector& particular, const Nu
   const int m = static_cast<int>(particular.size());
   const int k = static_cast<int>(basis.cols());
   check_inputs(m, Vec6::Zero(), tmin, tmax);
+  if (!particular.allFinite()) reject_overflow(particular);
   const double tol = kTensionTolerance * limit_scale(tmin, tmax);
   TensionDistribution result;
 
@@ -205,8 +206,11 @@ TensionDistribution nearest_distribution(const CableVector& particular, const Nu
   VecK best = VecK::Zero(k);
   setup(hi);
   if (qp.run(x0, certificate)) best = qp.x;
+  // As polygon_solve()'s bisection: it ends when the bracket reaches the spacing of the doubles
+  // near the widening, which far from the limits is wider than 0.25 tol.
   while (hi - lo > 0.25 * tol) {
     const double mid = 0.5 * (lo + hi);
+    if (!(mid > lo && mid < hi)) break;
     setup(mid);
     if (mid >= constant_miss && qp.run(x0, certificate)) {
       hi = mid;

@@ -39,14 +39,18 @@ bool one_wrench_eight_cables(const WrenchMatrix& w, const Vec6& f, const CableVe
   Lanes c0[4], c1[4];
   for (int j = 0; j < 4; ++j) c0[j] = load_lanes(&b0[2 * j]), c1[j] = load_lanes(&b1[2 * j]);
   alignas(16) double lower[m], upper[m];
-  Lanes shortest{1.0, 1.0};
+  Lanes shortest{1.0, 1.0}, probe{0.0, 0.0};
   for (int j = 0; j < 4; ++j) {
     const Lanes p = load_lanes(&x[2 * j]);
-    store_lanes(load_lanes(&tmin[2 * j]) - p, &lower[2 * j]);
-    store_lanes(load_lanes(&tmax[2 * j]) - p, &upper[2 * j]);
+    const Lanes lo = load_lanes(&tmin[2 * j]) - p, up = load_lanes(&tmax[2 * j]) - p;
+    store_lanes(lo, &lower[2 * j]);
+    store_lanes(up, &upper[2 * j]);
+    probe += (lo * kOverflowProbe) * 0.0 + (up * kOverflowProbe) * 0.0;
     const Lanes squared = c0[j] * c0[j] + c1[j] * c1[j];
     shortest = squared < shortest ? squared : shortest;
   }
+  // Offsets beyond kLargestOffset (or not finite) are the solver's case.
+  if (!(lane_sum(probe) == 0)) return false;
   // A constant cable (a zero row of B, as of N) is the solver's case.
   if (!(std::min(shortest[0], shortest[1]) > kNegligibleRow * kNegligibleRow)) return false;
   // N = B R⁻¹ with R upper triangular (Gram-Schmidt, twice for the second column, as the solver's

@@ -49,6 +49,13 @@ namespace detail {
   throw std::invalid_argument("tension distribution: inputs rejected");  // not reached
 }
 
+[[noreturn]] void reject_overflow(const CableVector& particular) {
+  int i = 0;
+  while (i + 1 < particular.size() && std::isfinite(particular[i])) ++i;
+  throw std::invalid_argument("tension distribution: the wrench is too large: tension " + std::to_string(i) +
+                              " of W⁺ f = " + std::to_string(particular[i]));
+}
+
 }  // namespace detail
 
 TensionSolver::TensionSolver() noexcept { ::new (static_cast<void*>(lines_)) detail::BoundLines; }
@@ -132,10 +139,14 @@ TensionSummary TensionSolver::summarise(const Vec6& wrench, const CableVector& t
   std::array<double, m> particular;
   particular_solution<m>(pseudo_inverse_.data(), m, wrench, particular.data());
   std::array<double, kMaxCables> lower, upper;
+  bool modest = true;  // offsets beyond kLargestOffset are polygon_solve()'s, through solve()
   for (int i = 0; i < m; ++i) {
     lower[static_cast<std::size_t>(i)] = tension_min[i] - particular[static_cast<std::size_t>(i)];
     upper[static_cast<std::size_t>(i)] = tension_max[i] - particular[static_cast<std::size_t>(i)];
+    modest = modest && std::abs(lower[static_cast<std::size_t>(i)]) <= kLargestOffset &&
+             std::abs(upper[static_cast<std::size_t>(i)]) <= kLargestOffset;
   }
+  if (!modest) return from_solve();
   std::array<double, 2 * m + 1> slot;
   Extent extent;
   WalkResult w;
