@@ -7,32 +7,6 @@
 #include <limits>
 
 namespace cablecell::compute::detail {
-BoxPair most_independent_rows(const Vec2* rows, int m, std::uint32_t constant) {
-  BoxPair pair;
-  double widest = 0;
-  for (int i = 0; i < m; ++i) {
-    for (int j = i + 1; j < m; ++j) {
-      const bool skip =
-          ((constant >> static_cast<unsigned>(i)) | (constant >> static_cast<unsigned>(j))) & 1u;
-      const double c = skip ? 0.0 : std::abs(cross2(rows[i], rows[j]));
-      const bool wider = c > widest;
-      widest = wider ? c : widest;
-      pair.a = wider ? i : pair.a;
-      pair.b = wider ? j : pair.b;
-    }
-  }
-  if (pair.a >= 0) {
-    const Vec2& a = rows[pair.a];
-    const Vec2& b = rows[pair.b];
-    const double det = cross2(a, b);
-    // Inverse of [a; b] is [b.y -a.y; -b.x a.x] / det.
-    pair.gain =
-        std::max(std::abs(b.y()) + std::abs(a.y()), std::abs(b.x()) + std::abs(a.x())) / std::abs(det);
-    pair.inverse = {b.y() / det, -a.y() / det, -b.x() / det, a.x() / det};
-  }
-  return pair;
-}
-
 namespace {
 
 // Normals in [0, π) come first, in increasing angle; their opposites follow in the same order.
