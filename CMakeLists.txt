@@ -43,6 +43,7 @@ endif()
 
 add_subdirectory(model)
 add_subdirectory(compute)
+add_subdirectory(analysis)
 if(CABLECELL_GUI)
   add_subdirectory(widgets)
 endif()

@@ -3,7 +3,7 @@
 file(GLOB CABLECELL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_library(cablecell_cli STATIC ${CABLECELL_CLI_SOURCES})
 target_include_directories(cablecell_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cablecell_cli PUBLIC cablecell_compute PRIVATE TBB::tbb)
+target_link_libraries(cablecell_cli PUBLIC cablecell_analysis PRIVATE TBB::tbb)
 target_compile_definitions(cablecell_cli PRIVATE CABLECELL_VERSION="${PROJECT_VERSION}")
 cablecell_warnings(cablecell_cli)
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Reliability runs (called by run-tests.sh): model, compute and the command line under
+# Reliability runs (called by run-tests.sh): model, compute, analysis and the command line under
 # AddressSanitizer + UBSan; the parallel feasibility, bound, offline and online searches under
 # ThreadSanitizer; every libFuzzer target, first on the inputs of tests/fuzz/regressions/ (each
 # must pass again), then for a bounded time each. Any finding fails the run.
@@ -38,7 +38,7 @@ stage() {
 wanted() { [[ $stages == *" $1 "* ]]; }
 
 if wanted asan; then
-  stage "AddressSanitizer + UBSan build: model, compute, command line"
+  stage "AddressSanitizer + UBSan build: model, compute, analysis, command line"
   cmake --preset asan -B "$asan_dir" >/dev/null
   cmake --build "$asan_dir" -j"$jobs"
   stage "AddressSanitizer + UBSan tests"

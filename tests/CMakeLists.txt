@@ -25,6 +25,7 @@ endfunction()
 
 cablecell_add_tests(model LABEL model LIBRARIES cablecell_model)
 cablecell_add_tests(compute LABEL compute LIBRARIES cablecell_compute TBB::tbb fcl NLopt::nlopt)
+cablecell_add_tests(analysis LABEL analysis LIBRARIES cablecell_analysis TBB::tbb fcl NLopt::nlopt)
 cablecell_add_tests(cli LABEL cli LIBRARIES cablecell_cli)
 if(CABLECELL_GUI)
   cablecell_add_tests(widgets LABEL widgets LIBRARIES cablecell_widgets Qt6::Test

@@ -16,7 +16,7 @@ set(CMAKE_AUTORCC ON)
 file(GLOB_RECURSE CABLECELL_WIDGETS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
 add_library(cablecell_widgets STATIC ${CABLECELL_WIDGETS_SOURCES})
 target_include_directories(cablecell_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(cablecell_widgets PUBLIC cablecell_compute Qt6::Widgets Qt6::OpenGLWidgets Qt6::OpenGL
+target_link_libraries(cablecell_widgets PUBLIC cablecell_analysis Qt6::Widgets Qt6::OpenGLWidgets Qt6::OpenGL
   Qt6::Concurrent Qt6::Charts Qt6::Svg ${VTK_LIBRARIES})
 cablecell_warnings(cablecell_widgets)
 vtk_module_autoinit(TARGETS cablecell_widgets MODULES ${VTK_LIBRARIES})

@@ -55,14 +55,9 @@ std::optional<LoadedCell> cell_from_arguments(const Arguments& args, Context& ct
   return loaded;
 }
 
-Analysis::Analysis(const LoadedCell& loaded)
-    : geometry(loaded.cell),
-      interference(loaded.cell, geometry, loaded.base_dir),
-      evaluator(geometry, interference, compute::discretise(loaded.cell.performance)) {}
-
-std::unique_ptr<Analysis> make_analysis(const LoadedCell& loaded, Context& ctx) {
+std::unique_ptr<analysis::Workcell> make_workcell(const LoadedCell& loaded, Context& ctx) {
   try {
-    return std::make_unique<Analysis>(loaded);
+    return std::make_unique<analysis::Workcell>(loaded.cell, loaded.base_dir);
   } catch (const std::exception& e) {
     ctx.err << "cablecell: " << loaded.source << ": " << e.what() << '\n';
     return nullptr;
@@ -92,16 +87,14 @@ std::optional<compute::ParameterVector> configuration_from_arguments(const Argum
   return r;
 }
 
-std::optional<compute::ReportOptions> report_options_from_arguments(const Arguments& args,
-                                                                    const model::Cell& cell, Context& ctx,
-                                                                    const char* command,
-                                                                    const char* energy_option) {
+std::optional<analysis::AnalysisOptions> analysis_options_from_arguments(const Arguments& args,
+                                                                         const model::Cell& cell,
+                                                                         Context& ctx, const char* command,
+                                                                         const char* energy_option) {
   const auto cable_model = cable_model_from_arguments(args, cell, ctx);
   if (!cable_model) return std::nullopt;
-  compute::ReportOptions options = compute::report_options(cell);
-  options.cable_model = *cable_model;
-  options.bounds.cable_model = *cable_model;
-  options.offline.cable_model = *cable_model;
+  analysis::AnalysisOptions options = analysis::analysis_options(cell);
+  options.set_cable_model(*cable_model);
   if (const auto text = args.value(energy_option)) {
     if (*text == "absolute") {
       options.mode = compute::EnergyMode::Absolute;

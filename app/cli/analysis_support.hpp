@@ -2,10 +2,8 @@
 // poses and cable models from options, and JSON forms of compute results.
 #pragma once
 
-#include "cablecell/compute/bounds.hpp"
-#include "cablecell/compute/cell_geometry.hpp"
-#include "cablecell/compute/feasibility.hpp"
-#include "cablecell/compute/report.hpp"
+#include "cablecell/analysis/workcell.hpp"
+#include "cablecell/compute/types.hpp"
 #include "cablecell/model/cell.hpp"
 #include "cablecell/model/names.hpp"
 #include "cli/cli.hpp"
@@ -34,18 +32,9 @@ bool has_parameters(const LoadedCell& loaded, Context& ctx, std::string_view com
 // --r, for the commands that take one configuration.
 OptionSpec configuration_option();
 
-// The compute objects every analysis command needs, built once from the cell. Not movable:
-// the evaluator refers to the geometry and the interference checker.
-struct Analysis {
-  explicit Analysis(const LoadedCell& loaded);
-  Analysis(const Analysis&) = delete;
-  Analysis& operator=(const Analysis&) = delete;
-  compute::CellGeometry geometry;
-  compute::InterferenceChecker interference;
-  compute::FeasibilityEvaluator evaluator;
-};
-// nullptr with a message when the cell cannot be prepared (e.g. an obstacle mesh vanished).
-std::unique_ptr<Analysis> make_analysis(const LoadedCell& loaded, Context& ctx);
+// The workcell of the loaded cell; nullptr with "cablecell: SOURCE: why" when it cannot be made
+// ready (e.g. an obstacle mesh vanished).
+std::unique_ptr<analysis::Workcell> make_workcell(const LoadedCell& loaded, Context& ctx);
 
 // --r r1,...,rp (p = the cell's parameter count); without --r, the cell's initial values.
 std::optional<compute::ParameterVector> configuration_from_arguments(const Arguments& args,
@@ -58,10 +47,10 @@ using model::to_string;  // cable model and energy mode names, as in the file fo
 // The options of the whole analysis (report, export): the cell's settings, overridden by
 // --model, `energy_option` (absolute|motoring|regenerative), --iterations and --step.
 // `command` names the subcommand in messages.
-std::optional<compute::ReportOptions> report_options_from_arguments(const Arguments& args,
-                                                                    const model::Cell& cell, Context& ctx,
-                                                                    const char* command,
-                                                                    const char* energy_option);
+std::optional<analysis::AnalysisOptions> analysis_options_from_arguments(const Arguments& args,
+                                                                         const model::Cell& cell,
+                                                                         Context& ctx, const char* command,
+                                                                         const char* energy_option);
 // --trajectory ID, checked against the cell; "" (the cell's first) without it.
 std::optional<std::string> trajectory_from_arguments(const Arguments& args, const model::Cell& cell,
                                                      Context& ctx, const char* command);

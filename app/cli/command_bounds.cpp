@@ -1,5 +1,5 @@
 // `cablecell bounds` and `cablecell offline`: the box B_r and the offline optimum in it.
-#include "cablecell/compute/offline.hpp"
+#include "cablecell/analysis/jobs.hpp"
 #include "cli/analysis_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/terminal_progress.hpp"
@@ -11,14 +11,12 @@
 namespace cablecell::cli {
 namespace {
 
-compute::BoundsOptions bounds_options(const model::Cell& cell, model::CableModel cable_model,
-                                      const Arguments& args) {
-  compute::BoundsOptions o;
-  o.cable_model = cable_model;
-  o.step = cell.analysis.bound_step;
-  o.tolerance = cell.analysis.bound_tolerance;
-  o.certification_samples = cell.analysis.certification_samples;
-  o.use_coupling = !args.has("--general");
+// The cell's settings with --model and --general.
+analysis::AnalysisOptions options_of(const analysis::Workcell& workcell, model::CableModel cable_model,
+                                     const Arguments& args) {
+  analysis::AnalysisOptions o = workcell.options();
+  o.set_cable_model(cable_model);
+  o.bounds.use_coupling = !args.has("--general");
   return o;
 }
 
@@ -64,7 +62,7 @@ void print_bounds(std::ostream& o, const model::Cell& cell, const compute::Bound
 
 struct Run {
   std::optional<LoadedCell> loaded;
-  std::unique_ptr<Analysis> analysis;
+  std::unique_ptr<analysis::Workcell> workcell;
   model::CableModel cable_model = model::CableModel::Hefty;
 };
 
@@ -75,8 +73,8 @@ std::optional<Run> prepare(const Arguments& args, Context& ctx, const char* comm
   const auto cable_model = cable_model_from_arguments(args, run.loaded->cell, ctx);
   if (!cable_model) return std::nullopt;
   run.cable_model = *cable_model;
-  run.analysis = make_analysis(*run.loaded, ctx);
-  if (!run.analysis) return std::nullopt;
+  run.workcell = make_workcell(*run.loaded, ctx);
+  if (!run.workcell) return std::nullopt;
   return run;
 }
 
@@ -86,8 +84,8 @@ int run_bounds(const Arguments& args, Context& ctx) {
   const auto& cell = run->loaded->cell;
   TerminalProgress progress(ctx.progress_stream(),
                             args.has("--progress") || (ctx.terminal && !args.has("--json")));
-  const auto result =
-      compute::find_bounds(run->analysis->evaluator, bounds_options(cell, run->cable_model, args), progress);
+  const auto result = analysis::find_bounds(
+      *run->workcell, options_of(*run->workcell, run->cable_model, args).bounds, progress);
   progress.finish();
   if (args.has("--json")) {
     nlohmann::json j = bounds_json(cell, result);
@@ -107,19 +105,8 @@ int run_offline(const Arguments& args, Context& ctx) {
   const auto& cell = run->loaded->cell;
   TerminalProgress progress(ctx.progress_stream(),
                             args.has("--progress") || (ctx.terminal && !args.has("--json")));
-  const auto bounds =
-      compute::find_bounds(run->analysis->evaluator, bounds_options(cell, run->cable_model, args), progress);
-  compute::OfflineResult offline;
-  if (bounds.certified()) {
-    compute::OfflineOptions options;
-    options.cable_model = run->cable_model;
-    options.max_evaluations = cell.analysis.offline_max_evaluations;
-    offline = compute::optimise_offline(run->analysis->geometry, compute::boundary_poses(cell.performance),
-                                        bounds.lower, bounds.upper, options, progress, {},
-                                        cell.analysis.bound_tolerance);
-  } else {
-    offline.message = "no certified bounds: " + std::string(compute::to_string(bounds.status));
-  }
+  const auto [bounds, offline] = analysis::find_offline_optimum(
+      *run->workcell, options_of(*run->workcell, run->cable_model, args), progress);
   progress.finish();
 
   if (args.has("--json")) {

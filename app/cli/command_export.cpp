@@ -1,6 +1,7 @@
 // `cablecell export`: runs the analysis (bounds, r_opt, the trajectory's three cases) and writes
 // the controller package of one case (docs/export-format.md).
-#include "cablecell/compute/controller_export.hpp"
+#include "cablecell/analysis/controller_export.hpp"
+#include "cablecell/analysis/strategy.hpp"
 #include "cli/analysis_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/terminal_progress.hpp"
@@ -21,58 +22,57 @@ int run_export(const Arguments& args, Context& ctx) {
     return kBadInput;
   }
   // Refused before the analysis, which can take minutes.
-  if (std::string error; !compute::check_controller_package_folder(*out, &error)) {
+  if (std::string error; !analysis::check_controller_package_folder(*out, &error)) {
     ctx.err << "cablecell export: --out: " << error << '\n';
     return kBadInput;
   }
   const std::string mode_text = args.value("--mode").value_or("online");
-  const auto mode = compute::export_case_from_string(mode_text);
+  const auto mode = analysis::strategy_from_name(mode_text);
   if (!mode) {
     ctx.err << "cablecell export: --mode: '" << mode_text << "' is not online, offline or rmin\n";
     return kBadInput;
   }
-  const auto options = report_options_from_arguments(args, cell, ctx, "export", "--energy");
+  const auto options = analysis_options_from_arguments(args, cell, ctx, "export", "--energy");
   if (!options) return kBadInput;
   const auto trajectory = trajectory_from_arguments(args, cell, ctx, "export");
   if (!trajectory) return kBadInput;
 
   TerminalProgress progress(ctx.progress_stream(),
                             args.has("--progress") || (ctx.terminal && !args.has("--json")));
-  const compute::PaperReport report =
-      compute::run_report(cell, loaded->base_dir, *trajectory, *options, progress);
+  const analysis::TrajectoryStudy report =
+      analysis::study_trajectory(cell, loaded->base_dir, *trajectory, *options, progress);
   progress.finish();
 
-  compute::ControllerPackageOptions package_options;
-  package_options.mode = *mode;
+  analysis::ControllerPackageOptions package_options;
+  package_options.strategy = *mode;
   package_options.ros2 = args.has("--ros2");
   package_options.source = loaded->source;
   package_options.generator = "cablecell " + std::string(version());
-  const compute::PackageResult made = compute::make_controller_package(cell, report, package_options);
-  if (!made.ok()) {
-    ctx.err << "cablecell export: refused: " << made.refusal << '\n';
-    return report.status == compute::ReportStatus::BadInput ? kBadInput : kInfeasible;
+  compute::NullProgress quiet;  // the bar has finished; writing takes no time worth drawing
+  const analysis::ExportResult written =
+      analysis::export_controller_package(cell, report, package_options, *out, quiet);
+  if (written.status == analysis::ExportResult::Status::Refused) {
+    ctx.err << "cablecell export: refused: " << written.message << '\n';
+    return report.status == analysis::StudyStatus::BadInput ? kBadInput : kInfeasible;
   }
-  std::string error;
-  if (!compute::write_controller_package(*made.package, *out, &error)) {
-    ctx.err << "cablecell export: --out: " << error << '\n';
+  if (!written.ok()) {
+    ctx.err << "cablecell export: --out: " << written.message << '\n';
     return kBadInput;
   }
-  std::vector<std::string> files{"config.json", "setpoints.csv"};
-  if (package_options.ros2) files.emplace_back("trajectory.yaml");
   if (args.has("--json")) {
     nlohmann::json j;
     j["status"] = "exported";
     j["directory"] = *out;
-    j["files"] = files;
-    j["mode"] = compute::to_string(*mode);
+    j["files"] = written.files;
+    j["mode"] = analysis::to_string(*mode);
     j["trajectory"] = report.trajectory_id;
-    j["rows"] = made.package->rows;
-    j["energy_J"] = made.package->config["energy"]["total"];
+    j["rows"] = written.rows;
+    j["energy_J"] = written.energy;
     ctx.out << json_text(j) << '\n';
   } else {
-    ctx.out << "exported " << made.package->rows << " setpoints of trajectory " << report.trajectory_id
-            << " (" << compute::to_string(*mode) << ") to " << *out << ":";
-    for (const auto& f : files) ctx.out << ' ' << f;
+    ctx.out << "exported " << written.rows << " setpoints of trajectory " << report.trajectory_id << " ("
+            << analysis::to_string(*mode) << ") to " << *out << ":";
+    for (const auto& f : written.files) ctx.out << ' ' << f;
     ctx.out << '\n';
   }
   return kOk;

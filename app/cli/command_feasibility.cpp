@@ -1,4 +1,5 @@
 // `cablecell feasibility`: one configuration over the whole discretised performance set.
+#include "cablecell/analysis/jobs.hpp"
 #include "cli/analysis_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/terminal_text.hpp"
@@ -26,16 +27,17 @@ int run_feasibility(const Arguments& args, Context& ctx) {
   const auto r = configuration_from_arguments(args, loaded->cell, ctx);
   const auto cable_model = cable_model_from_arguments(args, loaded->cell, ctx);
   if (!r || !cable_model) return kBadInput;
-  auto analysis = make_analysis(*loaded, ctx);
-  if (!analysis) return kBadInput;
-  compute::FeasibilityOptions options;
+  const auto workcell = make_workcell(*loaded, ctx);
+  if (!workcell) return kBadInput;
+  compute::FeasibilityOptions options = workcell->options().feasibility;
   options.cable_model = *cable_model;
   options.check_interference = !args.has("--no-interference");
+  compute::NullProgress progress;
   const auto t0 = std::chrono::steady_clock::now();
-  const compute::FeasibilityReport report = analysis->evaluator.evaluate(*r, options);
+  const compute::FeasibilityReport report = analysis::check_performance_set(*workcell, *r, options, progress);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const auto& cases = analysis->evaluator.cases();
-  const auto& g = analysis->geometry;
+  const auto& cases = workcell->evaluator().cases();
+  const auto& g = workcell->geometry();
 
   if (args.has("--json")) {
     nlohmann::json j;

@@ -1,6 +1,7 @@
 // `cablecell report`: the paper's section V end to end (bounds, offline optimum, energies at
 // r_min and r_opt, online reconfiguration) printed beside the paper's numbers.
-#include "cablecell/compute/report.hpp"
+#include "cablecell/analysis/report.hpp"
+#include "cablecell/analysis/trajectory_study.hpp"
 #include "cli/analysis_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/plot_images.hpp"
@@ -16,7 +17,7 @@
 namespace cablecell::cli {
 namespace {
 
-using compute::PaperNumbers;
+using analysis::PaperNumbers;
 
 std::string scientific(double v, int precision = 4) {
   std::ostringstream s;
@@ -53,7 +54,7 @@ std::string row(const std::string& what, const std::string& ours, const std::str
   return line + o + "    " + paper + "\n";
 }
 
-void print_report(std::ostream& o, const compute::PaperReport& r, const std::string& source,
+void print_report(std::ostream& o, const analysis::TrajectoryStudy& r, const std::string& source,
                   const std::vector<std::filesystem::path>& files) {
   o << "Paper report (Nguyen et al. 2014, section V): cell " << source << ", trajectory " << r.trajectory_id;
   if (!r.trajectory.samples.empty()) {
@@ -111,7 +112,7 @@ void print_report(std::ostream& o, const compute::PaperReport& r, const std::str
   o << row("online, whole trajectory", seconds_text(r.seconds.online), "-");
   o << row("whole report", seconds_text(r.seconds.total), "-");
 
-  if (!r.complete()) o << "\nreport " << compute::to_string(r.status) << ": " << r.message << '\n';
+  if (!r.complete()) o << "\nreport " << analysis::to_string(r.status) << ": " << r.message << '\n';
   if (!files.empty()) {
     o << "\nwritten:";
     for (const auto& f : files) o << ' ' << f.string();
@@ -123,26 +124,26 @@ int run_report(const Arguments& args, Context& ctx) {
   const auto loaded = cell_from_arguments(args, ctx);
   if (!loaded || !has_parameters(*loaded, ctx, "report")) return kBadInput;
   const auto& cell = loaded->cell;
-  const auto options = report_options_from_arguments(args, cell, ctx, "report", "--mode");
+  const auto options = analysis_options_from_arguments(args, cell, ctx, "report", "--mode");
   if (!options) return kBadInput;
   const auto trajectory = trajectory_from_arguments(args, cell, ctx, "report");
   if (!trajectory) return kBadInput;
   const auto out = args.value("--out");
-  if (std::string error; out && !model::replaceable_folder(*out, compute::report_folder_kind(), &error)) {
+  if (std::string error; out && !model::replaceable_folder(*out, analysis::report_folder_kind(), &error)) {
     ctx.err << "cablecell report: --out: " << error << '\n';
     return kBadInput;
   }
 
   TerminalProgress progress(ctx.progress_stream(),
                             args.has("--progress") || (ctx.terminal && !args.has("--json")));
-  const compute::PaperReport report =
-      compute::run_report(cell, loaded->base_dir, *trajectory, *options, progress);
+  const analysis::TrajectoryStudy report =
+      analysis::study_trajectory(cell, loaded->base_dir, *trajectory, *options, progress);
   progress.finish();
 
   std::vector<std::filesystem::path> files;
-  if (out && report.status != compute::ReportStatus::BadInput) {
+  if (out && report.status != analysis::StudyStatus::BadInput) {
     std::string error;
-    std::map<std::string, std::string> plots = compute::report_plots(report);
+    std::map<std::string, std::string> plots = analysis::report_plots(report);
     if (const SvgToPng& to_png = svg_to_png()) {
       std::map<std::string, std::string> images;
       for (const auto& [name, svg] : plots) {
@@ -154,20 +155,20 @@ int run_report(const Arguments& args, Context& ctx) {
       }
       plots.merge(images);
     }
-    const auto contents = compute::report_files(report, std::move(plots));
-    if (!compute::write_report_folder(contents, *out, &error)) {
+    const auto contents = analysis::report_files(report, std::move(plots));
+    if (!analysis::write_report_folder(contents, *out, &error)) {
       ctx.err << "cablecell report: --out: " << error << '\n';
       return kBadInput;
     }
     for (const auto& entry : contents) files.push_back(std::filesystem::path(*out) / entry.first);
   }
 
-  if (report.status == compute::ReportStatus::BadInput && !args.has("--json")) {
+  if (report.status == analysis::StudyStatus::BadInput && !args.has("--json")) {
     ctx.err << "cablecell report: " << report.message << '\n';
     return kBadInput;
   }
   if (args.has("--json")) {
-    nlohmann::json j = compute::report_json(report);
+    nlohmann::json j = analysis::report_json(report);
     j["source"] = loaded->source;
     auto written = nlohmann::json::array();
     for (const auto& f : files) written.push_back(f.string());
@@ -177,13 +178,13 @@ int run_report(const Arguments& args, Context& ctx) {
     print_report(ctx.out, report, loaded->source, files);
   }
   switch (report.status) {
-    case compute::ReportStatus::Complete:
+    case analysis::StudyStatus::Complete:
       return kOk;
-    case compute::ReportStatus::BadInput:
+    case analysis::StudyStatus::BadInput:
       if (args.has("--json")) ctx.err << "cablecell report: " << report.message << '\n';
       return kBadInput;
-    case compute::ReportStatus::Infeasible:
-    case compute::ReportStatus::Cancelled:
+    case analysis::StudyStatus::Infeasible:
+    case analysis::StudyStatus::Cancelled:
       return kInfeasible;
   }
   return kInfeasible;

@@ -1,9 +1,5 @@
 // `cablecell tensions`: the tension distribution of one configuration at one pose.
-#include "cablecell/compute/cable_models.hpp"
-#include "cablecell/compute/dynamics.hpp"
-#include "cablecell/compute/feasibility.hpp"
-#include "cablecell/compute/rotation.hpp"
-#include "cablecell/compute/wrench_matrix.hpp"
+#include "cablecell/analysis/pose_evaluation.hpp"
 #include "cablecell/model/validation.hpp"
 #include "cli/analysis_support.hpp"
 #include "cli/commands.hpp"
@@ -11,6 +7,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <numbers>
 #include <ostream>
 
@@ -31,15 +28,24 @@ bool within(std::string_view option, const std::vector<double>& values, double l
   return true;
 }
 
-std::optional<compute::Vec3> vec3_option(const Arguments& args, std::string_view option, double limit,
-                                         const char* unit, Context& ctx, bool& ok) {
+// `count` numbers from `option`, each at most `limit` in size; nullopt when the option is absent
+// (`ok` stays true) or wrong (`ok` false, with a message).
+std::optional<std::vector<double>> numbers_option(const Arguments& args, std::string_view option, int count,
+                                                  double limit, const char* unit, Context& ctx, bool& ok) {
   const auto text = args.value(option);
-  if (!text) return compute::Vec3::Zero();
-  const auto v = parse_numbers(option, *text, 3, ctx);
+  if (!text) return std::nullopt;
+  auto v = parse_numbers(option, *text, count, ctx);
   if (!v || !within(option, *v, limit, unit, ctx)) {
     ok = false;
     return std::nullopt;
   }
+  return v;
+}
+
+std::optional<compute::Vec3> vec3_option(const Arguments& args, std::string_view option, double limit,
+                                         const char* unit, Context& ctx, bool& ok) {
+  const auto v = numbers_option(args, option, 3, limit, unit, ctx, ok);
+  if (!v) return std::nullopt;
   return compute::Vec3((*v)[0], (*v)[1], (*v)[2]);
 }
 
@@ -65,26 +71,32 @@ int run_tensions(const Arguments& args, Context& ctx) {
   const auto& pv = *pose_values;
   const compute::Pose pose{compute::Vec3(pv[0], pv[1], pv[2]), compute::Vec3(pv[3], pv[4], pv[5]) * rad};
   bool ok = true;
-  compute::Motion motion;
-  motion.acceleration =
-      vec3_option(args, "--acc", model::kMaxAcceleration, "m/s²", ctx, ok).value_or(compute::Vec3::Zero());
-  motion.angular_acceleration = vec3_option(args, "--alpha", model::kMaxAcceleration, "rad/s²", ctx, ok)
-                                    .value_or(compute::Vec3::Zero());
-  motion.angular_velocity = vec3_option(args, "--omega", model::kMaxAngularVelocity, "rad/s", ctx, ok)
-                                .value_or(compute::Vec3::Zero());
+  analysis::PoseOptions options;
+  options.cable_model = *cable_model;
+  options.acceleration = vec3_option(args, "--acc", model::kMaxAcceleration, "m/s²", ctx, ok);
+  options.angular_acceleration = vec3_option(args, "--alpha", model::kMaxAcceleration, "rad/s²", ctx, ok);
+  options.angular_velocity = vec3_option(args, "--omega", model::kMaxAngularVelocity, "rad/s", ctx, ok);
+  // Forces and moments within the cell file's limits on them (/performance/external_wrench).
+  if (const auto w =
+          numbers_option(args, "--wrench", 6, std::numeric_limits<double>::infinity(), "", ctx, ok)) {
+    if (!within("--wrench", {(*w)[0], (*w)[1], (*w)[2]}, model::kMaxForce, "N", ctx) ||
+        !within("--wrench", {(*w)[3], (*w)[4], (*w)[5]}, model::kMaxMoment, "N m", ctx))
+      return kBadInput;
+    compute::Vec6 wrench = compute::Vec6::Zero();
+    for (int k = 0; k < 6; ++k) wrench[k] = (*w)[static_cast<std::size_t>(k)];
+    options.external_wrench = wrench;
+  }
   if (!ok) return kBadInput;
 
+  const analysis::PoseEvaluation e = analysis::evaluate_pose(cell, *r, pose, options);
   const compute::CellGeometry geometry(cell);
-  const compute::PoseTensions solved = compute::solve_pose(geometry, *r, pose, motion, *cable_model);
-  const auto& chords = solved.chords;
-  const auto& d = solved.distribution;
-  const compute::WrenchMatrix w = compute::wrench_matrix(chords);
-  const compute::Vec6 f =
-      compute::required_wrench(geometry.platform(), compute::rotation_matrix(pose.angles), motion);
-  const compute::CableLoading loading = compute::cable_loading(geometry, chords, *cable_model);
+  const auto& chords = e.chords;
+  const auto& d = e.distribution;
+  const compute::WrenchMatrix& w = e.wrench_matrix;
+  const compute::Vec6& f = e.required_wrench;
+  const compute::CableLoading& loading = e.loading;
   const int m = geometry.cable_count();
-  compute::CableState state;
-  if (d.feasible()) state = compute::cable_state(geometry, chords, d.tension, *cable_model);
+  const compute::CableState& state = e.state;
 
   if (args.has("--json")) {
     nlohmann::json j;
@@ -171,7 +183,9 @@ Command make_tensions_command() {
                   {"--pose", "x,y,z,θx,θy,θz", "platform pose (m, degrees)"},
                   {"--acc", "ax,ay,az", "linear acceleration (m/s²)"},
                   {"--alpha", "αx,αy,αz", "angular acceleration (rad/s²)"},
-                  {"--omega", "ωx,ωy,ωz", "angular velocity (rad/s)"},
+                  {"--omega", "ωx,ωy,ωz", "angular velocity (rad/s); default: the performance set's"},
+                  {"--wrench", "Fx,Fy,Fz,Mx,My,Mz",
+                   "external wrench on the platform (N, N m); default: the performance set's"},
                   {"--model", "straight|hefty|catenary", "cable model; default: the cell's"},
                   {"--json", "", "print JSON (fields in docs/cli.md)"}},
                  0,

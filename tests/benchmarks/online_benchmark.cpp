@@ -1,8 +1,8 @@
 // Online reconfiguration per sample (target: median <= 0.2 ms on one core) and the whole paper
 // report (target: <= 10 s wall on the 2-core machine). Figures in docs/performance.md.
+#include "cablecell/analysis/trajectory_study.hpp"
 #include "cablecell/compute/interference.hpp"
 #include "cablecell/compute/online.hpp"
-#include "cablecell/compute/report.hpp"
 
 #include "../support/paper_cell.hpp"
 
@@ -15,13 +15,16 @@ namespace {
 
 using namespace cablecell;
 using namespace cablecell::compute;
+using cablecell::analysis::analysis_options;
+using cablecell::analysis::study_trajectory;
+using cablecell::analysis::TrajectoryStudy;
 
 // The paper report once, for its bounds, r_opt and trajectory.
-const PaperReport& paper_report() {
-  static const PaperReport report = [] {
+const TrajectoryStudy& paper_report() {
+  static const TrajectoryStudy report = [] {
     const auto cell = testing::paper_cell();
     NullProgress progress;
-    return run_report(cell, {}, "", report_options(cell), progress);
+    return study_trajectory(cell, {}, "", analysis_options(cell), progress);
   }();
   return report;
 }
@@ -72,10 +75,10 @@ BENCHMARK(BM_OnlineReconfigurationPaperTrajectoryOneCore)
 // Bounds, offline optimum, trajectory, both fixed energies and online: the `cablecell report` run.
 void BM_PaperReportWall(benchmark::State& state) {
   const auto cell = testing::paper_cell();
-  const auto options = report_options(cell);
+  const auto options = analysis_options(cell);
   for (auto _ : state) {
     NullProgress progress;
-    const auto report = run_report(cell, {}, "", options, progress);
+    const auto report = study_trajectory(cell, {}, "", options, progress);
     if (!report.complete()) state.SkipWithError(report.message.c_str());
     state.counters["bounds_s"] = report.seconds.bounds;
     state.counters["offline_s"] = report.seconds.offline;

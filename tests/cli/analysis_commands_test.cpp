@@ -1,9 +1,12 @@
 // The analysis subcommands end to end: tensions, feasibility, bounds, offline (exit codes, JSON).
 #include "run_process.hpp"
+#include "test_folder.hpp"
+#include "text_file.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -50,6 +53,41 @@ TEST(TensionsCommand, UnreachableLoadIsInfeasibleWithExitOne) {
       {"tensions", "--example", "paper-2014", "--pose", "0,-1,1,0,0,0", "--acc", "0,0,200", "--json"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_FALSE(parsed(r)["feasible"].get<bool>());
+}
+
+TEST(TensionsCommand, TheCellsAngularVelocityAndExternalWrenchAreTheDefaults) {
+  // As the designer's tension chart: the performance set's ω and external wrench unless the
+  // options say otherwise.
+  const cablecell::testing::TestFolder folder("cablecell-tensions");
+  auto cell = nlohmann::json::parse(cablecell::testing::read_text_file(std::string(CABLECELL_SOURCE_DIR) +
+                                                                       "/resources/cells/paper-2014.json"));
+  cell["performance"]["angular_velocity"] = {0.0, 0.0, 0.2};
+  cell["performance"]["external_wrench"] = {0.0, 0.0, -1500.0, 0.0, 0.0, 0.0};
+  const std::string file = (folder.path() / "loaded.json").string();
+  std::ofstream(file) << cell.dump(2);
+  const std::vector<std::string> pose{"tensions", file, "--pose", "0,-1,1,0,0,0", "--json"};
+  auto with = [&pose](std::vector<std::string> extra) {
+    auto args = pose;
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = run_cablecell(args);
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    return parsed(r);
+  };
+  const auto loaded = with({});
+  // F_z = m g - (external F_z) = 2000 · 9.81 + 1500.
+  EXPECT_NEAR(loaded["required_wrench"][2].get<double>(), 2000.0 * 9.81 + 1500.0, 1e-6);
+  const auto same = with({"--omega", "0,0,0.2", "--wrench", "0,0,-1500,0,0,0"});
+  EXPECT_EQ(same["cables"], loaded["cables"]);
+  const auto still = with({"--omega", "0,0,0", "--wrench", "0,0,0,0,0,0"});
+  EXPECT_NEAR(still["required_wrench"][2].get<double>(), 2000.0 * 9.81, 1e-6);
+  const auto example =
+      run_cablecell({"tensions", "--example", "paper-2014", "--pose", "0,-1,1,0,0,0", "--json"});
+  ASSERT_EQ(example.exit_code, 0) << example.err;
+  EXPECT_EQ(still["cables"], parsed(example)["cables"]);
+  double sum_loaded = 0, sum_still = 0;
+  for (const auto& c : loaded["cables"]) sum_loaded += c["tension"].get<double>();
+  for (const auto& c : still["cables"]) sum_still += c["tension"].get<double>();
+  EXPECT_GT(sum_loaded - sum_still, 1000.0);  // the cables carry the 1.5 kN pushing down
 }
 
 TEST(TensionsCommand, BadArgumentsNameTheOptionAndExitTwo) {

@@ -122,6 +122,8 @@ TEST_F(HostileInput, TensionsRefusesMotionNoAnalysisCanTakeWithTheOption) {
                       {"--acc", "-1e308,1e308,1e308", "--acc: -1e+308 must be at most 1000 m/s² in size"},
                       {"--alpha", "1e308,0,0", "--alpha: 1e+308 must be at most 1000 rad/s² in size"},
                       {"--omega", "0,0,1e200", "--omega: 1e+200 must be at most 100 rad/s in size"},
+                      {"--wrench", "1e12,0,0,0,0,0", "--wrench: 1e+12 must be at most 1e+09 N in size"},
+                      {"--wrench", "0,0,0,0,0,1e300", "--wrench: 1e+300 must be at most 1e+10 N m in size"},
                       {"--pose", "1e300,0,1,0,0,0", "--pose: 1e+300 must be at most 10000 m in size"}};
   for (const auto& row : rows) {
     SCOPED_TRACE(row.option);

@@ -2,7 +2,7 @@
 # (the preset `fuzz`). packaging/run-sanitizers.sh seeds, runs and replays them.
 # libFuzzer steers by the code coverage it sees, and -fsanitize=fuzzer instruments only the fuzz
 # targets themselves: the code they exercise needs the coverage instrumentation too.
-foreach(library cablecell_model cablecell_compute cablecell_cli)
+foreach(library cablecell_model cablecell_compute cablecell_analysis cablecell_cli)
   target_compile_options(${library} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
 set(CABLECELL_FUZZERS cell_loader_fuzzer cli_arguments_fuzzer mesh_reader_fuzzer controller_config_fuzzer
@@ -19,6 +19,6 @@ target_link_libraries(cell_loader_fuzzer PRIVATE cablecell_model)
 target_link_libraries(mesh_reader_fuzzer PRIVATE cablecell_model)
 target_link_libraries(cli_arguments_fuzzer PRIVATE cablecell_cli)
 target_link_libraries(command_fuzzer PRIVATE cablecell_cli)
-target_link_libraries(controller_config_fuzzer PRIVATE cablecell_compute)
+target_link_libraries(controller_config_fuzzer PRIVATE cablecell_analysis)
 target_link_libraries(trajectory_fuzzer PRIVATE cablecell_compute)
 add_custom_target(fuzzers DEPENDS ${CABLECELL_FUZZERS})

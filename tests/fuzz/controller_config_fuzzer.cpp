@@ -2,7 +2,7 @@
 // (read_controller_config) and from parsed JSON (controller_config_from_json). Either a config
 // whose lists agree in length (one value per parameter, one exit point per cable) and whose version
 // is the file's, or problems and no config; never a crash. Both ways of reading agree.
-#include "cablecell/compute/controller_export.hpp"
+#include "cablecell/analysis/controller_export.hpp"
 #include "cablecell/model/cell_io.hpp"
 #include "fuzz_support.hpp"
 
@@ -22,14 +22,14 @@ namespace {
   std::abort();
 }
 
-void check(const cablecell::model::Loaded<cablecell::compute::ControllerConfig>& read) {
+void check(const cablecell::model::Loaded<cablecell::analysis::ControllerConfig>& read) {
   if (!read.ok()) {
     if (read.problems.empty()) fail("a refusal must say why");
     if (read.value) fail("a refused config must not be returned");
     return;
   }
   const auto& c = *read.value;
-  if (c.version < 1 || c.version > cablecell::compute::kControllerConfigVersion) {
+  if (c.version < 1 || c.version > cablecell::analysis::kControllerConfigVersion) {
     fail("version accepted:", std::to_string(c.version));
   }
   const std::size_t p = c.parameter_ids.size();
@@ -45,7 +45,7 @@ void check(const cablecell::model::Loaded<cablecell::compute::ControllerConfig>&
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const auto file = cablecell::fuzz::private_folder() / "config.json";
   cablecell::fuzz::write_file(file, data, size);
-  const auto from_file = cablecell::compute::read_controller_config(file);
+  const auto from_file = cablecell::analysis::read_controller_config(file);
   check(from_file);
 
   // read_controller_config refuses deep nesting before parsing; below the limit both must agree.
@@ -59,7 +59,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (from_file.ok()) fail("invalid JSON accepted");
     return 0;
   }
-  const auto from_json = cablecell::compute::controller_config_from_json(j);
+  const auto from_json = cablecell::analysis::controller_config_from_json(j);
   check(from_json);
   if (from_json.ok() != from_file.ok() || from_json.problems.size() != from_file.problems.size()) {
     fail("the file and the parsed JSON are read differently");

@@ -244,9 +244,9 @@ TEST(ShapeHandleWindow, SelectingInTheTreeShowsTheHandleAndARefusalReachesTheLog
 TEST_F(ShapeHandleRender, TheROptMarkersAreDrawnOnTheBridgesBlueThenGreyWhenStale) {
   open(testing::paper_cell());
   auto analysis = std::make_shared<TrajectoryAnalysis>();
-  analysis->report.offline.ok = true;
-  analysis->report.offline.r_opt = compute::ParameterVector(4);
-  analysis->report.offline.r_opt << 6.5, 5.0, 4.0, 7.25;
+  analysis->study.offline.ok = true;
+  analysis->study.offline.r_opt = compute::ParameterVector(4);
+  analysis->study.offline.r_opt << 6.5, 5.0, 4.0, 7.25;
   document_.setResult(QString::fromLatin1(kTrajectoryAnalysisKey),
                       std::any(std::shared_ptr<const TrajectoryAnalysis>(analysis)), document_.revision());
   const auto& markers = view_.scene().optimumMarkers();

@@ -32,7 +32,7 @@ class TrajectoryFrameRender : public ::testing::Test {
  protected:
   void SetUp() override {
     ASSERT_EQ(QGuiApplication::platformName(), "xcb");
-    ASSERT_TRUE(paper_analysis()->report.complete()) << paper_analysis()->report.message;
+    ASSERT_TRUE(paper_analysis()->study.complete()) << paper_analysis()->study.message;
     window_.askSaveChanges = [] { return QMessageBox::Discard; };
     window_.document()->reset(testing::paper_cell(), {});
     // The view alone in the window: bigger pixels per metre for the checks.
@@ -90,12 +90,12 @@ TEST_F(TrajectoryFrameRender, PlatformBasesAndCablesFollowTheFrame) {
   const TrajectoryAnalysis& a = *paper_analysis();
   const model::Cell& cell = window_.document()->cell();
   Playback* playback = window_.playback();
-  playback->setMode(PlaybackMode::RMin);
+  playback->setMode(Strategy::FixedAtRMin);
   playback->seek(a.duration());  // X4 = (4, 3, 0.5), far from the pose the cell opens at
   image_ = view_->grabImage();
   ASSERT_FALSE(image_.isNull());
   const PlaybackFrame frame = playback->frame();
-  ASSERT_EQ(frame.sample, a.sampleCount() - 1);
+  ASSERT_EQ(frame.sample, a.sample_count() - 1);
   ASSERT_TRUE(frame.feasible);
 
   // The platform at the frame's pose, not at the document's: a point of its top face off the
@@ -111,7 +111,7 @@ TEST_F(TrajectoryFrameRender, PlatformBasesAndCablesFollowTheFrame) {
   // Base 1 at r_min (2.69 m), not at the cell's r1 = 3 m: its box starts 0.3 m before the
   // reference point, so the probe 0.15 m before it is inside only at r_min.
   const compute::ParameterVector document_r = window_.document()->parameterValues();
-  ASSERT_GT(document_r[0] - a.report.bounds.lower[0], 0.2);
+  ASSERT_GT(document_r[0] - a.study.bounds.lower[0], 0.2);
   EXPECT_TRUE(base_blue(color_at(base1_probe(frame.r)))) << std::hex << color_at(base1_probe(frame.r));
 
   // Every cable runs from its exit point at the frame's r to its anchor at the frame's pose,
@@ -129,17 +129,17 @@ TEST_F(TrajectoryFrameRender, PlatformBasesAndCablesFollowTheFrame) {
                            static_cast<int>(colors[i][2] * 255));
     EXPECT_TRUE(near_color(expected_mid, want, 150)) << "cable " << i + 1 << " colour " << std::hex << want;
   }
-  EXPECT_NEAR(view_->evaluation().tension[4], a.report.at_r_min.samples.back().tension[4], 1e-9);
+  EXPECT_NEAR(view_->evaluation().tension[4], a.study.at_r_min.samples.back().tension[4], 1e-9);
 
   // Switching to r_opt during playback moves base 1 to 3.41 m: the r_min probe is floor now.
   const QRgb at_r_min = color_at(base1_probe(frame.r));
   playback->play();
-  playback->setMode(PlaybackMode::ROpt);
+  playback->setMode(Strategy::FixedAtROpt);
   playback->pause();
   playback->seek(a.duration());
   image_ = view_->grabImage();
-  EXPECT_FALSE(base_blue(color_at(base1_probe(a.report.bounds.lower)))) << std::hex << at_r_min;
-  EXPECT_TRUE(base_blue(color_at(base1_probe(a.report.offline.r_opt))));
+  EXPECT_FALSE(base_blue(color_at(base1_probe(a.study.bounds.lower)))) << std::hex << at_r_min;
+  EXPECT_TRUE(base_blue(color_at(base1_probe(a.study.offline.r_opt))));
   // The cell was not edited along the way.
   EXPECT_EQ(window_.document()->parameterValues(), document_r);
   EXPECT_FALSE(window_.document()->isModified());
@@ -165,7 +165,7 @@ TEST_F(TrajectoryFrameRender, ScreenshotExportHoldsTheFrame) {
 
 TEST_F(TrajectoryFrameRender, PlaybackFrameTime) {
   Playback* playback = window_.playback();
-  playback->setMode(PlaybackMode::Online);
+  playback->setMode(Strategy::Online);
   playback->seek(0.0);
   view_->setCameraView(CameraView::Iso);
   view_->grabImage();

@@ -9,10 +9,10 @@
 
 namespace cablecell::testing {
 
-inline const std::shared_ptr<const widgets::TrajectoryAnalysis>& paper_analysis() {
-  static const std::shared_ptr<const widgets::TrajectoryAnalysis> analysis = [] {
+inline const std::shared_ptr<const analysis::TrajectoryAnalysis>& paper_analysis() {
+  static const std::shared_ptr<const analysis::TrajectoryAnalysis> analysis = [] {
     compute::NullProgress progress;
-    return widgets::analyse_trajectory(paper_cell(), {}, {}, progress, {});
+    return analysis::analyse_trajectory(paper_cell(), {}, {}, progress, {});
   }();
   return analysis;
 }

@@ -2,8 +2,8 @@
 // results panel, the timeline and the five plots fill, the view draws r_opt): the longest gap
 // between the ticks of a 5 ms timer is printed (docs/performance.md, "Designer: the event loop
 // after a trajectory analysis"), never asserted: speed targets live in benchmarks. What is
-// asserted is what keeps that gap short: the main window's plots are filled series by series across event-loop turns,
-// and that filling ends with exactly the series of a fill at once.
+// asserted is what keeps that gap short: the main window's plots are filled series by series across
+// event-loop turns, and that filling ends with exactly the series of a fill at once.
 #include "qt_test_app.hpp"
 
 #include "paper_analysis.hpp"
@@ -61,7 +61,7 @@ double longest_gap(const std::function<void()>& action, int milliseconds, double
 }
 
 TEST(AnalysisStall, ApplyingThePaperAnalysisToTheMainWindow) {
-  ASSERT_TRUE(paper_analysis()->report.complete());
+  ASSERT_TRUE(paper_analysis()->study.complete());
   MainWindow window;
   testing::show_paper_window(window);
   QTest::qWait(100);
@@ -116,8 +116,8 @@ TEST(AnalysisStall, DeferredFillingEndsWithTheSeriesOfAFillAtOnce) {
             at_once.chart(TrajectoryPlots::Tensions)->yAxis()->max());
 
   // A mode switch is queued the same way and ends with the same points.
-  at_once.setMode(PlaybackMode::RMin);
-  deferred.setMode(PlaybackMode::RMin);
+  at_once.setMode(Strategy::FixedAtRMin);
+  deferred.setMode(Strategy::FixedAtRMin);
   ASSERT_TRUE(deferred.filling());
   deferred.finishFilling();
   EXPECT_FALSE(deferred.filling());

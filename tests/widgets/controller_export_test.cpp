@@ -37,7 +37,7 @@ class DesignerExport : public ::testing::Test {
     choice_.ros2 = true;
   }
   void analyse() {
-    ASSERT_TRUE(paper_analysis()->report.complete()) << paper_analysis()->report.message;
+    ASSERT_TRUE(paper_analysis()->study.complete()) << paper_analysis()->study.message;
     document_.setResult(QString::fromLatin1(kTrajectoryAnalysisKey), std::any(paper_analysis()),
                         document_.revision());
   }
@@ -63,11 +63,11 @@ TEST_F(DesignerExport, CurrentAnalysisIsExportedAndReadBack) {
   ASSERT_TRUE(out.ok) << out.message.toStdString();
   EXPECT_TRUE(out.message.contains("4181 setpoints (online)")) << out.message.toStdString();
   const fs::path folder = choice_.folder.toStdString();
-  const auto config = compute::read_controller_config(folder / "config.json");
+  const auto config = analysis::read_controller_config(folder / "config.json");
   ASSERT_TRUE(config.ok());
   EXPECT_EQ(config.value->mode, "online");
   EXPECT_EQ(config.value->samples, 4181U);
-  EXPECT_DOUBLE_EQ(config.value->r_opt[0], paper_analysis()->report.offline.r_opt[0]);
+  EXPECT_DOUBLE_EQ(config.value->r_opt[0], paper_analysis()->study.offline.r_opt[0]);
   EXPECT_TRUE(fs::exists(folder / "trajectory.yaml"));
 }
 
@@ -80,7 +80,7 @@ TEST_F(DesignerExport, StaleAnalysisIsRefusedAndThePreviousPackageKept) {
   QString error;
   ASSERT_TRUE(document_.setProperty({ElementKind::Platform, {}}, "mass", 2100.0, &error))
       << error.toStdString();
-  choice_.mode = compute::ExportCase::RMin;
+  choice_.strategy = analysis::Strategy::FixedAtRMin;
   const ControllerExportJob job = prepare_controller_export(document_, choice_);
   EXPECT_TRUE(job.refusal.contains("stale")) << job.refusal.toStdString();
   EXPECT_FALSE(run_controller_export(job, choice_).ok);
@@ -93,12 +93,12 @@ TEST_F(DesignerExport, StaleAnalysisIsRefusedAndThePreviousPackageKept) {
 TEST_F(DesignerExport, DialogKeepsTheChoice) {
   ControllerExportDialog dialog;
   ControllerExportChoice c;
-  c.mode = compute::ExportCase::Offline;
+  c.strategy = analysis::Strategy::FixedAtROpt;
   c.ros2 = true;
   c.folder = "/tmp/package";
   dialog.setChoice(c);
   const ControllerExportChoice back = dialog.choice();
-  EXPECT_EQ(back.mode, compute::ExportCase::Offline);
+  EXPECT_EQ(back.strategy, analysis::Strategy::FixedAtROpt);
   EXPECT_TRUE(back.ros2);
   EXPECT_EQ(back.folder, "/tmp/package");
 }
@@ -124,16 +124,17 @@ TEST_F(DesignerExport, MainWindowExportsAsAJob) {
 
   window.document()->setResult(QString::fromLatin1(kTrajectoryAnalysisKey), std::any(paper_analysis()),
                                window.document()->revision());
-  choice_.mode = compute::ExportCase::Offline;
+  choice_.strategy = analysis::Strategy::FixedAtROpt;
   const int job = window.exportControllerPackage(choice_, &refusal);
   ASSERT_GE(job, 0) << refusal.toStdString();
   ASSERT_TRUE(window.jobRunner()->wait(job, 60000));
   ASSERT_EQ(window.jobRunner()->info(job)->state, JobState::Finished)
       << window.jobRunner()->info(job)->error.toStdString();
-  const auto config = compute::read_controller_config(fs::path(choice_.folder.toStdString()) / "config.json");
+  const auto config =
+      analysis::read_controller_config(fs::path(choice_.folder.toStdString()) / "config.json");
   ASSERT_TRUE(config.ok());
   EXPECT_EQ(config.value->mode, "offline");
-  EXPECT_DOUBLE_EQ(config.value->r[0], paper_analysis()->report.offline.r_opt[0]);
+  EXPECT_DOUBLE_EQ(config.value->r[0], paper_analysis()->study.offline.r_opt[0]);
 }
 
 }  // namespace

@@ -3,7 +3,7 @@
 // first series' colour drawn, not a black box where the SVG clips the curves.
 #include "qt_test_app.hpp"
 
-#include "cablecell/compute/report.hpp"
+#include "cablecell/analysis/report.hpp"
 #include "paper_cell.hpp"
 #include "widgets/charts/svg_to_png.hpp"
 
@@ -17,12 +17,12 @@ namespace {
 TEST(PlotImages, ReportPlotsRenderAsTheyLookInABrowser) {
   const model::Cell cell = testing::paper_cell();
   compute::NullProgress progress;
-  const compute::PaperReport report =
-      compute::run_report(cell, {}, "", compute::report_options(cell), progress);
+  const analysis::TrajectoryStudy report =
+      analysis::study_trajectory(cell, {}, "", analysis::analysis_options(cell), progress);
   ASSERT_TRUE(report.complete()) << report.message;
   QTemporaryDir dir;
   ASSERT_TRUE(dir.isValid());
-  const auto plots = compute::report_plots(report);
+  const auto plots = analysis::report_plots(report);
   ASSERT_EQ(plots.size(), 4U);
   for (const auto& [name, svg] : plots) {
     const std::filesystem::path png = dir.filePath(QString::fromStdString(name + ".png")).toStdString();

@@ -258,8 +258,8 @@ TEST_F(HandleDragTest, WithoutOpenGLTheViewShowsNoHandle) {
 // A trajectory analysis that reached the offline optimum (nothing else is needed to draw r_opt).
 std::shared_ptr<const TrajectoryAnalysis> analysis_with_optimum(const compute::ParameterVector& r_opt) {
   auto analysis = std::make_shared<TrajectoryAnalysis>();
-  analysis->report.offline.ok = true;
-  analysis->report.offline.r_opt = r_opt;
+  analysis->study.offline.ok = true;
+  analysis->study.offline.r_opt = r_opt;
   return analysis;
 }
 

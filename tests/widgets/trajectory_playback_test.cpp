@@ -1,6 +1,6 @@
-// Trajectory analysis in the designer: the job's result (paper section V on the paper cell),
-// playback at a given time in each mode, the view following playback without editing the
-// cell, results going stale after an edit, and a cancelled job leaving the document as it was.
+// Trajectory analysis in the designer (the analysis itself: tests/analysis/trajectory_study_test.cpp):
+// playback at a given time in each mode, the view following playback without editing the cell,
+// results going stale after an edit, and a cancelled job leaving the document as it was.
 #include "qt_test_app.hpp"
 
 #include "paper_analysis.hpp"
@@ -25,8 +25,6 @@
 #include <QToolButton>
 #include <QUndoStack>
 
-#include <numeric>
-
 namespace cablecell::widgets {
 namespace {
 
@@ -39,43 +37,11 @@ void expect_vector_near(const compute::ParameterVector& actual, const compute::P
     EXPECT_NEAR(actual[k], expected[k], tolerance) << what << " " << k;
 }
 
-TEST(TrajectoryAnalysis, PaperCellReportIsCompleteWithBoundarySums) {
-  const TrajectoryAnalysis& a = *paper_analysis();
-  ASSERT_TRUE(a.report.complete()) << a.report.message;
-  EXPECT_EQ(a.report.trajectory_id, "paper-trajectory");
-  EXPECT_EQ(a.sampleCount(), 4181u);
-  EXPECT_NEAR(a.sampleTime(), 0.01, 1e-12);
-  EXPECT_NEAR(a.duration(), a.report.trajectory.samples.back().time, 1e-12);
-  ASSERT_EQ(a.tension_min.size(), 8u);
-  EXPECT_DOUBLE_EQ(a.tension_min[0], 100.0);
-  EXPECT_DOUBLE_EQ(a.tension_max[0], 31000.0);
-  // Cumulative energies end at each case's total (eq. 19).
-  EXPECT_NEAR(a.cumulative_energy[0].back(), a.report.at_r_min.total, 1e-6 * a.report.at_r_min.total);
-  EXPECT_NEAR(a.cumulative_energy[1].back(), a.report.at_r_opt.total, 1e-6 * a.report.at_r_opt.total);
-  EXPECT_NEAR(a.cumulative_energy[2].back(), a.report.online.energy.total,
-              1e-6 * a.report.online.energy.total);
-  // One sum per boundary pose; at r_opt they are the offline optimiser's own f(r_opt), and
-  // r_opt lowers the total against r_min (that is what the offline criterion is for).
-  const auto& poses = a.report.offline.poses;
-  ASSERT_FALSE(poses.empty());
-  ASSERT_EQ(a.boundary_sum_r_min.size(), poses.size());
-  ASSERT_EQ(a.boundary_sum_r_opt.size(), poses.size());
-  ASSERT_EQ(a.report.offline.f_opt.size(), poses.size());
-  for (std::size_t k = 0; k < poses.size(); ++k) {
-    EXPECT_NEAR(a.boundary_sum_r_opt[k], a.report.offline.f_opt[k], 1e-6 * a.report.offline.f_opt[k]) << k;
-    EXPECT_TRUE(std::isfinite(a.boundary_sum_r_min[k])) << k;  // r_min is certified feasible
-    EXPECT_GT(a.boundary_sum_r_min[k], 8 * 100.0) << k;        // above 8 τ_min
-  }
-  const double at_min = std::accumulate(a.boundary_sum_r_min.begin(), a.boundary_sum_r_min.end(), 0.0);
-  const double at_opt = std::accumulate(a.boundary_sum_r_opt.begin(), a.boundary_sum_r_opt.end(), 0.0);
-  EXPECT_LT(at_opt, at_min);
-}
-
 TEST(Playback, ShowsThePoseRAndTensionsAtAGivenTime) {
   Playback playback;
   playback.setAnalysis(paper_analysis());
   const TrajectoryAnalysis& a = *paper_analysis();
-  const auto& samples = a.report.trajectory.samples;
+  const auto& samples = a.study.trajectory.samples;
   const std::size_t k = 1234;
   playback.seek(samples[k].time);
   EXPECT_TRUE(playback.isEngaged());
@@ -83,11 +49,11 @@ TEST(Playback, ShowsThePoseRAndTensionsAtAGivenTime) {
   EXPECT_EQ(f.sample, k);
   EXPECT_LT((f.pose.position - samples[k].pose.head<3>()).norm(), 1e-12);
   EXPECT_LT((f.pose.angles - samples[k].pose.tail<3>()).norm(), 1e-12);
-  ASSERT_EQ(playback.mode(), PlaybackMode::Online);  // the default
-  expect_vector_near(f.r, a.report.online.energy.samples[k].r, 1e-12, "online r");
+  ASSERT_EQ(playback.mode(), Strategy::Online);  // the default
+  expect_vector_near(f.r, a.study.online.energy.samples[k].r, 1e-12, "online r");
   ASSERT_EQ(f.tension.size(), 8u);
   for (std::size_t i = 0; i < 8; ++i)
-    EXPECT_NEAR(f.tension[i], a.report.online.energy.samples[k].tension[static_cast<Eigen::Index>(i)], 1e-9);
+    EXPECT_NEAR(f.tension[i], a.study.online.energy.samples[k].tension[static_cast<Eigen::Index>(i)], 1e-9);
   EXPECT_NEAR(f.cumulative_energy, a.cumulative_energy[2][k], 1e-9);
 
   // Half way to the next sample: the pose and r in between, still sample k.
@@ -96,19 +62,19 @@ TEST(Playback, ShowsThePoseRAndTensionsAtAGivenTime) {
   const compute::Vec6 middle = 0.5 * (samples[k].pose + samples[k + 1].pose);
   EXPECT_LT((playback.frame().pose.position - middle.head<3>()).norm(), 1e-9);
   expect_vector_near(playback.frame().r,
-                     0.5 * (a.report.online.energy.samples[k].r + a.report.online.energy.samples[k + 1].r),
+                     0.5 * (a.study.online.energy.samples[k].r + a.study.online.energy.samples[k + 1].r),
                      1e-9, "online r between samples");
 
   // Switching mode keeps the instant and shows that mode's r and tensions.
   playback.seek(samples[k].time);
-  playback.setMode(PlaybackMode::RMin);
+  playback.setMode(Strategy::FixedAtRMin);
   EXPECT_EQ(playback.frame().sample, k);
-  expect_vector_near(playback.frame().r, a.report.bounds.lower, 1e-12, "r_min");
-  EXPECT_NEAR(playback.frame().tension[3], a.report.at_r_min.samples[k].tension[3], 1e-9);
-  playback.setMode(PlaybackMode::ROpt);
-  expect_vector_near(playback.frame().r, a.report.offline.r_opt, 1e-12, "r_opt");
-  EXPECT_NEAR(playback.frame().tension[3], a.report.at_r_opt.samples[k].tension[3], 1e-9);
-  EXPECT_NE(playback.frame().tension[3], a.report.at_r_min.samples[k].tension[3]);
+  expect_vector_near(playback.frame().r, a.study.bounds.lower, 1e-12, "r_min");
+  EXPECT_NEAR(playback.frame().tension[3], a.study.at_r_min.samples[k].tension[3], 1e-9);
+  playback.setMode(Strategy::FixedAtROpt);
+  expect_vector_near(playback.frame().r, a.study.offline.r_opt, 1e-12, "r_opt");
+  EXPECT_NEAR(playback.frame().tension[3], a.study.at_r_opt.samples[k].tension[3], 1e-9);
+  EXPECT_NE(playback.frame().tension[3], a.study.at_r_min.samples[k].tension[3]);
 
   // Step moves by whole samples and pauses.
   playback.play();
@@ -139,7 +105,7 @@ TEST(Playback, SpeedLoopAndEnd) {
   playback.advance(1.0);
   EXPECT_DOUBLE_EQ(playback.time(), end);
   EXPECT_FALSE(playback.isPlaying());
-  EXPECT_EQ(playback.frame().sample, playback.analysis()->sampleCount() - 1);
+  EXPECT_EQ(playback.frame().sample, playback.analysis()->sample_count() - 1);
   // Play at the end starts over; with loop it wraps around. (The wall clock is read from here,
   // where the playback's own clock starts.)
   QElapsedTimer wall;
@@ -189,26 +155,24 @@ TEST_F(TrajectoryWindow, JobFeedsResultsTimelineAndViewUntilAnEdit) {
       << window_->jobRunner()->info(job)->error.toStdString();
   const auto analysis = window_->trajectoryAnalysis();
   ASSERT_NE(analysis, nullptr);
-  ASSERT_TRUE(analysis->report.complete()) << analysis->report.message;
+  ASSERT_TRUE(analysis->study.complete()) << analysis->study.message;
   EXPECT_FALSE(doc->resultIsStale(QString::fromLatin1(kTrajectoryAnalysisKey)));
   // The same numbers as the analysis run outside the window (the report is deterministic).
-  EXPECT_NEAR(analysis->report.online.energy.total, paper_analysis()->report.online.energy.total,
-              1e-9 * analysis->report.online.energy.total);
+  EXPECT_NEAR(analysis->study.online.energy.total, paper_analysis()->study.online.energy.total,
+              1e-9 * analysis->study.online.energy.total);
   // Its bounds are drawn like the bounds job's.
   EXPECT_TRUE(window_->view()->scene().hasBounds());
 
   ResultsPanel* results = window_->resultsPanel();
-  EXPECT_EQ(results->value("E at r_min (kJ)"),
-            QString::number(analysis->report.at_r_min.total / 1e3, 'f', 1));
-  EXPECT_EQ(results->value("E at r_opt (kJ)"),
-            QString::number(analysis->report.at_r_opt.total / 1e3, 'f', 1));
+  EXPECT_EQ(results->value("E at r_min (kJ)"), QString::number(analysis->study.at_r_min.total / 1e3, 'f', 1));
+  EXPECT_EQ(results->value("E at r_opt (kJ)"), QString::number(analysis->study.at_r_opt.total / 1e3, 'f', 1));
   EXPECT_EQ(results->value("E online (kJ)"),
-            QString::number(analysis->report.online.energy.total / 1e3, 'f', 1));
-  EXPECT_EQ(results->value("r1 min (m)"), QString::number(analysis->report.bounds.lower[0], 'f', 3));
-  EXPECT_EQ(results->value("r1 max (m)"), QString::number(analysis->report.bounds.upper[0], 'f', 3));
-  EXPECT_EQ(results->value("r1 opt (m)"), QString::number(analysis->report.offline.r_opt[0], 'f', 3));
+            QString::number(analysis->study.online.energy.total / 1e3, 'f', 1));
+  EXPECT_EQ(results->value("r1 min (m)"), QString::number(analysis->study.bounds.lower[0], 'f', 3));
+  EXPECT_EQ(results->value("r1 max (m)"), QString::number(analysis->study.bounds.upper[0], 'f', 3));
+  EXPECT_EQ(results->value("r1 opt (m)"), QString::number(analysis->study.offline.r_opt[0], 'f', 3));
   EXPECT_EQ(results->value("Saving r_min → r_opt"),
-            QString::number(analysis->report.saving_offline * 100, 'f', 2) + " %");
+            QString::number(analysis->study.saving_offline * 100, 'f', 2) + " %");
   EXPECT_EQ(results->value("Samples"), "4181");
   EXPECT_FALSE(results->value("Time: total (s)").isEmpty());
 
@@ -217,10 +181,10 @@ TEST_F(TrajectoryWindow, JobFeedsResultsTimelineAndViewUntilAnEdit) {
   ASSERT_TRUE(timeline->playButton()->isEnabled());
   EXPECT_EQ(timeline->slider()->maximum(), 4180);
   timeline->slider()->setValue(2000);
-  const auto& online = analysis->report.online.energy.samples[2000];
+  const auto& online = analysis->study.online.energy.samples[2000];
   EXPECT_TRUE(window_->view()->hasDisplayOverride());
   expect_vector_near(window_->view()->shownParameters(), online.r, 1e-12, "view r");
-  EXPECT_LT((window_->view()->shownPose().position - analysis->report.trajectory.samples[2000].pose.head<3>())
+  EXPECT_LT((window_->view()->shownPose().position - analysis->study.trajectory.samples[2000].pose.head<3>())
                 .norm(),
             1e-12);
   EXPECT_TRUE(timeline->timeLabel()->text().startsWith("20.00 / "));
@@ -234,10 +198,10 @@ TEST_F(TrajectoryWindow, JobFeedsResultsTimelineAndViewUntilAnEdit) {
   // Switching mode during playback.
   timeline->playButton()->click();
   ASSERT_TRUE(window_->playback()->isPlaying());
-  timeline->modeBox()->setCurrentIndex(static_cast<int>(PlaybackMode::RMin));
+  timeline->modeBox()->setCurrentIndex(static_cast<int>(Strategy::FixedAtRMin));
   EXPECT_TRUE(window_->playback()->isPlaying());
-  EXPECT_EQ(window_->playback()->mode(), PlaybackMode::RMin);
-  expect_vector_near(window_->view()->shownParameters(), analysis->report.bounds.lower, 1e-12, "view r_min");
+  EXPECT_EQ(window_->playback()->mode(), Strategy::FixedAtRMin);
+  expect_vector_near(window_->view()->shownParameters(), analysis->study.bounds.lower, 1e-12, "view r_min");
   timeline->speedBox()->setCurrentIndex(6);
   EXPECT_DOUBLE_EQ(window_->playback()->speed(), 10.0);
   timeline->playButton()->click();
@@ -281,7 +245,7 @@ TEST_F(TrajectoryWindow, UnknownTrajectoryIsReportedNotCrashed) {
   ASSERT_EQ(window_->jobRunner()->info(job)->state, JobState::Finished);
   const auto analysis = window_->trajectoryAnalysis();
   ASSERT_NE(analysis, nullptr);
-  EXPECT_EQ(analysis->report.status, compute::ReportStatus::BadInput);
+  EXPECT_EQ(analysis->study.status, analysis::StudyStatus::BadInput);
   EXPECT_FALSE(window_->timeline()->playButton()->isEnabled());  // nothing to play
   EXPECT_TRUE(window_->resultsPanel()->statusLabel()->text().contains("no-such-trajectory"));
 }

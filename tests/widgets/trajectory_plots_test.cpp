@@ -43,7 +43,7 @@ QList<QLegendMarker*> energy_legend(TrajectoryPlots& plots) {
 class TrajectoryPlotsTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    ASSERT_TRUE(paper_analysis()->report.complete()) << paper_analysis()->report.message;
+    ASSERT_TRUE(paper_analysis()->study.complete()) << paper_analysis()->study.message;
     plots_.setAnalysis(paper_analysis());
     plots_.resize(900, 600);
     plots_.show();
@@ -65,7 +65,7 @@ TEST_F(TrajectoryPlotsTest, TensionsOfThePlayedModeWithTheLimitBand) {
   EXPECT_DOUBLE_EQ(chart->xAxis()->max(), a().duration());
   EXPECT_LE(chart->yAxis()->min(), 0.0);
   EXPECT_GE(chart->yAxis()->max(), 31000.0);
-  const auto& online = a().report.online.energy.samples;
+  const auto& online = a().study.online.energy.samples;
   for (int i = 0; i < 8; ++i) {
     QLineSeries* cable = line_named(chart, QString("cable-%1").arg(i + 1));
     ASSERT_NE(cable, nullptr) << i;
@@ -79,17 +79,17 @@ TEST_F(TrajectoryPlotsTest, TensionsOfThePlayedModeWithTheLimitBand) {
     }
   }
   // The mode played changes the tensions shown.
-  plots_.setMode(PlaybackMode::RMin);
+  plots_.setMode(Strategy::FixedAtRMin);
   QLineSeries* cable = line_named(plots_.chart(TrajectoryPlots::Tensions), "cable-3");
   ASSERT_NE(cable, nullptr);
-  EXPECT_DOUBLE_EQ(cable->at(2500).y(), a().report.at_r_min.samples[2500].tension[2]);
+  EXPECT_DOUBLE_EQ(cable->at(2500).y(), a().study.at_r_min.samples[2500].tension[2]);
   EXPECT_TRUE(plots_.chart(TrajectoryPlots::Tensions)->chart()->title().contains("r_min"));
 }
 
 TEST_F(TrajectoryPlotsTest, ParametersWithTheirBounds) {
   AnalysisChart* chart = plots_.chart(TrajectoryPlots::Parameters);
   EXPECT_EQ(chart->dataSeries().size(), 4 + 8);  // r1..r4 online, and each one's min and max
-  const auto& r = a().report;
+  const auto& r = a().study;
   double lo = 1e9, hi = -1e9;
   for (int k = 0; k < 4; ++k) {
     QLineSeries* online = line_named(chart, QString("r%1").arg(k + 1));
@@ -118,9 +118,9 @@ TEST_F(TrajectoryPlotsTest, ParametersWithTheirBounds) {
 TEST_F(TrajectoryPlotsTest, EnergyAndPowerOfTheThreeModes) {
   AnalysisChart* energy = plots_.chart(TrajectoryPlots::Energy);
   ASSERT_EQ(energy->dataSeries().size(), 3);
-  const double totals[3] = {a().report.at_r_min.total, a().report.at_r_opt.total,
-                            a().report.online.energy.total};
-  for (const PlaybackMode mode : kPlaybackModes) {
+  const double totals[3] = {a().study.at_r_min.total, a().study.at_r_opt.total,
+                            a().study.online.energy.total};
+  for (const Strategy mode : analysis::kStrategies) {
     QLineSeries* s = line_named(energy, to_display_string(mode));
     ASSERT_NE(s, nullptr);
     ASSERT_EQ(s->count(), 4181);
@@ -135,10 +135,10 @@ TEST_F(TrajectoryPlotsTest, EnergyAndPowerOfTheThreeModes) {
 
   AnalysisChart* power = plots_.chart(TrajectoryPlots::Power);
   ASSERT_EQ(power->dataSeries().size(), 3);
-  QLineSeries* online = line_named(power, to_display_string(PlaybackMode::Online));
+  QLineSeries* online = line_named(power, to_display_string(Strategy::Online));
   ASSERT_NE(online, nullptr);
   ASSERT_EQ(online->count(), 4180);
-  const auto& samples = a().report.online.energy.samples;
+  const auto& samples = a().study.online.energy.samples;
   EXPECT_NEAR(online->at(999).y(), samples[1000].energy / 0.01 / 1e3, 1e-9);
   // Σ P·Δt over the plot is the total energy again.
   double sum = 0;
@@ -161,11 +161,11 @@ TEST_F(TrajectoryPlotsTest, BoundaryPoseSumsForRMinAndROpt) {
   QLineSeries* at_opt = line_named(chart, "r_opt");
   ASSERT_NE(at_min, nullptr);
   ASSERT_NE(at_opt, nullptr);
-  const auto n = static_cast<int>(a().report.offline.poses.size());
+  const auto n = static_cast<int>(a().study.offline.poses.size());
   ASSERT_EQ(at_min->count(), n);
   ASSERT_EQ(at_opt->count(), n);
   EXPECT_DOUBLE_EQ(at_opt->at(0).x(), 1.0);
-  EXPECT_NEAR(at_opt->at(n - 1).y(), a().report.offline.f_opt.back() / 1e3, 1e-9);
+  EXPECT_NEAR(at_opt->at(n - 1).y(), a().study.offline.f_opt.back() / 1e3, 1e-9);
   EXPECT_NEAR(at_min->at(0).y(), a().boundary_sum_r_min.front() / 1e3, 1e-9);
   EXPECT_DOUBLE_EQ(chart->xAxis()->min(), 0.5);
   EXPECT_DOUBLE_EQ(chart->xAxis()->max(), n + 0.5);

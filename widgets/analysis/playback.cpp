@@ -24,7 +24,7 @@ void Playback::setAnalysis(std::shared_ptr<const TrajectoryAnalysis> analysis) {
 }
 
 void Playback::play() {
-  if (!analysis_ || analysis_->sampleCount() == 0 || playing_) return;
+  if (!analysis_ || analysis_->sample_count() == 0 || playing_) return;
   // Play at the end starts again from the beginning rather than doing nothing.
   if (time_ >= duration()) time_ = 0;
   playing_ = true;
@@ -45,9 +45,9 @@ void Playback::pause() {
 void Playback::togglePlaying() { playing_ ? pause() : play(); }
 
 void Playback::step(int samples) {
-  if (!analysis_ || analysis_->sampleCount() == 0) return;
+  if (!analysis_ || analysis_->sample_count() == 0) return;
   pause();
-  const auto& trajectory = analysis_->report.trajectory.samples;
+  const auto& trajectory = analysis_->study.trajectory.samples;
   const auto last = static_cast<long long>(trajectory.size()) - 1;
   const long long target = std::clamp(static_cast<long long>(frame_.sample) + samples, 0LL, last);
   engaged_ = true;
@@ -55,7 +55,7 @@ void Playback::step(int samples) {
 }
 
 void Playback::seek(double time) {
-  if (!analysis_ || analysis_->sampleCount() == 0) return;
+  if (!analysis_ || analysis_->sample_count() == 0) return;
   engaged_ = true;
   if (playing_) wall_.restart();
   show(time);
@@ -70,7 +70,7 @@ void Playback::setSpeed(double speed) {
 
 void Playback::setLoop(bool loop) { loop_ = loop; }
 
-void Playback::setMode(PlaybackMode mode) {
+void Playback::setMode(Strategy mode) {
   if (mode == mode_) return;
   mode_ = mode;
   emit modeChanged(mode_);
@@ -98,7 +98,7 @@ void Playback::tick() {
 }
 
 void Playback::advance(double seconds) {
-  if (!analysis_ || analysis_->sampleCount() == 0) return;
+  if (!analysis_ || analysis_->sample_count() == 0) return;
   double t = time_ + seconds * speed_;
   const double end = duration();
   if (t >= end) {

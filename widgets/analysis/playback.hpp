@@ -34,7 +34,7 @@ class Playback : public QObject {
   [[nodiscard]] double duration() const { return analysis_ ? analysis_->duration() : 0.0; }
   [[nodiscard]] double speed() const { return speed_; }
   [[nodiscard]] bool loops() const { return loop_; }
-  [[nodiscard]] PlaybackMode mode() const { return mode_; }
+  [[nodiscard]] Strategy mode() const { return mode_; }
   [[nodiscard]] const PlaybackFrame& frame() const { return frame_; }
   // Whether the view shows the animation (after play, seek or step; until release()).
   [[nodiscard]] bool isEngaged() const { return engaged_; }
@@ -48,16 +48,16 @@ class Playback : public QObject {
   void seek(double time);
   void setSpeed(double speed);  // clamped to [kMinSpeed, kMaxSpeed]
   void setLoop(bool loop);
-  void setMode(cablecell::widgets::PlaybackMode mode);
+  void setMode(cablecell::analysis::Strategy mode);
   // Pauses and hands the view back to the document's r and pose.
   void release();
   // Advances the clock by `seconds` of wall time (the timer calls it; tests call it directly).
   void advance(double seconds);
 
  signals:
-  void frameChanged(const cablecell::widgets::PlaybackFrame& frame);
+  void frameChanged(const cablecell::analysis::PlaybackFrame& frame);
   void playingChanged(bool playing);
-  void modeChanged(cablecell::widgets::PlaybackMode mode);
+  void modeChanged(cablecell::analysis::Strategy mode);
   void speedChanged(double speed);
   void analysisChanged();
   void released();
@@ -74,7 +74,7 @@ class Playback : public QObject {
   bool loop_ = false;
   bool playing_ = false;
   bool engaged_ = false;
-  PlaybackMode mode_ = PlaybackMode::Online;
+  Strategy mode_ = Strategy::Online;
   PlaybackFrame frame_;
 };
 

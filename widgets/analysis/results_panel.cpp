@@ -1,5 +1,7 @@
 #include "widgets/analysis/results_panel.hpp"
 
+#include "cablecell/analysis/report.hpp"
+
 #include "widgets/analysis/trajectory_analysis.hpp"
 #include "widgets/document/cell_document.hpp"
 
@@ -104,10 +106,10 @@ void ResultsPanel::updateResults() {
     return;
   }
   const TrajectoryAnalysis& analysis = *held;
-  const compute::PaperReport& report = analysis.report;
+  const analysis::TrajectoryStudy& report = analysis.study;
   QString status = tr("Trajectory \"%1\": %2")
                        .arg(QString::fromStdString(report.trajectory_id),
-                            QString::fromLatin1(compute::to_string(report.status)));
+                            QString::fromLatin1(analysis::to_string(report.status)));
   if (!report.message.empty()) status += QStringLiteral(" — ") + QString::fromStdString(report.message);
   if (document_->resultIsStale(key)) status += tr(" (stale: the cell changed after this analysis)");
   status_->setText(status);
@@ -116,7 +118,7 @@ void ResultsPanel::updateResults() {
 
   // The paper's column only means something for the paper's cell.
   const bool paper = report.cell_id == "paper-2014";
-  using P = compute::PaperNumbers;
+  using P = analysis::PaperNumbers;
   for (std::size_t k = 0; k < report.parameter_ids.size(); ++k) {
     const auto K = static_cast<Eigen::Index>(k);
     const QString id = QString::fromStdString(report.parameter_ids[k]);
@@ -141,7 +143,7 @@ void ResultsPanel::updateResults() {
     addRow(tr("Saving r_opt → online"), percent(report.saving_online),
            paper ? percent(P::saving_online) : QString());
   }
-  addRow(tr("Samples"), QString::number(analysis.sampleCount()));
+  addRow(tr("Samples"), QString::number(analysis.sample_count()));
   addRow(tr("Duration (s)"), QString::number(analysis.duration(), 'f', 2));
   const auto& s = report.seconds;
   addRow(tr("Time: r_max (s)"), seconds(s.upper_bounds), paper ? QStringLiteral("≈ 120") : QString());

@@ -11,10 +11,14 @@ class QLabel;
 class QPushButton;
 class QTableWidget;
 
+namespace cablecell::analysis {
+struct TrajectoryAnalysis;
+}  // namespace cablecell::analysis
+
 namespace cablecell::widgets {
 
 class CellDocument;
-struct TrajectoryAnalysis;
+using analysis::TrajectoryAnalysis;
 
 class ResultsPanel : public QWidget {
   Q_OBJECT

@@ -51,8 +51,8 @@ TimelinePanel::TimelinePanel(QWidget* parent) : QWidget(parent) {
   speed_->setCurrentIndex(3);
   mode_ = new QComboBox(this);
   mode_->setObjectName(QStringLiteral("mode"));
-  for (const PlaybackMode m : kPlaybackModes) mode_->addItem(to_display_string(m), static_cast<int>(m));
-  mode_->setCurrentIndex(static_cast<int>(PlaybackMode::Online));
+  for (const Strategy m : analysis::kStrategies) mode_->addItem(to_display_string(m), static_cast<int>(m));
+  mode_->setCurrentIndex(static_cast<int>(Strategy::Online));
   controls->addWidget(back_);
   controls->addWidget(play_);
   controls->addWidget(forward_);
@@ -93,7 +93,7 @@ void TimelinePanel::setPlayback(Playback* playback) {
     connect(playback_, &Playback::playingChanged, this, [this](bool playing) {
       play_->setIcon(style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
     });
-    connect(playback_, &Playback::modeChanged, this, [this](PlaybackMode m) {
+    connect(playback_, &Playback::modeChanged, this, [this](Strategy m) {
       const QSignalBlocker block(mode_);
       mode_->setCurrentIndex(mode_->findData(static_cast<int>(m)));
       if (!playback_->isEngaged()) showFrame(playback_->frame());
@@ -104,17 +104,16 @@ void TimelinePanel::setPlayback(Playback* playback) {
     connect(loop_, &QCheckBox::toggled, playback_, &Playback::setLoop);
     connect(speed_, &QComboBox::currentIndexChanged, playback_,
             [this](int index) { playback_->setSpeed(speed_->itemData(index).toDouble()); });
-    connect(mode_, &QComboBox::currentIndexChanged, playback_, [this](int index) {
-      playback_->setMode(static_cast<PlaybackMode>(mode_->itemData(index).toInt()));
-    });
+    connect(mode_, &QComboBox::currentIndexChanged, playback_,
+            [this](int index) { playback_->setMode(static_cast<Strategy>(mode_->itemData(index).toInt())); });
     connect(slider_, &QSlider::valueChanged, playback_, [this](int position) {
       const TrajectoryAnalysis* analysis = playback_->analysis();
-      if (!analysis || position < 0 || static_cast<std::size_t>(position) >= analysis->sampleCount()) return;
-      playback_->seek(analysis->report.trajectory.samples[static_cast<std::size_t>(position)].time);
+      if (!analysis || position < 0 || static_cast<std::size_t>(position) >= analysis->sample_count()) return;
+      playback_->seek(analysis->study.trajectory.samples[static_cast<std::size_t>(position)].time);
     });
     playback_->setSpeed(speed_->currentData().toDouble());
     playback_->setLoop(loop_->isChecked());
-    playback_->setMode(static_cast<PlaybackMode>(mode_->currentData().toInt()));
+    playback_->setMode(static_cast<Strategy>(mode_->currentData().toInt()));
   }
   rebuild();
 }
@@ -128,12 +127,12 @@ void TimelinePanel::setDocument(CellDocument* document) {
 
 void TimelinePanel::rebuild() {
   const TrajectoryAnalysis* analysis = playback_ ? playback_->analysis() : nullptr;
-  const bool usable = analysis && analysis->sampleCount() > 0;
+  const bool usable = analysis && analysis->sample_count() > 0;
   for (QWidget* w : std::initializer_list<QWidget*>{play_, back_, forward_, slider_, loop_, speed_, mode_})
     w->setEnabled(usable);
   {
     const QSignalBlocker block(slider_);
-    slider_->setRange(0, usable ? static_cast<int>(analysis->sampleCount()) - 1 : 0);
+    slider_->setRange(0, usable ? static_cast<int>(analysis->sample_count()) - 1 : 0);
     slider_->setValue(0);
   }
   if (usable) {
@@ -163,7 +162,7 @@ void TimelinePanel::showFrame(const PlaybackFrame& frame) {
                      .arg(frame.pose.angles.y() * kDeg, 0, 'f', 2)
                      .arg(frame.pose.angles.z() * kDeg, 0, 'f', 2));
   QStringList r;
-  const auto& ids = analysis->report.parameter_ids;
+  const auto& ids = analysis->study.parameter_ids;
   for (Eigen::Index k = 0; k < frame.r.size(); ++k) {
     const auto u = static_cast<std::size_t>(k);
     r << QStringLiteral("%1 %2")
@@ -178,7 +177,7 @@ void TimelinePanel::showFrame(const PlaybackFrame& frame) {
     tensions_->setText(t.join(QStringLiteral("  ")));
   } else {
     tensions_->setText(
-        tr("infeasible: %1").arg(QString::fromStdString(analysis->energyOf(playback_->mode()).message)));
+        tr("infeasible: %1").arg(QString::fromStdString(analysis->energy_of(playback_->mode()).message)));
   }
 }
 
@@ -191,8 +190,8 @@ void TimelinePanel::updateStatus() {
     return;
   }
   QString text = tr("Trajectory \"%1\": %2 samples, %3 s")
-                     .arg(QString::fromStdString(analysis->report.trajectory_id))
-                     .arg(analysis->sampleCount())
+                     .arg(QString::fromStdString(analysis->study.trajectory_id))
+                     .arg(analysis->sample_count())
                      .arg(analysis->duration(), 0, 'f', 2);
   if (document_ && document_->resultIsStale(QString::fromLatin1(kTrajectoryAnalysisKey)))
     text += tr(" — stale: the cell changed after this analysis");

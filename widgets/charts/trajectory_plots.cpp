@@ -33,13 +33,13 @@ QColor series_color(std::size_t k) {
   return colors[k % std::size(colors)];
 }
 
-QColor mode_color(PlaybackMode mode) {
+QColor mode_color(Strategy mode) {
   switch (mode) {
-    case PlaybackMode::RMin:
+    case Strategy::FixedAtRMin:
       return QColor(200, 60, 40);
-    case PlaybackMode::ROpt:
+    case Strategy::FixedAtROpt:
       return QColor(40, 110, 200);
-    case PlaybackMode::Online:
+    case Strategy::Online:
       break;
   }
   return QColor(30, 150, 70);
@@ -194,7 +194,7 @@ void TrajectoryPlots::finishFilling() {
   step_timer_->stop();
 }
 
-void TrajectoryPlots::setMode(PlaybackMode mode) {
+void TrajectoryPlots::setMode(Strategy mode) {
   if (mode == mode_) return;
   mode_ = mode;
   showTensionsOfMode();
@@ -240,7 +240,7 @@ void TrajectoryPlots::fillTensionsNow() {
     band->setPen(QPen(QColor(60, 150, 80), 1.0, Qt::DashLine));
     chart->addSeries(band);
   }
-  const auto& ids = analysis_->report.cable_ids;
+  const auto& ids = analysis_->study.cable_ids;
   for (std::size_t i = 0; i < ids.size(); ++i) {
     QLineSeries* series = line(QString::fromStdString(ids[i]), series_color(i));
     chart->addSeries(series);
@@ -258,17 +258,17 @@ void TrajectoryPlots::showTensionsOfMode() {
     if (!analysis_) return;
     double hi = 0;
     for (const double t_max : analysis_->tension_max) hi = std::max(hi, t_max);
-    for (const auto& s : analysis_->energyOf(mode_).samples) {
+    for (const auto& s : analysis_->energy_of(mode_).samples) {
       if (!s.feasible) break;
       for (Eigen::Index i = 0; i < s.tension.size(); ++i) hi = std::max(hi, s.tension[i]);
     }
     set_range(chart->yAxis(), 0.0, hi, 0.0);
   });
-  const std::size_t cables = analysis_ ? analysis_->report.cable_ids.size() : 0;
+  const std::size_t cables = analysis_ ? analysis_->study.cable_ids.size() : 0;
   for (std::size_t i = 0; i < cables; ++i) {
     queue([this, i] {
       if (!analysis_ || i >= tension_series_.size()) return;
-      const auto& energy = analysis_->energyOf(mode_);
+      const auto& energy = analysis_->energy_of(mode_);
       QList<QPointF> points;
       points.reserve(static_cast<qsizetype>(energy.samples.size()));
       for (const auto& s : energy.samples) {
@@ -285,7 +285,7 @@ void TrajectoryPlots::fillParameters() {
     AnalysisChart* chart = charts_[Parameters];
     chart->clearData();
     if (!analysis_) return;
-    const auto& report = analysis_->report;
+    const auto& report = analysis_->study;
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
     for (const auto& s : report.online.energy.samples) {
       for (Eigen::Index k = 0; k < s.r.size(); ++k) {
@@ -302,12 +302,12 @@ void TrajectoryPlots::fillParameters() {
     set_time_range(chart->xAxis(), analysis_->duration());
     set_range(chart->yAxis(), lo, hi);
   });
-  const std::size_t parameters = analysis_ ? analysis_->report.parameter_ids.size() : 0;
+  const std::size_t parameters = analysis_ ? analysis_->study.parameter_ids.size() : 0;
   for (std::size_t k = 0; k < parameters; ++k) {
     queue([this, k] {
       if (!analysis_) return;
       AnalysisChart* chart = charts_[Parameters];
-      const auto& report = analysis_->report;
+      const auto& report = analysis_->study;
       const auto K = static_cast<Eigen::Index>(k);
       const QString id = QString::fromStdString(report.parameter_ids[k]);
       QList<QPointF> points;
@@ -336,8 +336,8 @@ void TrajectoryPlots::fillParameters() {
 
 namespace {
 
-QList<QPointF> cumulative_energy_points(const TrajectoryAnalysis& analysis, PlaybackMode mode) {
-  const auto& samples = analysis.energyOf(mode).samples;
+QList<QPointF> cumulative_energy_points(const TrajectoryAnalysis& analysis, Strategy mode) {
+  const auto& samples = analysis.energy_of(mode).samples;
   const auto& cumulative = analysis.cumulative_energy[static_cast<std::size_t>(mode)];
   QList<QPointF> points;
   points.reserve(static_cast<qsizetype>(samples.size()));
@@ -348,9 +348,9 @@ QList<QPointF> cumulative_energy_points(const TrajectoryAnalysis& analysis, Play
   return points;
 }
 
-QList<QPointF> power_points(const TrajectoryAnalysis& analysis, PlaybackMode mode) {
-  const auto& samples = analysis.energyOf(mode).samples;
-  const double dt = analysis.sampleTime();
+QList<QPointF> power_points(const TrajectoryAnalysis& analysis, Strategy mode) {
+  const auto& samples = analysis.energy_of(mode).samples;
+  const double dt = analysis.sample_time();
   QList<QPointF> points;
   points.reserve(static_cast<qsizetype>(samples.size()));
   for (std::size_t s = 1; s < samples.size(); ++s) {
@@ -376,13 +376,13 @@ void TrajectoryPlots::fillEnergy() {
     chart->clearData();
     if (!analysis_) return;
     double hi = 0;
-    for (const PlaybackMode mode : kPlaybackModes)
+    for (const Strategy mode : analysis::kStrategies)
       hi = std::max(hi, highest(cumulative_energy_points(*analysis_, mode)));
     set_time_range(chart->xAxis(), analysis_->duration());
     set_range(chart->yAxis(), 0.0, hi, 0.0);
   });
   if (!analysis_) return;
-  for (const PlaybackMode mode : kPlaybackModes) {
+  for (const Strategy mode : analysis::kStrategies) {
     queue([this, mode] {
       if (!analysis_) return;
       QLineSeries* series = line(to_display_string(mode), mode_color(mode), 1.6);
@@ -398,12 +398,13 @@ void TrajectoryPlots::fillPower() {
     chart->clearData();
     if (!analysis_) return;
     double hi = 0;
-    for (const PlaybackMode mode : kPlaybackModes) hi = std::max(hi, highest(power_points(*analysis_, mode)));
+    for (const Strategy mode : analysis::kStrategies)
+      hi = std::max(hi, highest(power_points(*analysis_, mode)));
     set_time_range(chart->xAxis(), analysis_->duration());
     set_range(chart->yAxis(), 0.0, hi, 0.0);
   });
   if (!analysis_) return;
-  for (const PlaybackMode mode : kPlaybackModes) {
+  for (const Strategy mode : analysis::kStrategies) {
     queue([this, mode] {
       if (!analysis_) return;
       QLineSeries* series = line(to_display_string(mode), mode_color(mode), 1.0);
@@ -435,8 +436,8 @@ void TrajectoryPlots::fillBoundarySumsNow() {
     }
     chart->addSeries(series);
   };
-  add(analysis_->boundary_sum_r_min, tr("r_min"), mode_color(PlaybackMode::RMin));
-  add(analysis_->boundary_sum_r_opt, tr("r_opt"), mode_color(PlaybackMode::ROpt));
+  add(analysis_->boundary_sum_r_min, tr("r_min"), mode_color(Strategy::FixedAtRMin));
+  add(analysis_->boundary_sum_r_opt, tr("r_opt"), mode_color(Strategy::FixedAtROpt));
   const auto n = static_cast<double>(std::max(analysis_->boundary_sum_r_min.size(), std::size_t{1}));
   chart->xAxis()->setRange(0.5, n + 0.5);
   chart->xAxis()->setLabelFormat(QStringLiteral("%.0f"));

@@ -44,12 +44,12 @@ class TrajectoryPlots : public QWidget {
   [[nodiscard]] double longestStepMilliseconds() const { return longest_step_ms_; }
   [[nodiscard]] AnalysisChart* chart(Plot plot) const { return charts_[plot]; }
   [[nodiscard]] QTabWidget* tabs() const { return tabs_; }
-  [[nodiscard]] PlaybackMode mode() const { return mode_; }
+  [[nodiscard]] Strategy mode() const { return mode_; }
   // File names without extension for each plot ("tensions", "parameters", ...).
   static QString fileStem(Plot plot);
 
  public slots:
-  void setMode(cablecell::widgets::PlaybackMode mode);
+  void setMode(cablecell::analysis::Strategy mode);
   void setCursorTime(double time);
   void exportCurrent(const QString& format);  // asks for a file; "png" or "svg"
 
@@ -76,7 +76,7 @@ class TrajectoryPlots : public QWidget {
   QTimer* step_timer_ = nullptr;
   double longest_step_ms_ = 0;
   std::shared_ptr<const TrajectoryAnalysis> analysis_;
-  PlaybackMode mode_ = PlaybackMode::Online;
+  Strategy mode_ = Strategy::Online;
   QTabWidget* tabs_ = nullptr;
   AnalysisChart* charts_[PlotCount] = {};
   std::vector<QLineSeries*> tension_series_;  // per cable, owned by the tensions chart

@@ -1,6 +1,6 @@
 #include "widgets/document/pose_evaluation.hpp"
 
-#include "cablecell/compute/feasibility.hpp"
+#include "cablecell/analysis/pose_evaluation.hpp"
 
 #include <exception>
 
@@ -9,25 +9,12 @@ namespace cablecell::widgets {
 PoseEvaluation evaluate_pose(const model::Cell& cell, const compute::ParameterVector& r,
                              const compute::Pose& pose) {
   PoseEvaluation out;
-  for (const auto& cable : cell.cables) {
-    const model::CableType* type = cell.find_cable_type(cable.type);
-    out.tension_min.push_back(type ? type->tension_min : 0.0);
-    out.tension_max.push_back(type ? type->tension_max : 0.0);
-  }
+  analysis::TensionLimits limits = analysis::tension_limits(cell);
+  out.tension_min = std::move(limits.min);
+  out.tension_max = std::move(limits.max);
   try {
-    const compute::CellGeometry geometry(cell);
-    if (r.size() != geometry.parameter_count()) {
-      out.message = QStringLiteral("%1 parameter values for %2 parameters")
-                        .arg(r.size())
-                        .arg(geometry.parameter_count());
-      return out;
-    }
-    compute::Motion motion;
-    motion.angular_velocity = cell.performance.angular_velocity;
-    motion.external_wrench = cell.performance.external_wrench;
-    const compute::PoseTensions solved =
-        compute::solve_pose(geometry, r, pose, motion, cell.analysis.cable_model);
-    const compute::TensionDistribution& d = solved.distribution;
+    const analysis::PoseEvaluation e = analysis::evaluate_pose(cell, r, pose);
+    const compute::TensionDistribution& d = e.distribution;
     out.margin = d.margin;
     if (d.feasible()) {
       out.status = PoseEvaluation::Status::Feasible;

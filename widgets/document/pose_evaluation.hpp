@@ -1,6 +1,6 @@
-// Cable tensions at the pose shown and the current r, for the 3D view and the tension chart.
-// Static equilibrium (no acceleration) with the performance set's external wrench and the
-// cell's cable model, through compute::solve_pose.
+// Cable tensions at the pose shown and the current r, for the 3D view and the tension chart:
+// analysis::evaluate_pose with its defaults (static equilibrium with the performance set's
+// angular velocity and external wrench, the cell's cable model), in the words the view shows.
 #pragma once
 
 #include "cablecell/compute/types.hpp"

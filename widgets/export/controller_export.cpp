@@ -36,47 +36,57 @@ ControllerExportJob prepare_controller_export(const CellDocument& document,
   }
   job.cell = document.cell();
   job.keep_alive = held;
-  job.report = &held->report;
+  job.study = &held->study;
   job.source = document.filePath().isEmpty() ? document.displayName() : document.filePath();
   return job;
 }
 
 ControllerExportOutcome run_controller_export(const ControllerExportJob& job,
-                                              const ControllerExportChoice& choice) {
+                                              const ControllerExportChoice& choice,
+                                              compute::ProgressSink& progress) {
   ControllerExportOutcome out;
-  if (!job.refusal.isEmpty() || job.report == nullptr) {
+  if (!job.refusal.isEmpty() || job.study == nullptr) {
     out.message = job.refusal;
     return out;
   }
-  compute::ControllerPackageOptions options;
-  options.mode = choice.mode;
+  analysis::ControllerPackageOptions options;
+  options.strategy = choice.strategy;
   options.ros2 = choice.ros2;
   options.source = job.source.toStdString();
   options.generator = "cablecell designer";
-  const compute::PackageResult made = compute::make_controller_package(job.cell, *job.report, options);
-  if (!made.ok()) {
-    out.message = QObject::tr("Export refused: %1").arg(QString::fromStdString(made.refusal));
-    return out;
-  }
-  std::string error;
-  if (!compute::write_controller_package(*made.package, choice.folder.toStdString(), &error)) {
-    out.message = QObject::tr("Export failed: %1").arg(QString::fromStdString(error));
-    return out;
+  const analysis::ExportResult written = analysis::export_controller_package(
+      job.cell, *job.study, options, choice.folder.toStdString(), progress);
+  const QString why = QString::fromStdString(written.message);
+  switch (written.status) {
+    case analysis::ExportResult::Status::Refused:
+      out.message = QObject::tr("Export refused: %1").arg(why);
+      return out;
+    case analysis::ExportResult::Status::WriteFailed:
+      out.message = QObject::tr("Export failed: %1").arg(why);
+      return out;
+    case analysis::ExportResult::Status::Written:
+      break;
   }
   out.ok = true;
   out.message = QObject::tr("Exported %1 setpoints (%2) to %3")
-                    .arg(made.package->rows)
-                    .arg(QString::fromLatin1(compute::to_string(choice.mode)))
+                    .arg(written.rows)
+                    .arg(QString::fromLatin1(analysis::to_string(choice.strategy)))
                     .arg(choice.folder);
   return out;
+}
+
+ControllerExportOutcome run_controller_export(const ControllerExportJob& job,
+                                              const ControllerExportChoice& choice) {
+  compute::NullProgress progress;
+  return run_controller_export(job, choice, progress);
 }
 
 ControllerExportDialog::ControllerExportDialog(QWidget* parent) : QDialog(parent) {
   setWindowTitle(tr("Export controller package"));
   mode_ = new QComboBox(this);
-  mode_->addItem(tr("Online reconfiguration (from r_opt)"), static_cast<int>(compute::ExportCase::Online));
-  mode_->addItem(tr("Fixed at r_opt (offline)"), static_cast<int>(compute::ExportCase::Offline));
-  mode_->addItem(tr("Fixed at r_min"), static_cast<int>(compute::ExportCase::RMin));
+  mode_->addItem(tr("Online reconfiguration (from r_opt)"), static_cast<int>(analysis::Strategy::Online));
+  mode_->addItem(tr("Fixed at r_opt (offline)"), static_cast<int>(analysis::Strategy::FixedAtROpt));
+  mode_->addItem(tr("Fixed at r_min"), static_cast<int>(analysis::Strategy::FixedAtRMin));
   ros2_ = new QCheckBox(tr("Also write a ROS 2 JointTrajectory (trajectory.yaml)"), this);
   folder_ = new QLineEdit(this);
   folder_->setPlaceholderText(tr("a new or empty folder, or a previous package"));
@@ -102,14 +112,14 @@ ControllerExportDialog::ControllerExportDialog(QWidget* parent) : QDialog(parent
 
 ControllerExportChoice ControllerExportDialog::choice() const {
   ControllerExportChoice c;
-  c.mode = static_cast<compute::ExportCase>(mode_->currentData().toInt());
+  c.strategy = static_cast<analysis::Strategy>(mode_->currentData().toInt());
   c.ros2 = ros2_->isChecked();
   c.folder = folder_->text().trimmed();
   return c;
 }
 
 void ControllerExportDialog::setChoice(const ControllerExportChoice& c) {
-  mode_->setCurrentIndex(mode_->findData(static_cast<int>(c.mode)));
+  mode_->setCurrentIndex(mode_->findData(static_cast<int>(c.strategy)));
   ros2_->setChecked(c.ros2);
   folder_->setText(c.folder);
 }

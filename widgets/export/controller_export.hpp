@@ -3,7 +3,8 @@
 // it off the GUI thread and tests call it directly; the dialog only gathers the choices.
 #pragma once
 
-#include "cablecell/compute/controller_export.hpp"
+#include "cablecell/analysis/controller_export.hpp"
+#include "cablecell/compute/progress.hpp"
 
 #include <QDialog>
 #include <QString>
@@ -17,7 +18,7 @@ namespace cablecell::widgets {
 class CellDocument;
 
 struct ControllerExportChoice {
-  compute::ExportCase mode = compute::ExportCase::Online;
+  analysis::Strategy strategy = analysis::Strategy::Online;
   bool ros2 = false;
   QString folder;
 };
@@ -27,7 +28,7 @@ struct ControllerExportChoice {
 struct ControllerExportJob {
   model::Cell cell;
   std::shared_ptr<const void> keep_alive;  // holds the analysis while a worker reads it
-  const compute::PaperReport* report = nullptr;
+  const analysis::TrajectoryStudy* study = nullptr;
   QString source;
   QString refusal;  // no analysis, a stale one, no folder
 };
@@ -38,7 +39,11 @@ struct ControllerExportOutcome {
   bool ok = false;
   QString message;  // what was written, or why not
 };
-// Safe in a worker thread: touches no Qt object. Refuses what make_controller_package refuses.
+// analysis::export_controller_package in the designer's words. Safe in a worker thread: touches
+// no Qt object.
+ControllerExportOutcome run_controller_export(const ControllerExportJob& job,
+                                              const ControllerExportChoice& choice,
+                                              compute::ProgressSink& progress);
 ControllerExportOutcome run_controller_export(const ControllerExportJob& job,
                                               const ControllerExportChoice& choice);
 

@@ -1,7 +1,7 @@
 #include "widgets/main_window/main_window.hpp"
 
-#include "cablecell/compute/bounds.hpp"
-#include "cablecell/compute/feasibility.hpp"
+#include "cablecell/analysis/jobs.hpp"
+#include "cablecell/analysis/workcell.hpp"
 #include "cablecell/model/cell_io.hpp"
 #include "cablecell/model/examples.hpp"
 #include "widgets/analysis/playback.hpp"
@@ -555,16 +555,9 @@ int MainWindow::runFeasibilityJob() {
   const int id = runner_->startTyped<compute::FeasibilityReport>(
       tr("Feasibility at current r"),
       [in](compute::ProgressSink& progress, std::stop_token stop) {
-        const compute::CellGeometry geometry(in.cell);
-        const compute::InterferenceChecker interference(in.cell, geometry, in.base_dir);
-        const compute::FeasibilityEvaluator evaluator(geometry, interference,
-                                                      compute::discretise(in.cell.performance));
-        compute::FeasibilityOptions options;
-        options.cable_model = in.cell.analysis.cable_model;
-        progress.stage("performance set");
-        compute::FeasibilityReport report = evaluator.evaluate(in.r, options, stop);
-        progress.progress(1.0);
-        return report;
+        const analysis::Workcell workcell(in.cell, in.base_dir);
+        return analysis::check_performance_set(workcell, in.r, workcell.options().feasibility, progress,
+                                               stop);
       },
       [this](const compute::FeasibilityReport& report) {
         log(tr("Feasibility: %1 cases, %2 tension failures, %3 interfering poses; tension margin %4 N, "
@@ -584,16 +577,8 @@ int MainWindow::runBoundsJob() {
   return runner_->startTyped<compute::BoundsResult>(
       QString::fromLatin1(kBoundsResultKey),
       [in](compute::ProgressSink& progress, std::stop_token stop) {
-        const compute::CellGeometry geometry(in.cell);
-        const compute::InterferenceChecker interference(in.cell, geometry, in.base_dir);
-        const compute::FeasibilityEvaluator evaluator(geometry, interference,
-                                                      compute::discretise(in.cell.performance));
-        compute::BoundsOptions options;
-        options.cable_model = in.cell.analysis.cable_model;
-        options.step = in.cell.analysis.bound_step;
-        options.tolerance = in.cell.analysis.bound_tolerance;
-        options.certification_samples = in.cell.analysis.certification_samples;
-        return compute::find_bounds(evaluator, options, progress, stop);
+        const analysis::Workcell workcell(in.cell, in.base_dir);
+        return analysis::find_bounds(workcell, workcell.options().bounds, progress, stop);
       },
       [this](const compute::BoundsResult& result) {
         QStringList parts;
@@ -632,10 +617,10 @@ int MainWindow::runTrajectoryJob(const QString& trajectory_id) {
   return runner_->startTyped<std::shared_ptr<const TrajectoryAnalysis>>(
       QString::fromLatin1(kTrajectoryAnalysisKey),
       [in, id](compute::ProgressSink& progress, std::stop_token stop) {
-        return analyse_trajectory(in.cell, in.base_dir, id, progress, stop);
+        return analysis::analyse_trajectory(in.cell, in.base_dir, id, progress, stop);
       },
       [this, revision, id](const std::shared_ptr<const TrajectoryAnalysis>& analysis) {
-        const compute::PaperReport& report = analysis->report;
+        const analysis::TrajectoryStudy& report = analysis->study;
         // The analysis found certified bounds on the way: the view draws them like the bounds job's.
         if (report.bounds.certified())
           document_->setResult(QString::fromLatin1(kBoundsResultKey), std::any(report.bounds), revision);
@@ -653,7 +638,7 @@ int MainWindow::runTrajectoryJob(const QString& trajectory_id) {
         } else {
           log(tr("Trajectory \"%1\" %2: %3")
                   .arg(QString::fromStdString(report.trajectory_id.empty() ? id : report.trajectory_id),
-                       QString::fromLatin1(compute::to_string(report.status)),
+                       QString::fromLatin1(analysis::to_string(report.status)),
                        QString::fromStdString(report.message)),
               {ElementKind::Trajectory, report.trajectory_id.empty() ? id : report.trajectory_id}, true);
         }
@@ -671,8 +656,7 @@ int MainWindow::exportControllerPackage(const ControllerExportChoice& choice, QS
   return runner_->startTyped<ControllerExportOutcome>(
       tr("Export controller package"),
       [job = std::move(job), choice](compute::ProgressSink& progress, std::stop_token) {
-        progress.stage("writing the controller package");
-        return run_controller_export(job, choice);
+        return run_controller_export(job, choice, progress);
       },
       [this](const ControllerExportOutcome& outcome) { log(outcome.message, {}, !outcome.ok); });
 }

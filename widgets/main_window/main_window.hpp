@@ -16,6 +16,10 @@ class QListWidget;
 class QMenu;
 class QTimer;
 
+namespace cablecell::analysis {
+struct TrajectoryAnalysis;
+}  // namespace cablecell::analysis
+
 namespace cablecell::widgets {
 
 class Autosave;
@@ -32,7 +36,7 @@ class ResultsPanel;
 class TensionChart;
 class TimelinePanel;
 class TrajectoryPlots;
-struct TrajectoryAnalysis;
+using analysis::TrajectoryAnalysis;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -89,7 +93,7 @@ class MainWindow : public QMainWindow {
   // Runs the bounds search on the current cell as a job; returns the job id.
   int runBoundsJob();
   int runFeasibilityJob();
-  // Runs compute::run_report for the trajectory (empty: the cell's first) as a job; its result
+  // Runs analysis::analyse_trajectory for the trajectory (empty: the cell's first) as a job; its result
   // feeds the results panel, the timeline and the plots, and its bounds the view.
   int runTrajectoryJob(const QString& trajectory_id = {});
   // The 3D view as drawn now, written atomically; false without OpenGL or when the write fails.

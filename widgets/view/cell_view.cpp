@@ -206,10 +206,10 @@ void CellView::updateBounds() {
   }
   // r_opt is known once a trajectory analysis reached the offline optimum.
   const auto analysis = stored_trajectory_analysis(*document_);
-  if (analysis && analysis->report.offline.ok &&
-      analysis->report.offline.r_opt.size() ==
+  if (analysis && analysis->study.offline.ok &&
+      analysis->study.offline.r_opt.size() ==
           static_cast<Eigen::Index>(document_->cell().parameters.size())) {
-    scene_->setOptimum(analysis->report.offline.r_opt,
+    scene_->setOptimum(analysis->study.offline.r_opt,
                        document_->resultIsStale(QString::fromLatin1(kTrajectoryAnalysisKey)));
   } else {
     scene_->clearOptimum();

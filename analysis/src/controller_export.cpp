@@ -1,8 +1,8 @@
-#include "cablecell/compute/controller_export.hpp"
+#include "cablecell/analysis/controller_export.hpp"
 
+#include "cablecell/analysis/csv.hpp"
 #include "cablecell/compute/cable_models.hpp"
 #include "cablecell/compute/cell_geometry.hpp"
-#include "cablecell/compute/csv.hpp"
 #include "cablecell/model/cell_io.hpp"
 #include "cablecell/model/names.hpp"
 
@@ -13,7 +13,10 @@
 #include <cstdlib>
 #include <sstream>
 
-namespace cablecell::compute {
+namespace cablecell::analysis {
+
+using namespace compute;
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -34,18 +37,6 @@ json values_json(const ParameterVector& v) {
   return j;
 }
 
-const TrajectoryEnergy& chosen_case(const PaperReport& report, ExportCase mode) {
-  switch (mode) {
-    case ExportCase::RMin:
-      return report.at_r_min;
-    case ExportCase::Offline:
-      return report.at_r_opt;
-    case ExportCase::Online:
-      break;
-  }
-  return report.online.energy;
-}
-
 constexpr const char* kFrames[][2] = {
     {"world", "the building frame of the cell file: x, y horizontal, z up; origin as in the cell file"},
     {"platform",
@@ -55,30 +46,29 @@ constexpr const char* kFrames[][2] = {
     {"bridge",
      "exit point offsets are (along the bridge, along the rail, up) from the base's reference point"}};
 
-json config_json(const model::Cell& cell, const CellGeometry& geometry, const PaperReport& report,
+json config_json(const model::Cell& cell, const CellGeometry& geometry, const TrajectoryStudy& study,
                  const ControllerPackageOptions& options, const TrajectoryEnergy& played, std::size_t rows) {
   json j;
   j["format"] = kControllerConfigFormat;
   j["version"] = kControllerConfigVersion;
   j["generator"] = options.generator;
   j["cell"] = {{"id", cell.id}, {"name", cell.name}, {"source", options.source}};
-  j["mode"] = to_string(options.mode);
+  j["mode"] = to_string(options.strategy);
   j["units"] = {{"length", "m"},   {"angle", "rad"}, {"time", "s"},
                 {"force", "N"},    {"mass", "kg"},   {"energy", "J"},
                 {"modulus", "Pa"}, {"area", "m^2"},  {"weight_per_length", "N/m"}};
   json frames = json::object();
   for (const auto& f : kFrames) frames[f[0]] = f[1];
   j["frames"] = frames;
-  j["cable_model"] = {{"tension_distribution", to_string(report.options.cable_model)},
+  j["cable_model"] = {{"tension_distribution", to_string(study.options.cable_model)},
                       {"lengths_and_end_tensions", "catenary"}};
-  j["trajectory"] = {
-      {"id", report.trajectory_id},
-      {"samples", rows},
-      {"sample_time", report.trajectory.samples.size() > 1
-                          ? report.trajectory.samples[1].time - report.trajectory.samples[0].time
-                          : 0.0},
-      {"duration", report.trajectory.duration()},
-      {"setpoints", "setpoints.csv"}};
+  j["trajectory"] = {{"id", study.trajectory_id},
+                     {"samples", rows},
+                     {"sample_time", study.trajectory.samples.size() > 1
+                                         ? study.trajectory.samples[1].time - study.trajectory.samples[0].time
+                                         : 0.0},
+                     {"duration", study.trajectory.duration()},
+                     {"setpoints", "setpoints.csv"}};
   if (options.ros2) j["trajectory"]["ros2"] = "trajectory.yaml";
   j["energy"] = {{"mode", to_string(played.mode)}, {"total", played.total}};
 
@@ -94,15 +84,15 @@ json config_json(const model::Cell& cell, const CellGeometry& geometry, const Pa
                           {"name", p != nullptr ? p->name : std::string()},
                           {"limit_lower", geometry.lower()[i]},
                           {"limit_upper", geometry.upper()[i]},
-                          {"r_min", report.bounds.lower[i]},
-                          {"r_max", report.bounds.upper[i]},
-                          {"r_opt", report.offline.r_opt[i]}});
+                          {"r_min", study.bounds.lower[i]},
+                          {"r_max", study.bounds.upper[i]},
+                          {"r_opt", study.offline.r_opt[i]}});
   }
   j["parameters"] = parameters;
-  j["bounds"] = {{"certified", report.bounds.certified()},
-                 {"r_min", values_json(report.bounds.lower)},
-                 {"r_max", values_json(report.bounds.upper)}};
-  j["r_opt"] = values_json(report.offline.r_opt);
+  j["bounds"] = {{"certified", study.bounds.certified()},
+                 {"r_min", values_json(study.bounds.lower)},
+                 {"r_max", values_json(study.bounds.upper)}};
+  j["r_opt"] = values_json(study.offline.r_opt);
 
   const ParameterVector& r0 = played.samples.front().r;
   const ParameterVector zero = ParameterVector::Zero(r0.size());
@@ -184,48 +174,30 @@ std::string ros2_yaml(const std::vector<std::string>& joint_names, const std::ve
 
 }  // namespace
 
-const char* to_string(ExportCase c) {
-  switch (c) {
-    case ExportCase::RMin:
-      return "rmin";
-    case ExportCase::Offline:
-      return "offline";
-    case ExportCase::Online:
-      return "online";
-  }
-  return "online";
-}
-
-std::optional<ExportCase> export_case_from_string(std::string_view name) {
-  for (const ExportCase c : {ExportCase::RMin, ExportCase::Offline, ExportCase::Online}) {
-    if (name == to_string(c)) return c;
-  }
-  return std::nullopt;
-}
-
-PackageResult make_controller_package(const model::Cell& cell, const PaperReport& report,
+PackageResult make_controller_package(const model::Cell& cell, const TrajectoryStudy& study,
                                       const ControllerPackageOptions& options) {
   PackageResult out;
-  if (!report.complete()) {
-    out.refusal = std::string("the analysis is not complete (") + to_string(report.status) + ")" +
-                  (report.message.empty() ? "" : ": " + report.message);
+  if (!study.complete()) {
+    out.refusal = std::string("the analysis is not complete (") + to_string(study.status) + ")" +
+                  (study.message.empty() ? "" : ": " + study.message);
     return out;
   }
   const CellGeometry geometry(cell);
-  if (geometry.parameter_ids() != report.parameter_ids || geometry.cable_ids() != report.cable_ids ||
-      cell.id != report.cell_id) {
+  if (geometry.parameter_ids() != study.parameter_ids || geometry.cable_ids() != study.cable_ids ||
+      cell.id != study.cell_id) {
     out.refusal =
         "the analysis was computed for another cell (its parameters or cables differ): run it again";
     return out;
   }
-  const TrajectoryEnergy& played = chosen_case(report, options.mode);
-  const auto& samples = report.trajectory.samples;
+  const TrajectoryEnergy& played = energy_of(study, options.strategy);
+  const auto& samples = study.trajectory.samples;
   if (!played.feasible) {
-    out.refusal = std::string("the ") + to_string(options.mode) + " case is infeasible: " + played.message;
+    out.refusal =
+        std::string("the ") + to_string(options.strategy) + " case is infeasible: " + played.message;
     return out;
   }
   if (played.samples.size() != samples.size() || samples.empty()) {
-    out.refusal = std::string("the ") + to_string(options.mode) + " case has " +
+    out.refusal = std::string("the ") + to_string(options.strategy) + " case has " +
                   std::to_string(played.samples.size()) + " samples for a trajectory of " +
                   std::to_string(samples.size()) + ": run the analysis again";
     return out;
@@ -289,7 +261,7 @@ PackageResult make_controller_package(const model::Cell& cell, const PaperReport
 
   ControllerPackage package;
   package.rows = samples.size();
-  package.config = config_json(cell, geometry, report, options, played, samples.size());
+  package.config = config_json(cell, geometry, study, options, played, samples.size());
   package.setpoints_csv = csv.str();
   if (options.ros2) {
     std::vector<std::string> names;
@@ -319,6 +291,31 @@ bool write_controller_package(const ControllerPackage& package, const fs::path& 
                                                             {"setpoints.csv", package.setpoints_csv}};
   if (!package.ros2_yaml.empty()) files.emplace_back("trajectory.yaml", package.ros2_yaml);
   return model::write_folder_atomically(directory, files, controller_package_kind(), error);
+}
+
+ExportResult export_controller_package(const model::Cell& cell, const TrajectoryStudy& study,
+                                       const ControllerPackageOptions& options, const fs::path& directory,
+                                       ProgressSink& progress) {
+  ExportResult out;
+  progress.stage("writing the controller package");
+  const PackageResult made = make_controller_package(cell, study, options);
+  if (!made.ok()) {
+    out.message = made.refusal;
+    return out;
+  }
+  std::string error;
+  if (!write_controller_package(*made.package, directory, &error)) {
+    out.status = ExportResult::Status::WriteFailed;
+    out.message = error;
+    return out;
+  }
+  progress.progress(1.0);
+  out.status = ExportResult::Status::Written;
+  out.rows = made.package->rows;
+  out.energy = made.package->config["energy"]["total"].get<double>();
+  out.files = {"config.json", "setpoints.csv"};
+  if (!made.package->ros2_yaml.empty()) out.files.emplace_back("trajectory.yaml");
+  return out;
 }
 
 // ------------------------------------------------------------------ reading config.json back
@@ -530,4 +527,4 @@ model::Loaded<ControllerConfig> read_controller_config(const fs::path& file) {
   return controller_config_from_json(j);
 }
 
-}  // namespace cablecell::compute
+}  // namespace cablecell::analysis

@@ -1,7 +1,7 @@
 // The controller package of the paper cell: config.json read back reproduces the configuration,
 // setpoints.csv has one row per sample whose numbers are the analysis's, the ROS 2 YAML matches
 // it, and the folder is written as a whole or not at all.
-#include "cablecell/compute/controller_export.hpp"
+#include "cablecell/analysis/controller_export.hpp"
 #include "cablecell/compute/cable_models.hpp"
 #include "cablecell/compute/progress.hpp"
 #include "paper_cell.hpp"
@@ -16,8 +16,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-namespace cablecell::compute {
+namespace cablecell::analysis {
 namespace {
+
+using namespace compute;
 
 namespace fs = std::filesystem;
 using cablecell::testing::read_text_file;
@@ -43,7 +45,7 @@ class ControllerExport : public ::testing::Test {
   static void SetUpTestSuite() {
     cell_ = new model::Cell(cablecell::testing::paper_cell());
     NullProgress progress;
-    report_ = new PaperReport(run_report(*cell_, {}, "", report_options(*cell_), progress));
+    report_ = new TrajectoryStudy(study_trajectory(*cell_, {}, "", analysis_options(*cell_), progress));
   }
   static void TearDownTestSuite() {
     delete report_;
@@ -58,9 +60,9 @@ class ControllerExport : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  static ControllerPackage package(ExportCase mode, bool ros2 = false) {
+  static ControllerPackage package(Strategy strategy, bool ros2 = false) {
     ControllerPackageOptions options;
-    options.mode = mode;
+    options.strategy = strategy;
     options.ros2 = ros2;
     options.source = "paper cell fixture";
     options.generator = "cablecell test";
@@ -70,14 +72,14 @@ class ControllerExport : public ::testing::Test {
   }
 
   static model::Cell* cell_;
-  static PaperReport* report_;
+  static TrajectoryStudy* report_;
   fs::path dir_;
 };
 model::Cell* ControllerExport::cell_ = nullptr;
-PaperReport* ControllerExport::report_ = nullptr;
+TrajectoryStudy* ControllerExport::report_ = nullptr;
 
 TEST_F(ControllerExport, ConfigReadBackReproducesTheConfiguration) {
-  const ControllerPackage p = package(ExportCase::Online);
+  const ControllerPackage p = package(Strategy::Online);
   ASSERT_TRUE(write_controller_package(p, dir_ / "package"));
   const auto read_back = read_controller_config(dir_ / "package" / "config.json");
   ASSERT_TRUE(read_back.ok()) << (read_back.problems.empty() ? "" : read_back.problems.front().to_string());
@@ -125,7 +127,7 @@ TEST_F(ControllerExport, ConfigReadBackReproducesTheConfiguration) {
 // supported one, and the sample count was converted to an integer whatever it was (undefined
 // behaviour beyond std::size_t's range, a fraction or a sign dropped silently).
 TEST_F(ControllerExport, ConfigReadBackRefusesAVersionOrSampleCountItCannotHold) {
-  const nlohmann::json config = package(ExportCase::Offline).config;
+  const nlohmann::json config = package(Strategy::FixedAtROpt).config;
   ASSERT_TRUE(controller_config_from_json(config).ok());
   auto problem_at = [](const nlohmann::json& j) {
     const auto read = controller_config_from_json(j);
@@ -146,7 +148,7 @@ TEST_F(ControllerExport, ConfigReadBackRefusesAVersionOrSampleCountItCannotHold)
 }
 
 TEST_F(ControllerExport, UnitsAndFramesAreStated) {
-  const ControllerPackage p = package(ExportCase::Offline);
+  const ControllerPackage p = package(Strategy::FixedAtROpt);
   const nlohmann::json& j = p.config;
   EXPECT_EQ(j["format"], kControllerConfigFormat);
   EXPECT_EQ(j["units"]["length"], "m");
@@ -167,7 +169,7 @@ TEST_F(ControllerExport, UnitsAndFramesAreStated) {
 }
 
 TEST_F(ControllerExport, SetpointsMatchTheComputedResult) {
-  const ControllerPackage p = package(ExportCase::Online);
+  const ControllerPackage p = package(Strategy::Online);
   const auto rows = lines(p.setpoints_csv);
   const auto& samples = report_->trajectory.samples;
   const auto& online = report_->online.energy.samples;
@@ -216,7 +218,7 @@ TEST_F(ControllerExport, SetpointsMatchTheComputedResult) {
 }
 
 TEST_F(ControllerExport, FixedCasesKeepTheirConfiguration) {
-  const ControllerPackage p = package(ExportCase::RMin);
+  const ControllerPackage p = package(Strategy::FixedAtRMin);
   const auto rows = lines(p.setpoints_csv);
   for (const std::size_t s : {std::size_t{1}, rows.size() - 1}) {
     const auto row = split(rows[s]);
@@ -228,7 +230,7 @@ TEST_F(ControllerExport, FixedCasesKeepTheirConfiguration) {
 }
 
 TEST_F(ControllerExport, Ros2TrajectoryHasOnePointPerSample) {
-  const ControllerPackage p = package(ExportCase::Online, true);
+  const ControllerPackage p = package(Strategy::Online, true);
   const auto yaml = lines(p.ros2_yaml);
   std::size_t joints = 0, points = 0;
   bool in_names = false;
@@ -262,8 +264,8 @@ TEST_F(ControllerExport, Ros2TrajectoryHasOnePointPerSample) {
 }
 
 TEST_F(ControllerExport, RefusesAnIncompleteAnalysisOrAnotherCell) {
-  PaperReport infeasible = *report_;
-  infeasible.status = ReportStatus::Infeasible;
+  TrajectoryStudy infeasible = *report_;
+  infeasible.status = StudyStatus::Infeasible;
   infeasible.message = "r_min: sample 8 is infeasible";
   PackageResult made = make_controller_package(*cell_, infeasible, {});
   EXPECT_FALSE(made.ok());
@@ -279,10 +281,10 @@ TEST_F(ControllerExport, RefusesAnIncompleteAnalysisOrAnotherCell) {
 
 TEST_F(ControllerExport, FolderIsReplacedWholeAndUserFilesAreNeverOverwritten) {
   const fs::path target = dir_ / "package";
-  ASSERT_TRUE(write_controller_package(package(ExportCase::Online, true), target));
+  ASSERT_TRUE(write_controller_package(package(Strategy::Online, true), target));
   EXPECT_TRUE(fs::exists(target / "trajectory.yaml"));
   // A second export without ROS 2 replaces the whole folder: no stale YAML is left behind.
-  ASSERT_TRUE(write_controller_package(package(ExportCase::Offline), target));
+  ASSERT_TRUE(write_controller_package(package(Strategy::FixedAtROpt), target));
   EXPECT_FALSE(fs::exists(target / "trajectory.yaml"));
   EXPECT_NE(read_text_file(target / "config.json").find("\"mode\": \"offline\""), std::string::npos);
   // No staging folders remain beside it.
@@ -292,22 +294,22 @@ TEST_F(ControllerExport, FolderIsReplacedWholeAndUserFilesAreNeverOverwritten) {
   fs::create_directories(user);
   std::ofstream(user / "thesis.tex") << "do not lose me";
   std::string error;
-  EXPECT_FALSE(write_controller_package(package(ExportCase::Online), user, &error));
+  EXPECT_FALSE(write_controller_package(package(Strategy::Online), user, &error));
   EXPECT_NE(error.find("is not part of a Cablecell controller package"), std::string::npos) << error;
   EXPECT_EQ(read_text_file(user / "thesis.tex"), "do not lose me");
   EXPECT_FALSE(fs::exists(user / "config.json"));
 
   std::ofstream(dir_ / "file") << "x";
-  EXPECT_FALSE(write_controller_package(package(ExportCase::Online), dir_ / "file", &error));
+  EXPECT_FALSE(write_controller_package(package(Strategy::Online), dir_ / "file", &error));
   EXPECT_NE(error.find("it is a file"), std::string::npos) << error;
-  EXPECT_FALSE(write_controller_package(package(ExportCase::Online), dir_ / "missing" / "package", &error));
+  EXPECT_FALSE(write_controller_package(package(Strategy::Online), dir_ / "missing" / "package", &error));
   EXPECT_NE(error.find("does not exist"), std::string::npos) << error;
 }
 
 TEST_F(ControllerExport, KilledExportLeavesTheOldPackageOrTheNewOne) {
   const fs::path target = dir_ / "package";
-  const ControllerPackage online = package(ExportCase::Online);
-  const ControllerPackage offline = package(ExportCase::Offline);
+  const ControllerPackage online = package(Strategy::Online);
+  const ControllerPackage offline = package(Strategy::FixedAtROpt);
   ASSERT_TRUE(write_controller_package(online, target));
   const std::size_t expected_lines = online.rows + 1;
   for (int round = 0; round < 12; ++round) {
@@ -327,4 +329,4 @@ TEST_F(ControllerExport, KilledExportLeavesTheOldPackageOrTheNewOne) {
 }
 
 }  // namespace
-}  // namespace cablecell::compute
+}  // namespace cablecell::analysis

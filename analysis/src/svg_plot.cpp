@@ -1,4 +1,4 @@
-#include "cablecell/compute/svg_plot.hpp"
+#include "cablecell/analysis/svg_plot.hpp"
 
 #include <algorithm>
 #include <array>
@@ -7,7 +7,7 @@
 #include <limits>
 #include <sstream>
 
-namespace cablecell::compute {
+namespace cablecell::analysis {
 namespace {
 
 constexpr std::array<const char*, 8> kPalette = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
@@ -222,4 +222,4 @@ std::string render_svg(const std::vector<LinePlot>& panels, int width, int panel
   return svg.str();
 }
 
-}  // namespace cablecell::compute
+}  // namespace cablecell::analysis

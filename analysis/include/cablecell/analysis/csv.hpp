@@ -7,7 +7,7 @@
 #include <string>
 #include <string_view>
 
-namespace cablecell::compute {
+namespace cablecell::analysis {
 
 inline std::string csv_field(std::string_view text) {
   if (text.find_first_of(",\"\r\n") == std::string_view::npos) return std::string(text);
@@ -20,4 +20,4 @@ inline std::string csv_field(std::string_view text) {
   return out;
 }
 
-}  // namespace cablecell::compute
+}  // namespace cablecell::analysis

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace cablecell::compute {
+namespace cablecell::analysis {
 
 struct PlotSeries {
   std::string name;       // legend entry; empty: not listed
@@ -37,4 +37,4 @@ inline std::string render_svg(const LinePlot& plot, int width = 900, int height 
   return render_svg(std::vector<LinePlot>{plot}, width, height);
 }
 
-}  // namespace cablecell::compute
+}  // namespace cablecell::analysis

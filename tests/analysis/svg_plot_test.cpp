@@ -1,4 +1,4 @@
-#include "cablecell/compute/svg_plot.hpp"
+#include "cablecell/analysis/svg_plot.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace cablecell::compute {
+namespace cablecell::analysis {
 namespace {
 
 TEST(SvgPlot, NiceTicksAreRoundAndCoverTheRange) {
@@ -59,4 +59,4 @@ TEST(SvgPlot, RendersPanelsSeriesAndLegend) {
 }
 
 }  // namespace
-}  // namespace cablecell::compute
+}  // namespace cablecell::analysis

@@ -1,30 +1,22 @@
-#include "cablecell/compute/report.hpp"
-#include "cablecell/compute/csv.hpp"
+#include "cablecell/analysis/report.hpp"
 
-#include "cablecell/compute/feasibility.hpp"
-#include "cablecell/compute/interference.hpp"
-#include "cablecell/compute/performance_set.hpp"
-#include "cablecell/compute/svg_plot.hpp"
-#include "cablecell/compute/trajectory_check.hpp"
+#include "cablecell/analysis/csv.hpp"
+#include "cablecell/analysis/svg_plot.hpp"
+
 #include "cablecell/model/cell_io.hpp"
 
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
-#include <optional>
 #include <sstream>
-#include <stdexcept>
-#include <system_error>
 #include <utility>
 
-namespace cablecell::compute {
+namespace cablecell::analysis {
+
+using namespace compute;
+
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 double degrees(double radians) { return radians * 180.0 / std::numbers::pi; }
 
@@ -46,11 +38,6 @@ nlohmann::json energy_json(const TrajectoryEnergy& e) {
   return j;
 }
 
-// Relative saving (a - b) / a; 0 when a is not a positive finite energy.
-double saving(double a, double b) {
-  return a > 0 && std::isfinite(a) && std::isfinite(b) ? (a - b) / a : 0.0;
-}
-
 std::string csv_number(double v) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%.10g", v);
@@ -59,175 +46,7 @@ std::string csv_number(double v) {
 
 }  // namespace
 
-const char* to_string(ReportStatus status) {
-  switch (status) {
-    case ReportStatus::Complete:
-      return "complete";
-    case ReportStatus::Infeasible:
-      return "infeasible";
-    case ReportStatus::BadInput:
-      return "bad input";
-    case ReportStatus::Cancelled:
-      return "cancelled";
-  }
-  return "unknown";
-}
-
-ReportOptions report_options(const model::Cell& cell) {
-  const auto& a = cell.analysis;
-  ReportOptions o;
-  o.cable_model = a.cable_model;
-  o.mode = a.energy_mode;
-  o.bounds.cable_model = a.cable_model;
-  o.bounds.step = a.bound_step;
-  o.bounds.tolerance = a.bound_tolerance;
-  o.bounds.certification_samples = a.certification_samples;
-  o.offline.cable_model = a.cable_model;
-  o.offline.max_evaluations = a.offline_max_evaluations;
-  o.online_step = a.online_step;
-  o.online_iterations = a.online_iterations;
-  return o;
-}
-
-PaperReport run_report(const model::Cell& cell, const std::filesystem::path& base_dir,
-                       const std::string& trajectory_id, const ReportOptions& options, ProgressSink& progress,
-                       std::stop_token stop) {
-  const auto wall = Clock::now();
-  PaperReport report;
-  report.cell_id = cell.id;
-  report.options = options;
-  auto finish = [&](ReportStatus status, std::string message) {
-    report.status = status;
-    report.message = std::move(message);
-    report.seconds.total = since(wall);
-    return report;
-  };
-
-  const model::Trajectory* trajectory = nullptr;
-  if (trajectory_id.empty()) {
-    if (cell.trajectories.empty())
-      return finish(ReportStatus::BadInput, "the cell has no trajectory (/trajectories is empty)");
-    trajectory = &cell.trajectories.front();
-  } else {
-    trajectory = cell.find_trajectory(trajectory_id);
-    if (trajectory == nullptr) {
-      std::string known;
-      for (const auto& t : cell.trajectories) known += (known.empty() ? "" : ", ") + t.id;
-      return finish(ReportStatus::BadInput, "no trajectory '" + trajectory_id + "' in the cell (it has: " +
-                                                (known.empty() ? "none" : known) + ")");
-    }
-  }
-  report.trajectory_id = trajectory->id;
-
-  // The trajectory first: a bad one is bad input, found before minutes of bound search.
-  auto start = Clock::now();
-  auto sampled = sample_trajectory(*trajectory);
-  report.seconds.trajectory = since(start);
-  if (!sampled.ok()) {
-    const auto index = static_cast<std::size_t>(trajectory - cell.trajectories.data());
-    std::string why = "trajectory '" + trajectory->id + "' cannot be sampled:";
-    for (const auto& p : sampled.problems) {
-      why += " /trajectories/" + std::to_string(index) + p.pointer + ": " + p.value + " — " + p.message + ";";
-    }
-    return finish(ReportStatus::BadInput, why);
-  }
-  report.trajectory = std::move(*sampled.value);
-
-  const CellGeometry geometry(cell);
-  if (geometry.parameter_count() == 0) {
-    return finish(ReportStatus::BadInput,
-                  "the cell has no reconfiguration parameters (/parameters is empty): no bounds, optimum or "
-                  "reconfiguration to compute");
-  }
-  report.parameter_ids = geometry.parameter_ids();
-  report.cable_ids = geometry.cable_ids();
-  std::optional<InterferenceChecker> interference;
-  try {
-    interference.emplace(cell, geometry, base_dir);
-  } catch (const std::runtime_error& e) {
-    return finish(ReportStatus::BadInput, e.what());
-  }
-  // A trajectory outside the performance set would run where the bounds promise nothing.
-  const TrajectoryCheck check = check_trajectory(cell, report.trajectory, &*interference);
-  if (!check.ok()) {
-    return finish(ReportStatus::BadInput,
-                  "trajectory '" + trajectory->id + "' " + to_string(check.fault) + ": " + check.message);
-  }
-  const FeasibilityEvaluator evaluator(geometry, *interference, discretise(cell.performance));
-
-  // Bounds B_r (paper eq. 8).
-  start = Clock::now();
-  report.bounds = find_bounds(evaluator, options.bounds, progress, stop);
-  report.seconds.bounds = since(start);
-  report.seconds.upper_bounds = report.bounds.seconds_upper;
-  if (report.bounds.status == BoundsStatus::Cancelled)
-    return finish(ReportStatus::Cancelled, "cancelled during the bound search");
-  if (!report.bounds.certified()) {
-    return finish(ReportStatus::Infeasible,
-                  std::string("no bounds: ") + to_string(report.bounds.status) +
-                      " (no configuration is feasible over the whole performance set)");
-  }
-
-  // Offline optimum r_opt over the boundary poses (paper eq. 11-12, 17).
-  start = Clock::now();
-  report.offline =
-      optimise_offline(geometry, boundary_poses(cell.performance), report.bounds.lower, report.bounds.upper,
-                       options.offline, progress, stop, options.bounds.tolerance);
-  report.seconds.offline = since(start);
-  if (stop.stop_requested()) return finish(ReportStatus::Cancelled, "cancelled during offline optimisation");
-  if (!report.offline.ok)
-    return finish(ReportStatus::Infeasible, "offline optimisation failed: " + report.offline.message);
-
-  // Energies with the configuration fixed at r_min and at r_opt.
-  progress.stage("energy at r_min and r_opt");
-  start = Clock::now();
-  report.at_r_min = energy_at_fixed_configuration(geometry, report.trajectory, report.bounds.lower,
-                                                  options.cable_model, options.mode, "r_min");
-  progress.progress(0.5);
-  report.at_r_opt = energy_at_fixed_configuration(geometry, report.trajectory, report.offline.r_opt,
-                                                  options.cable_model, options.mode, "r_opt");
-  if (report.bounds.search_lower.size() == report.bounds.lower.size() &&
-      (report.bounds.search_lower - report.bounds.lower).cwiseAbs().maxCoeff() > 0) {
-    report.at_search_r_min =
-        energy_at_fixed_configuration(geometry, report.trajectory, report.bounds.search_lower,
-                                      options.cable_model, options.mode, "search r_min");
-  }
-  progress.progress(1.0);
-  report.seconds.fixed_energies = since(start);
-
-  // Online reconfiguration from r_opt (paper V.B).
-  OnlineOptions online;
-  online.cable_model = options.cable_model;
-  online.mode = options.mode;
-  online.step = options.online_step;
-  online.iterations = options.online_iterations;
-  online.lower = report.bounds.lower;
-  online.upper = report.bounds.upper;
-  online.interference = options.check_interference ? &*interference : nullptr;
-  start = Clock::now();
-  report.online =
-      reconfigure_online(geometry, report.trajectory, report.offline.r_opt, online, progress, stop);
-  report.seconds.online = since(start);
-  report.seconds.online_sample_median = report.online.median_sample_seconds;
-  report.seconds.online_sample_max = report.online.max_sample_seconds;
-  if (report.online.cancelled)
-    return finish(ReportStatus::Cancelled, "cancelled during online reconfiguration");
-
-  const double e_min = report.at_r_min.total, e_opt = report.at_r_opt.total,
-               e_on = report.online.energy.total;
-  report.saving_offline = saving(e_min, e_opt);
-  report.saving_online = saving(e_opt, e_on);
-  report.ordering_holds = e_min > e_opt && e_opt > e_on;
-
-  std::string infeasible;
-  for (const auto* e : {&report.at_r_min, &report.at_r_opt, &report.online.energy}) {
-    if (!e->feasible) infeasible += (infeasible.empty() ? "" : "; ") + e->label + ": " + e->message;
-  }
-  if (!infeasible.empty()) return finish(ReportStatus::Infeasible, infeasible);
-  return finish(ReportStatus::Complete, "");
-}
-
-nlohmann::json report_json(const PaperReport& r) {
+nlohmann::json report_json(const TrajectoryStudy& r) {
   nlohmann::json j;
   j["format"] = kReportFormat;
   j["version"] = kReportVersion;
@@ -291,7 +110,7 @@ nlohmann::json report_json(const PaperReport& r) {
   return j;
 }
 
-std::string report_csv(const PaperReport& r) {
+std::string report_csv(const TrajectoryStudy& r) {
   std::ostringstream csv;
   const std::array<const TrajectoryEnergy*, 3> cases = {&r.at_r_min, &r.at_r_opt, &r.online.energy};
   csv << "t_s,x_m,y_m,z_m,theta_x_deg,theta_y_deg,theta_z_deg";
@@ -329,7 +148,7 @@ std::string report_csv(const PaperReport& r) {
   return csv.str();
 }
 
-std::map<std::string, std::string> report_plots(const PaperReport& r) {
+std::map<std::string, std::string> report_plots(const TrajectoryStudy& r) {
   std::map<std::string, std::string> files;
   const auto& samples = r.trajectory.samples;
   std::vector<double> t;
@@ -430,7 +249,7 @@ const model::OutputFolderKind& report_folder_kind() {
   return kind;
 }
 
-std::map<std::string, std::string> report_files(const PaperReport& report,
+std::map<std::string, std::string> report_files(const TrajectoryStudy& report,
                                                 std::map<std::string, std::string> plots) {
   std::map<std::string, std::string> files = std::move(plots);
   files["samples.csv"] = report_csv(report);
@@ -444,4 +263,4 @@ bool write_report_folder(const std::map<std::string, std::string>& files,
   return model::write_folder_atomically(directory, list, report_folder_kind(), error);
 }
 
-}  // namespace cablecell::compute
+}  // namespace cablecell::analysis

@@ -6,12 +6,14 @@
 //                   the unstrained length to command, the sag and the tensions at both ends;
 //   trajectory.yaml optional: a ROS 2 trajectory_msgs/JointTrajectory (cable lengths and
 //                   parameter positions as joints).
-// Tensions come from the analysis (tension distribution with the report's cable model); the
+// Tensions come from the trajectory study (tension distribution with its cable model); the
 // lengths and end tensions are the elastic catenary's for those tensions (cable_models.hpp),
 // so sag and stretch are in the length a winch is told to pay out.
 #pragma once
 
-#include "cablecell/compute/report.hpp"
+#include "cablecell/analysis/strategy.hpp"
+#include "cablecell/analysis/trajectory_study.hpp"
+#include "cablecell/compute/progress.hpp"
 #include "cablecell/model/cell.hpp"
 #include "cablecell/model/diagnostics.hpp"
 
@@ -24,22 +26,16 @@
 #include <string_view>
 #include <vector>
 
-namespace cablecell::compute {
+namespace cablecell::analysis {
 
 inline constexpr int kControllerConfigVersion = 1;
 inline constexpr const char* kControllerConfigFormat = "cablecell-controller-config";
 
-// Which of the report's three cases is played: the configuration fixed at r_min, fixed at
-// r_opt (offline), or changing per sample (online reconfiguration).
-enum class ExportCase { RMin, Offline, Online };
-const char* to_string(ExportCase c);  // "rmin", "offline", "online" (the CLI's --mode values)
-std::optional<ExportCase> export_case_from_string(std::string_view name);
-
 struct ControllerPackageOptions {
-  ExportCase mode = ExportCase::Online;
-  bool ros2 = false;      // also write trajectory.yaml
-  std::string source;     // where the cell came from (file path, example name), for the record
-  std::string generator;  // "cablecell 0.1.0"
+  Strategy strategy = Strategy::Online;  // the case played; config.json "mode" names it
+  bool ros2 = false;                     // also write trajectory.yaml
+  std::string source;                    // where the cell came from (file path, example name), for the record
+  std::string generator;                 // "cablecell 0.1.0"
 };
 
 struct ControllerPackage {
@@ -51,14 +47,14 @@ struct ControllerPackage {
 
 struct PackageResult {
   std::optional<ControllerPackage> package;
-  std::string refusal;  // why no package: an incomplete or infeasible report, another cell, ...
+  std::string refusal;  // why no package: an incomplete or infeasible study, another cell, ...
   [[nodiscard]] bool ok() const { return package.has_value(); }
 };
 
-// Refuses (with the reason) a report that is not complete, a case with an infeasible sample, a
-// report computed for a cell with other parameters or cables, and a sample whose catenary has
+// Refuses (with the reason) a study that is not complete, a case with an infeasible sample, a
+// study computed for a cell with other parameters or cables, and a sample whose catenary has
 // no taut solution (the setpoint would be meaningless).
-PackageResult make_controller_package(const model::Cell& cell, const PaperReport& report,
+PackageResult make_controller_package(const model::Cell& cell, const TrajectoryStudy& study,
                                       const ControllerPackageOptions& options);
 
 // Writes the package into `directory` as a whole (model::write_folder_atomically): a killed
@@ -71,17 +67,34 @@ bool write_controller_package(const ControllerPackage& package, const std::files
 // The same refusals, checked before any analysis runs.
 bool check_controller_package_folder(const std::filesystem::path& directory, std::string* error = nullptr);
 
+// The export job: the package of `options.strategy` made from the study and written into
+// `directory`. Refused (nothing written) for what make_controller_package refuses; WriteFailed
+// with write_controller_package's error.
+struct ExportResult {
+  enum class Status { Written, Refused, WriteFailed };
+  Status status = Status::Refused;
+  std::string message;             // the refusal or the write error; empty when Written
+  std::size_t rows = 0;            // setpoint rows written
+  double energy = 0;               // the played case's total energy (J), as config.json states it
+  std::vector<std::string> files;  // the file names written
+  [[nodiscard]] bool ok() const { return status == Status::Written; }
+};
+ExportResult export_controller_package(const model::Cell& cell, const TrajectoryStudy& study,
+                                       const ControllerPackageOptions& options,
+                                       const std::filesystem::path& directory,
+                                       compute::ProgressSink& progress);
+
 // What config.json states, read back (for controllers written in C++, and for tests).
 struct ExportedExitPoint {
   std::string cable;
   std::string id;
-  Vec3 position = Vec3::Zero();  // world frame, at the configuration's r
-  Vec3 at_zero = Vec3::Zero();   // world frame, at r = 0
-  std::vector<Vec3> derivative;  // dA/dr_k per parameter (exit points are affine in r)
+  compute::Vec3 position = compute::Vec3::Zero();  // world frame, at the configuration's r
+  compute::Vec3 at_zero = compute::Vec3::Zero();   // world frame, at r = 0
+  std::vector<compute::Vec3> derivative;           // dA/dr_k per parameter (exit points are affine in r)
 };
 struct ExportedCable {
   std::string id, exit_point, anchor, type;
-  Vec3 anchor_position = Vec3::Zero();  // platform frame
+  compute::Vec3 anchor_position = compute::Vec3::Zero();  // platform frame
   double tension_min = 0, tension_max = 0;
   double young_modulus = 0, area = 0, weight_per_length = 0, diameter = 0;
 };
@@ -95,10 +108,10 @@ struct ControllerConfig {
   double platform_mass = 0;
   std::size_t samples = 0;
   double sample_time = 0;
-  [[nodiscard]] Vec3 exit_point_at(std::size_t cable, const std::vector<double>& r) const;
+  [[nodiscard]] compute::Vec3 exit_point_at(std::size_t cable, const std::vector<double>& r) const;
 };
 // Problems name the JSON pointer: a wrong format or a newer version, a missing or mistyped field.
 model::Loaded<ControllerConfig> read_controller_config(const std::filesystem::path& file);
 model::Loaded<ControllerConfig> controller_config_from_json(const nlohmann::json& j);
 
-}  // namespace cablecell::compute
+}  // namespace cablecell::analysis
