@@ -35,7 +35,7 @@ if(CABLECELL_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(CABLECELL_TSAN)
-  # compute/.../parallel_for.hpp: std::threads instead of oneTBB, whose Debian build TSan cannot see into.
+  # compute/src/parallel_for.hpp: std::threads instead of oneTBB, whose Debian build TSan cannot see into.
   add_compile_definitions(CABLECELL_STD_THREADS)
   add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
   add_link_options(-fsanitize=thread)
@@ -43,6 +43,7 @@ endif()
 
 add_subdirectory(model)
 add_subdirectory(compute)
+add_subdirectory(analysis)
 if(CABLECELL_GUI)
   add_subdirectory(widgets)
 endif()

@@ -28,6 +28,7 @@ cablecell_add_tests(model LABEL model LIBRARIES cablecell_model)
 # blocks (compute/src/tension/*.hpp) and the parallel loop (compute/src/parallel_for.hpp).
 cablecell_add_tests(compute LABEL compute LIBRARIES cablecell_compute TBB::tbb fcl NLopt::nlopt
   INCLUDES ${PROJECT_SOURCE_DIR}/compute/src)
+cablecell_add_tests(analysis LABEL analysis LIBRARIES cablecell_analysis TBB::tbb fcl NLopt::nlopt)
 cablecell_add_tests(cli LABEL cli LIBRARIES cablecell_cli)
 if(CABLECELL_GUI)
   cablecell_add_tests(widgets LABEL widgets LIBRARIES cablecell_widgets Qt6::Test
