@@ -135,7 +135,16 @@ std::optional<analysis::AnalysisOptions> analysis_options_from_arguments(const A
 
 std::optional<std::string> trajectory_from_arguments(const Arguments& args, const model::Cell& cell,
                                                      Context& ctx, const char* command) {
-  std::string id = args.value("--trajectory").value_or("");
+  const auto given = args.value("--trajectory");
+  // An empty id ("" from an unset shell variable) is a mistake, not a request for the default.
+  if (given && given->empty()) {
+    ctx.err << "cablecell " << command << ": --trajectory: an empty id; give one of:";
+    for (const auto& t : cell.trajectories) ctx.err << ' ' << t.id;
+    if (cell.trajectories.empty()) ctx.err << " none";
+    ctx.err << ", or leave the option out for the cell's first\n";
+    return std::nullopt;
+  }
+  std::string id = given.value_or("");
   if (!id.empty() && cell.find_trajectory(id) == nullptr) {
     ctx.err << "cablecell " << command << ": --trajectory: no trajectory '" << id << "' in the cell; it has:";
     for (const auto& t : cell.trajectories) ctx.err << ' ' << t.id;

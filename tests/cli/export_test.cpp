@@ -74,6 +74,15 @@ TEST_F(Export, BadOptionsNameTheOption) {
       {"export", "--example", "paper-2014", "--trajectory", "nowhere", "--out", (dir_ / "p").string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no trajectory 'nowhere'"), std::string::npos) << r.err;
+  // An empty id (an unset shell variable) is refused, not taken for the default.
+  for (const char* command : {"export", "report"}) {
+    r = run_cablecell(
+        {command, "--example", "paper-2014", "--trajectory", "", "--out", (dir_ / "p").string()});
+    EXPECT_EQ(r.exit_code, 2) << command;
+    EXPECT_NE(r.err.find("--trajectory: an empty id; give one of: paper-trajectory, or leave the option out"),
+              std::string::npos)
+        << r.err;
+  }
   r = run_cablecell(
       {"export", "--example", "paper-2014", "--energy", "free", "--out", (dir_ / "p").string()});
   EXPECT_EQ(r.exit_code, 2);
