@@ -4,6 +4,7 @@
 // in equilibrium (W τ = f with massless straight cables).
 #include "cablecell/analysis/pose_evaluation.hpp"
 #include "cablecell/compute/feasibility.hpp"
+#include "cell_analysis.hpp"
 #include "paper_cell.hpp"
 
 #include <gtest/gtest.h>
@@ -13,12 +14,7 @@
 namespace cablecell::analysis {
 namespace {
 
-compute::ParameterVector initial_r(const model::Cell& cell) {
-  compute::ParameterVector r(static_cast<Eigen::Index>(cell.parameters.size()));
-  for (std::size_t k = 0; k < cell.parameters.size(); ++k)
-    r[static_cast<Eigen::Index>(k)] = cell.parameters[k].initial;
-  return r;
-}
+using testing::initial_r;
 
 const compute::Pose kPose{compute::Vec3(0, -1, 1), compute::Vec3::Zero()};
 

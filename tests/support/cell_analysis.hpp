@@ -27,4 +27,12 @@ inline compute::ParameterVector parameters(std::initializer_list<double> values)
   return r;
 }
 
+// The cell's initial configuration (each parameter's `initial`).
+inline compute::ParameterVector initial_r(const model::Cell& cell) {
+  compute::ParameterVector r(static_cast<Eigen::Index>(cell.parameters.size()));
+  for (std::size_t k = 0; k < cell.parameters.size(); ++k)
+    r[static_cast<Eigen::Index>(k)] = cell.parameters[k].initial;
+  return r;
+}
+
 }  // namespace cablecell::testing

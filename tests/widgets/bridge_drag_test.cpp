@@ -3,6 +3,7 @@
 // a whole drag as one undo step that undo reverts, and the tensions following the drag.
 #include "qt_test_app.hpp"
 
+#include "cell_analysis.hpp"
 #include "paper_cell.hpp"
 #include "widgets/document/cell_document.hpp"
 #include "widgets/view/bridge_drag.hpp"
@@ -13,12 +14,7 @@
 namespace cablecell::widgets {
 namespace {
 
-compute::ParameterVector initial_r(const model::Cell& cell) {
-  compute::ParameterVector r(static_cast<Eigen::Index>(cell.parameters.size()));
-  for (std::size_t k = 0; k < cell.parameters.size(); ++k)
-    r[static_cast<Eigen::Index>(k)] = cell.parameters[k].initial;
-  return r;
-}
+using testing::initial_r;
 
 TEST(BridgeDragTarget, ABaseIsDrivenByItsParameterAlongItsBridge) {
   const model::Cell cell = testing::paper_cell();

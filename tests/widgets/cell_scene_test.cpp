@@ -3,6 +3,7 @@
 // interfere at the pose shown in red with their contact points.
 #include "qt_test_app.hpp"
 
+#include "cell_analysis.hpp"
 #include "paper_cell.hpp"
 #include "widgets/document/cell_document.hpp"
 #include "widgets/document/pose_evaluation.hpp"
@@ -13,12 +14,7 @@ namespace {
 
 using model::Vec3;
 
-compute::ParameterVector initial_r(const model::Cell& cell) {
-  compute::ParameterVector r(static_cast<Eigen::Index>(cell.parameters.size()));
-  for (std::size_t k = 0; k < cell.parameters.size(); ++k)
-    r[static_cast<Eigen::Index>(k)] = cell.parameters[k].initial;
-  return r;
-}
+using testing::initial_r;
 
 void show(CellScene& scene, const model::Cell& cell) {
   scene.setCell(cell, {});
