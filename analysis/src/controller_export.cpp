@@ -519,6 +519,11 @@ model::Loaded<ControllerConfig> read_controller_config(const fs::path& file) {
                                 std::to_string(model::kMaxJsonNesting) + " are read"});
     return out;
   }
+  // The parser takes a NUL for the end of the input and would read a config cut short there.
+  if (const auto nul = text.find('\0'); nul != std::string::npos) {
+    out.problems.push_back({"", file.string(), "not valid JSON: a NUL byte at byte " + std::to_string(nul)});
+    return out;
+  }
   const json j = json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) {
     out.problems.push_back({"", file.string(), "not valid JSON"});

@@ -145,6 +145,14 @@ TEST_F(ControllerExport, ConfigReadBackRefusesAVersionOrSampleCountItCannotHold)
     j["trajectory"]["samples"] = samples;
     EXPECT_EQ(problem_at(j), "/trajectory/samples") << samples;
   }
+  // A NUL after the config: the parser would stop there and read the config as whole.
+  const fs::path file = dir_ / "config.json";
+  std::ofstream(file, std::ios::binary) << config.dump() << std::string(1, '\0') << "more";
+  const auto read = read_controller_config(file);
+  EXPECT_FALSE(read.value.has_value());
+  ASSERT_EQ(read.problems.size(), 1U);
+  EXPECT_EQ(read.problems[0].message,
+            "not valid JSON: a NUL byte at byte " + std::to_string(config.dump().size()));
 }
 
 TEST_F(ControllerExport, UnitsAndFramesAreStated) {
