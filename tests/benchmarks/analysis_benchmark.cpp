@@ -67,27 +67,27 @@ model::Cell paper_cell_sampled(int position_samples, int motion_samples) {
   return cell;
 }
 
-void BM_FeasibilityYesNoPerPose(benchmark::State& state) {
+// Yes/no on `s` at r = 3 m, one core; `counter` is the time per case of the cell's set.
+void yes_no_per_case(benchmark::State& state, const testing::CellAnalysis& s, const char* counter) {
   tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
-  static testing::CellAnalysis s(paper_cell_sampled(20, 1));
-  const auto r = paper_r(3.0);
-  bool feasible = false;
-  for (auto _ : state) benchmark::DoNotOptimize(feasible = s.evaluator.feasible(r, model::CableModel::Hefty));
-  if (!feasible) state.SkipWithError("r = 3 m should be feasible on every pose");
-  state.counters["per_pose"] = benchmark::Counter(
-      20.0 * 20 * 5 * 2 * 4, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-}
-BENCHMARK(BM_FeasibilityYesNoPerPose)->Unit(benchmark::kMillisecond);
-
-void BM_FeasibilityYesNoPerCase(benchmark::State& state) {
-  tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
-  static testing::CellAnalysis s(paper_cell_sampled(1, 7));
   const auto r = paper_r(3.0);
   bool feasible = false;
   for (auto _ : state) benchmark::DoNotOptimize(feasible = s.evaluator.feasible(r, model::CableModel::Hefty));
   if (!feasible) state.SkipWithError("r = 3 m should be feasible on every case");
-  state.counters["per_case"] = benchmark::Counter(
-      117649.0, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters[counter] =
+      benchmark::Counter(static_cast<double>(s.cell.performance_case_count()),
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void BM_FeasibilityYesNoPerPose(benchmark::State& state) {
+  static testing::CellAnalysis s(paper_cell_sampled(20, 1));  // one case a pose
+  yes_no_per_case(state, s, "per_pose");
+}
+BENCHMARK(BM_FeasibilityYesNoPerPose)->Unit(benchmark::kMillisecond);
+
+void BM_FeasibilityYesNoPerCase(benchmark::State& state) {
+  static testing::CellAnalysis s(paper_cell_sampled(1, 7));
+  yes_no_per_case(state, s, "per_case");
 }
 BENCHMARK(BM_FeasibilityYesNoPerCase)->Unit(benchmark::kMillisecond);
 
