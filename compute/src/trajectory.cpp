@@ -359,11 +359,11 @@ model::Loaded<TrajectoryPlan> plan_trajectory(const model::Trajectory& trajector
   for (std::size_t k = 1; k < via.size(); ++k) {
     for (int j = 0; j < 6; ++j) {
       const double d = std::abs(via[k][j] - via[k - 1][j]);
-      if (d > 0 && d < (j < 3 ? model::kMinTrajectoryMove : model::kMinTrajectoryTurn)) {
+      const double least = model::least_trajectory_move(j);
+      if (d > 0 && d < least) {
         problems.push_back({"/via_points/" + std::to_string(k) + "/" + std::to_string(j), number(via[k][j]),
                             "moves " + number(d) + (j < 3 ? " m" : " rad") + " from via point " +
-                                std::to_string(k - 1) + ": a move must be 0 or at least " +
-                                number(j < 3 ? model::kMinTrajectoryMove : model::kMinTrajectoryTurn) +
+                                std::to_string(k - 1) + ": a move must be 0 or at least " + number(least) +
                                 (j < 3 ? " m" : " rad")});
       }
     }

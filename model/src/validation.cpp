@@ -785,7 +785,7 @@ void check_trajectories(Checker& check, const Cell& cell) {
     for (std::size_t v = 1; v < t.via_points.size(); ++v) {
       for (int i = 0; i < 6; ++i) {
         const double d = std::abs(t.via_points[v][i] - t.via_points[v - 1][i]);
-        const double least = i < 3 ? kMinTrajectoryMove : kMinTrajectoryTurn;
+        const double least = least_trajectory_move(i);
         if (d > 0 && d < least) {
           const double to_display = i < 3 ? 1.0 : 180.0 / std::numbers::pi;
           const char* unit = i < 3 ? " m" : " degrees";

@@ -28,6 +28,10 @@ inline constexpr double kMinTrajectoryTime = 1e-6;  // s
 inline constexpr double kMaxTrajectoryTime = 1e6;   // s
 inline constexpr double kMinTrajectoryMove = 1e-9;  // m
 inline constexpr double kMinTrajectoryTurn = 1e-9;  // rad
+// The least non-zero move of via-point coordinate `i` (0-2 in m, 3-5 in rad).
+inline constexpr double least_trajectory_move(int i) {
+  return i < 3 ? kMinTrajectoryMove : kMinTrajectoryTurn;
+}
 inline constexpr std::size_t kMaxIdLength = 64;
 // Magnitudes far beyond any crane hall, small enough that every product the analysis forms
 // (mass times acceleration, inertia times ω², tension sums) stays finite.
