@@ -48,8 +48,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto from_file = cablecell::analysis::read_controller_config(file);
   check(from_file);
 
-  // read_controller_config refuses deep nesting before parsing; below the limit both must agree.
+  // read_controller_config refuses a NUL byte (the parser would take it for the end of the input)
+  // and deep nesting before parsing; without either, both ways of reading must agree.
   const std::string_view text(reinterpret_cast<const char*>(data), size);
+  if (text.find('\0') != std::string_view::npos) {
+    if (from_file.ok()) fail("a file with a NUL byte accepted");
+    return 0;
+  }
   if (cablecell::model::json_nesting_depth(text) > cablecell::model::kMaxJsonNesting) {
     if (from_file.ok()) fail("deeply nested JSON accepted");
     return 0;
