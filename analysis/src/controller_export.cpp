@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
+#include <stdexcept>
 
 namespace cablecell::analysis {
 
@@ -396,8 +397,14 @@ struct Reader {
 
 Vec3 ControllerConfig::exit_point_at(std::size_t cable, const std::vector<double>& values) const {
   const ExportedExitPoint& e = exit_points.at(cable);
+  // A shorter or longer r would silently leave parameters out of the sum.
+  if (values.size() != e.derivative.size()) {
+    throw std::invalid_argument("exit point of cable " + std::to_string(cable) + ": r has " +
+                                std::to_string(values.size()) + " values, the package has " +
+                                std::to_string(e.derivative.size()) + " parameters");
+  }
   Vec3 a = e.at_zero;
-  for (std::size_t k = 0; k < e.derivative.size() && k < values.size(); ++k) a += e.derivative[k] * values[k];
+  for (std::size_t k = 0; k < values.size(); ++k) a += e.derivative[k] * values[k];
   return a;
 }
 
@@ -497,6 +504,11 @@ model::Loaded<ControllerConfig> controller_config_from_json(const json& j) {
   }
   if (c.exit_points.size() != c.cables.size())
     rd.problem("/configuration/exit_points", nullptr, "must have one exit point per cable");
+  for (std::size_t i = 0; i < c.exit_points.size(); ++i) {
+    if (c.exit_points[i].derivative.size() != p)
+      rd.problem("/configuration/exit_points/" + std::to_string(i) + "/derivative", nullptr,
+                 "must have one column per parameter (" + std::to_string(p) + ")");
+  }
   if (!rd.problems.empty()) {
     out.problems = std::move(rd.problems);
     return out;

@@ -12,6 +12,7 @@
 #include <csignal>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -153,6 +154,30 @@ TEST_F(ControllerExport, ConfigReadBackRefusesAVersionOrSampleCountItCannotHold)
   ASSERT_EQ(read.problems.size(), 1U);
   EXPECT_EQ(read.problems[0].message,
             "not valid JSON: a NUL byte at byte " + std::to_string(config.dump().size()));
+}
+
+// The exit points ride on an affine model with one derivative column per parameter: a config
+// whose columns do not match its parameters is refused, and a wrong-length r is never truncated.
+TEST_F(ControllerExport, ExitPointModelHasOneColumnPerParameter) {
+  const nlohmann::json config = package(Strategy::FixedAtROpt).config;
+  const auto good = controller_config_from_json(config);
+  ASSERT_TRUE(good.ok());
+  const ControllerConfig& c = *good.value;
+  ASSERT_EQ(c.r.size(), 4U);
+  std::vector<double> shorter(c.r.begin(), c.r.end() - 1);
+  std::vector<double> longer = c.r;
+  longer.push_back(1.0);
+  EXPECT_THROW((void)c.exit_point_at(0, shorter), std::invalid_argument);
+  EXPECT_THROW((void)c.exit_point_at(0, longer), std::invalid_argument);
+  EXPECT_NO_THROW((void)c.exit_point_at(0, c.r));
+
+  nlohmann::json j = config;
+  j["configuration"]["exit_points"][3]["derivative"].erase(1);
+  const auto read = controller_config_from_json(j);
+  EXPECT_FALSE(read.value.has_value());
+  ASSERT_EQ(read.problems.size(), 1U);
+  EXPECT_EQ(read.problems[0].pointer, "/configuration/exit_points/3/derivative");
+  EXPECT_EQ(read.problems[0].message, "must have one column per parameter (4)");
 }
 
 TEST_F(ControllerExport, UnitsAndFramesAreStated) {

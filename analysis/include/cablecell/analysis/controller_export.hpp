@@ -108,6 +108,7 @@ struct ControllerConfig {
   double platform_mass = 0;
   std::size_t samples = 0;
   double sample_time = 0;
+  // Throws std::invalid_argument when r does not have one value per parameter.
   [[nodiscard]] compute::Vec3 exit_point_at(std::size_t cable, const std::vector<double>& r) const;
 };
 // Problems name the JSON pointer: a wrong format or a newer version, a missing or mistyped field.
