@@ -182,8 +182,19 @@ bool starts_with_solid(const std::string& bytes) {
 
 float read_float(const char* p) { return std::bit_cast<float>(read_u32(p)); }
 
+// Checked as triangles are read, before they are stored, so that a huge file costs no more.
+bool too_many_triangles(std::size_t count, Report& report, std::size_t line = 0) {
+  if (count <= kMaxMeshTriangles) return false;
+  const std::string message = "the mesh has more than " + std::to_string(kMaxMeshTriangles) +
+                              " triangles, the most Cablecell reads from one mesh; collision geometry "
+                              "needs far fewer: simplify it (a quadric decimation, for example)";
+  report.fail(message, line);
+  return true;
+}
+
 void read_binary_stl(const std::string& bytes, TriangleMesh& mesh, Report& report) {
   const std::size_t count = (bytes.size() - kStlPreambleBytes) / kStlTriangleBytes;
+  if (too_many_triangles(count, report)) return;
   mesh.triangles.reserve(count);
   VertexPool pool(mesh.vertices);
   for (std::size_t t = 0; t < count; ++t) {
@@ -269,6 +280,7 @@ void read_ascii_stl(std::string_view text, TriangleMesh& mesh, Report& report) {
       }
       case State::AfterLoop:
         if (keyword != "endfacet") return unexpected("'endfacet'");
+        if (too_many_triangles(mesh.triangles.size() + 1, report, line_number)) return false;
         mesh.triangles.push_back(triangle);
         state = State::InSolid;
         return true;
@@ -363,6 +375,8 @@ void read_obj(std::string_view text, TriangleMesh& mesh, Report& report) {
       indices.push_back(index);
     }
     // Polygons become a fan around their first vertex (exact for convex planar faces).
+    if (indices.size() > 2 && too_many_triangles(pending.size() + indices.size() - 2, report, line_number))
+      return false;
     for (std::size_t k = 1; k + 1 < indices.size(); ++k) {
       pending.push_back(PendingTriangle{{indices[0], indices[k], indices[k + 1]}, line_number});
     }

@@ -7,7 +7,14 @@
 
 #include <benchmark/benchmark.h>
 
+#include "cablecell/model/mesh.hpp"
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <string>
 #include <vector>
 
 namespace {
@@ -80,6 +87,45 @@ void BM_PaperCellAll144Poses(benchmark::State& state) {
   }
 }
 
+// A mesh at the most triangles read (model::kMaxMeshTriangles), a binary STL of a crumpled sheet
+// under the ceiling: reading it and building the checker's bounding-volume tree, as every command
+// and the designer do once per cell.
+std::filesystem::path mesh_at_the_triangle_limit() {
+  const auto path = std::filesystem::temp_directory_path() / "cablecell-benchmark-1M-triangles.stl";
+  std::string bytes(80, ' ');
+  auto put_u32 = [&bytes](std::uint32_t v) {
+    for (int k = 0; k < 4; ++k) bytes.push_back(static_cast<char>((v >> (8 * k)) & 0xFFU));
+  };
+  auto put_float = [&put_u32](float f) { put_u32(std::bit_cast<std::uint32_t>(f)); };
+  const auto count = static_cast<std::uint32_t>(model::kMaxMeshTriangles);
+  put_u32(count);
+  const auto side = static_cast<std::uint32_t>(std::ceil(std::sqrt(static_cast<double>(count))));
+  for (std::uint32_t t = 0; t < count; ++t) {
+    const float x = -4.0F + 8.0F * static_cast<float>(t % side) / static_cast<float>(side);
+    const float y = -4.0F + 8.0F * static_cast<float>(t / side) / static_cast<float>(side);
+    const float z = 5.5F + 0.01F * static_cast<float>((t * 7919U) % 13U);
+    for (int k = 0; k < 3; ++k) put_float(0.0F);
+    for (const float c : {x, y, z, x + 0.008F, y, z, x, y + 0.008F, z + 0.004F}) put_float(c);
+    bytes.append(2, '\0');
+  }
+  std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return path;
+}
+
+void BM_ReadAndBuildMeshAtTheTriangleLimit(benchmark::State& state) {
+  const auto path = mesh_at_the_triangle_limit();
+  auto cell = testing::paper_cell();
+  cell.building.obstacles = {
+      model::Obstacle{"sheet", "sheet", model::MeshShape{path.string(), Vec3::Zero(), Vec3::Zero(), 1.0}}};
+  const CellGeometry geometry(cell);
+  for (auto _ : state) {
+    const InterferenceChecker checker(cell, geometry);
+    benchmark::DoNotOptimize(&checker);
+  }
+  std::filesystem::remove(path);
+  state.counters["triangles"] = static_cast<double>(model::kMaxMeshTriangles);
+}
+
 void BM_SegmentSegmentDistance(benchmark::State& state) {
   const Vec3 p0(-0.96, 1.29, -0.01), p1(-7, -8, 6.3), q0(0.28, -1.29, 2.07), q1(-5, -8, 6.3);
   Vec3 a, b;
@@ -100,5 +146,6 @@ BENCHMARK(BM_PaperCellCheckFirstOnly);
 BENCHMARK(BM_PaperCellAll144Poses)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_WithOneMeshObstacle);
 BENCHMARK(BM_WithMeshCylinderAndBoxObstacles);
+BENCHMARK(BM_ReadAndBuildMeshAtTheTriangleLimit)->Unit(benchmark::kSecond)->Iterations(1);
 BENCHMARK(BM_SegmentSegmentDistance);
 BENCHMARK(BM_SegmentBoxDistance);

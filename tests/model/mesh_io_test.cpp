@@ -178,6 +178,33 @@ TEST_F(MeshIo, HugeDeclaredTriangleCountDoesNotAllocate) {
   EXPECT_NE(message.find("declares 2147483647 triangles"), std::string::npos) << message;
 }
 
+TEST_F(MeshIo, MoreTrianglesThanTheLimitAreRefusedBeforeTheyAreStored) {
+  // A binary STL one triangle over the limit: the count follows from the file size.
+  std::string bytes = binary_tetrahedron("binary", static_cast<int>(kMaxMeshTriangles + 1));
+  const std::string record = bytes.substr(84, 50);
+  bytes.reserve(84 + 50 * (kMaxMeshTriangles + 1));
+  for (std::size_t t = 4; t < kMaxMeshTriangles + 1; ++t) bytes += record;
+  const fs::path stl = write("dense.stl", bytes);
+  std::string message = single_problem(read_mesh(stl), stl);
+  EXPECT_NE(message.find("more than 1000000 triangles"), std::string::npos) << message;
+
+  // An OBJ whose last face is the one too many, named by its line.
+  std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  obj.reserve(obj.size() + 8 * (kMaxMeshTriangles + 1));
+  for (std::size_t t = 0; t < kMaxMeshTriangles + 1; ++t) obj += "f 1 2 3\n";
+  const fs::path dense_obj = write("dense.obj", obj);
+  message = single_problem(read_mesh(dense_obj), dense_obj);
+  EXPECT_NE(message.find("line " + std::to_string(3 + kMaxMeshTriangles + 1) + ": the mesh has more than"),
+            std::string::npos)
+      << message;
+  // One quad fewer than the limit allows becomes two triangles: at the limit, accepted.
+  std::string at_limit = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n";
+  for (std::size_t t = 0; t < kMaxMeshTriangles / 2; ++t) at_limit += "f 1 2 4 3\n";
+  const auto read = read_mesh(write("at-limit.obj", at_limit));
+  ASSERT_TRUE(read.ok()) << read.problems.front().message;
+  EXPECT_EQ(read.value->triangles.size(), kMaxMeshTriangles);
+}
+
 TEST_F(MeshIo, BinaryStlWithNonFiniteCoordinate) {
   std::string bytes = binary_tetrahedron("binary");
   const float nan = std::numeric_limits<float>::quiet_NaN();

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <cstddef>
 #include <filesystem>
 #include <vector>
 
@@ -15,6 +16,10 @@ namespace cablecell::model {
 
 // The largest vertex coordinate read, in the file's unit (a mesh in mm with scale 0.001 is fine).
 inline constexpr double kMaxMeshCoordinate = 1e9;
+// The most triangles read from one mesh file. Collision geometry of a hall needs far fewer; the
+// limit keeps loading and the interference checker's build to seconds and under a gigabyte
+// (docs/performance.md) where a 256 MiB STL (5.4 million triangles) took minutes and 4.7 GB.
+inline constexpr std::size_t kMaxMeshTriangles = 1'000'000;
 
 struct TriangleMesh {
   std::vector<Eigen::Vector3d> vertices;
@@ -25,8 +30,9 @@ struct TriangleMesh {
 // OBJ (.obj: v and f lines; polygons fan-triangulated; negative and v/vt/vn indices) file.
 // On failure, value is empty and each Problem has: pointer "" (the caller knows which field
 // named the file and sets it), value = the path as given, message = "<file>[, line N]: what is
-// wrong". A mesh without triangles, a non-finite coordinate, one beyond kMaxMeshCoordinate or an
-// out-of-range index is a Problem. Never throws for bad content; allocation is bounded by the file size.
+// wrong". A mesh without triangles or with more than kMaxMeshTriangles, a non-finite coordinate,
+// one beyond kMaxMeshCoordinate or an out-of-range index is a Problem. Never throws for bad content;
+// allocation is bounded by the file size.
 Loaded<TriangleMesh> read_mesh(const std::filesystem::path& path);
 
 }  // namespace cablecell::model
