@@ -123,7 +123,7 @@ TEST_F(PaperCellRender, BoundsOverlayOnTheBridges) {
   bounds.status = compute::BoundsStatus::Certified;
   bounds.lower = compute::ParameterVector::Constant(4, 1.0);
   bounds.upper = compute::ParameterVector::Constant(4, 6.0);
-  document_.setResult(QString::fromLatin1(kBoundsResultKey), std::any(bounds), document_.revision());
+  document_.setBounds(bounds, document_.revision());
   ASSERT_TRUE(view_.scene().hasBounds());
   image_ = view_.grabImage();
   // Base 1 travels from x = -11 + r1 on the bridge at y = -8: the interval's middle, r1 = 3.5,

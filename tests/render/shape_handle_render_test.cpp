@@ -247,8 +247,7 @@ TEST_F(ShapeHandleRender, TheROptMarkersAreDrawnOnTheBridgesBlueThenGreyWhenStal
   analysis->study.offline.ok = true;
   analysis->study.offline.r_opt = compute::ParameterVector(4);
   analysis->study.offline.r_opt << 6.5, 5.0, 4.0, 7.25;
-  document_.setResult(QString::fromLatin1(kTrajectoryAnalysisKey),
-                      std::any(std::shared_ptr<const TrajectoryAnalysis>(analysis)), document_.revision());
+  document_.setTrajectoryAnalysis(std::shared_ptr<const TrajectoryAnalysis>(analysis), document_.revision());
   const auto& markers = view_.scene().optimumMarkers();
   ASSERT_EQ(markers.size(), 4u);
   // Base 1's marker: r1 = 6.5 m from crane A's bridge start, above the bridge.

@@ -43,7 +43,7 @@ class TrajectoryFrameRender : public ::testing::Test {
     view_ = window_.view();
     ASSERT_TRUE(view_->hasOpenGL());
     CellDocument* doc = window_.document();
-    doc->setResult(QString::fromLatin1(kTrajectoryAnalysisKey), std::any(paper_analysis()), doc->revision());
+    doc->setTrajectoryAnalysis(paper_analysis(), doc->revision());
     ASSERT_EQ(window_.playback()->analysis(), paper_analysis().get());
     view_->setCameraView(CameraView::Top);
     view_->grabImage();

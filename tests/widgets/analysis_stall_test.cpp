@@ -71,14 +71,13 @@ TEST(AnalysisStall, ApplyingThePaperAnalysisToTheMainWindow) {
   bool queued = false;
   const double gap = longest_gap(
       [&] {
-        document->setResult(QString::fromLatin1(kTrajectoryAnalysisKey), std::any(paper_analysis()),
-                            document->revision());
+        document->setTrajectoryAnalysis(paper_analysis(), document->revision());
         // The plots are left to the event loop.
         queued = plots->filling();
       },
       1500, &apply_ms);
   EXPECT_TRUE(queued);
-  std::cout << "paper analysis applied to the main window: setResult " << apply_ms
+  std::cout << "paper analysis applied to the main window: setTrajectoryAnalysis " << apply_ms
             << " ms, longest event-loop gap " << gap << " ms, longest plot step "
             << plots->longestStepMilliseconds() << " ms\n";
   RecordProperty("longest_gap_ms", std::to_string(gap));

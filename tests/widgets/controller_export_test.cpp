@@ -38,8 +38,7 @@ class DesignerExport : public ::testing::Test {
   }
   void analyse() {
     ASSERT_TRUE(paper_analysis()->study.complete()) << paper_analysis()->study.message;
-    document_.setResult(QString::fromLatin1(kTrajectoryAnalysisKey), std::any(paper_analysis()),
-                        document_.revision());
+    document_.setTrajectoryAnalysis(paper_analysis(), document_.revision());
   }
   QTemporaryDir dir_;
   CellDocument document_;
@@ -122,8 +121,7 @@ TEST_F(DesignerExport, MainWindowExportsAsAJob) {
   EXPECT_TRUE(refusal.contains("no trajectory analysis")) << refusal.toStdString();
   EXPECT_FALSE(fs::exists(choice_.folder.toStdString()));
 
-  window.document()->setResult(QString::fromLatin1(kTrajectoryAnalysisKey), std::any(paper_analysis()),
-                               window.document()->revision());
+  window.document()->setTrajectoryAnalysis(paper_analysis(), window.document()->revision());
   choice_.strategy = analysis::Strategy::FixedAtROpt;
   const int job = window.exportControllerPackage(choice_, &refusal);
   ASSERT_GE(job, 0) << refusal.toStdString();

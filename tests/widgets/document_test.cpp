@@ -214,12 +214,37 @@ TEST(CellDocument, OpenSaveAndModifiedTracking) {
 TEST(CellDocument, ResultsGoStaleAfterAnEdit) {
   CellDocument doc;
   doc.reset(testing::paper_cell(), {});
-  doc.setResult("bounds", std::any(42), doc.revision());
-  EXPECT_FALSE(doc.resultIsStale("bounds"));
-  ASSERT_NE(doc.result("bounds"), nullptr);
-  EXPECT_EQ(std::any_cast<int>(*doc.result("bounds")), 42);
+  EXPECT_FALSE(doc.results().bounds);
+  EXPECT_FALSE(doc.isStale(doc.results().bounds));  // nothing kept: nothing stale
+  QSignalSpy changed(&doc, &CellDocument::resultsChanged);
+  compute::BoundsResult bounds;
+  bounds.lower = compute::ParameterVector::Constant(4, 1.0);
+  bounds.upper = compute::ParameterVector::Constant(4, 2.5);
+  const quint64 before = doc.revision();
+  doc.setBounds(bounds, before);
+  EXPECT_EQ(changed.count(), 1);
+  ASSERT_TRUE(doc.results().bounds);
+  EXPECT_EQ(doc.results().bounds->revision, before);
+  EXPECT_DOUBLE_EQ(doc.results().bounds->value.upper[3], 2.5);
+  EXPECT_FALSE(doc.isStale(doc.results().bounds));
+  compute::FeasibilityReport report;
+  report.tension_failures = 7;
+  doc.setFeasibility(report, before);
+  ASSERT_TRUE(doc.results().feasibility);
+  EXPECT_EQ(doc.results().feasibility->value.tension_failures, 7u);
+
+  // An edit leaves the results in place and marks each stale.
   ASSERT_TRUE(doc.setProperty(kPlatform, "mass", 2400.0));
-  EXPECT_TRUE(doc.resultIsStale("bounds"));
+  EXPECT_NE(doc.revision(), before);
+  EXPECT_TRUE(doc.isStale(doc.results().bounds));
+  EXPECT_TRUE(doc.isStale(doc.results().feasibility));
+  EXPECT_FALSE(doc.results().trajectory);
+  // A result computed from the current cell is current again; a new cell drops them all.
+  doc.setBounds(bounds, doc.revision());
+  EXPECT_FALSE(doc.isStale(doc.results().bounds));
+  doc.reset(testing::paper_cell(), {});
+  EXPECT_FALSE(doc.results().bounds);
+  EXPECT_FALSE(doc.results().feasibility);
 }
 
 TEST(Properties, AnglesAreStoredInRadians) {

@@ -1,5 +1,5 @@
 // The job runner: progress arrives on the GUI thread, cancel stops the job through its stop
-// token, results are stored and go stale after an edit, exceptions become errors.
+// token, a finished job goes stale after an edit, exceptions become errors.
 #include "qt_test_app.hpp"
 
 #include "paper_cell.hpp"
@@ -71,14 +71,12 @@ TEST(JobRunner, ReportsProgressAndResult) {
   }
   EXPECT_TRUE(saw_partial);
 
-  // The result is stored in the document and goes stale when the cell changes.
-  ASSERT_NE(doc.result("count"), nullptr);
-  EXPECT_EQ(std::any_cast<int>(*doc.result("count")), 40);
+  // The job remembers the revision it started from and goes stale when the cell changes.
+  EXPECT_EQ(runner.info(id)->revision, doc.revision());
   EXPECT_FALSE(runner.isStale(id));
   QSignalSpy stale(&runner, &JobRunner::staleChanged);
   ASSERT_TRUE(doc.setProperty({ElementKind::Platform, {}}, "mass", 2100.0));
   EXPECT_TRUE(runner.isStale(id));
-  EXPECT_TRUE(doc.resultIsStale("count"));
   EXPECT_GE(stale.count(), 1);
 }
 

@@ -2,9 +2,12 @@
 // rest of the designer works: tree, property editor, pose panel, tension chart, title, saving.
 #include "qt_test_app.hpp"
 
+#include "cablecell/analysis/jobs.hpp"
+#include "cablecell/analysis/workcell.hpp"
 #include "paper_cell.hpp"
 #include "widgets/charts/tension_chart.hpp"
 #include "widgets/document/cell_document.hpp"
+#include "widgets/jobs/job_runner.hpp"
 #include "widgets/main_window/main_window.hpp"
 #include "widgets/pose/pose_panel.hpp"
 #include "widgets/properties/property_editor.hpp"
@@ -89,6 +92,46 @@ TEST_F(MainWindowTest, WorksWithoutOpenGL) {
   const QBarSet* bars = window_->tensionChart()->bars();
   ASSERT_EQ(bars->count(), 8);
   for (int i = 0; i < 8; ++i) EXPECT_GT(bars->at(i), 99.0);
+}
+
+TEST_F(MainWindowTest, JobsKeepTheirResultsWithTheRevisionTheyCameFrom) {
+  CellDocument* doc = window_->document();
+  const quint64 revision = doc->revision();
+  const int check = window_->runFeasibilityJob();
+  ASSERT_TRUE(window_->jobRunner()->wait(check, 60000));
+  ASSERT_EQ(window_->jobRunner()->info(check)->state, JobState::Finished);
+  ASSERT_TRUE(doc->results().feasibility);
+  EXPECT_EQ(doc->results().feasibility->revision, revision);
+  // The same check run directly: the job keeps what the analysis layer returned.
+  const analysis::Workcell workcell(doc->cell(), {});
+  compute::NullProgress quiet;
+  const auto direct = analysis::check_performance_set(workcell, doc->parameterValues(),
+                                                      workcell.options().feasibility, quiet, {});
+  const auto& kept = doc->results().feasibility->value;
+  EXPECT_EQ(kept.case_count, direct.case_count);
+  EXPECT_GT(kept.case_count, 1000u);
+  EXPECT_EQ(kept.tension_failures, direct.tension_failures);
+  EXPECT_EQ(kept.interference_failures, direct.interference_failures);
+  EXPECT_DOUBLE_EQ(kept.tension_margin, direct.tension_margin);
+  EXPECT_FALSE(doc->results().bounds);
+
+  const int bounds = window_->runBoundsJob();
+  ASSERT_TRUE(window_->jobRunner()->wait(bounds, 60000));
+  ASSERT_EQ(window_->jobRunner()->info(bounds)->state, JobState::Finished);
+  ASSERT_TRUE(doc->results().bounds);
+  const auto& found = doc->results().bounds->value;
+  ASSERT_EQ(found.lower.size(), 4);
+  ASSERT_EQ(found.upper.size(), 4);
+  for (Eigen::Index k = 0; k < 4; ++k) EXPECT_LE(found.lower[k], found.upper[k]);
+  EXPECT_TRUE(found.certified()) << compute::to_string(found.status);
+  EXPECT_TRUE(window_->view()->scene().hasBounds());
+  EXPECT_FALSE(window_->view()->scene().boundsAreStale());
+
+  // An edit keeps both, marked stale; the view still draws the bounds, as stale.
+  ASSERT_TRUE(doc->setProperty({ElementKind::Platform, {}}, "mass", 2100.0));
+  EXPECT_TRUE(doc->isStale(doc->results().feasibility));
+  EXPECT_TRUE(doc->isStale(doc->results().bounds));
+  EXPECT_TRUE(window_->view()->scene().boundsAreStale());
 }
 
 TEST_F(MainWindowTest, PoseSlidersMoveThePlatformAndUpdateTensions) {

@@ -271,8 +271,7 @@ TEST(OptimumMarker, EachBridgeMarksROptFromTheStoredAnalysis) {
   EXPECT_FALSE(view.scene().hasOptimum());
   compute::ParameterVector r_opt(4);
   r_opt << 6.5, 5.0, 4.0, 7.25;
-  document.setResult(QString::fromLatin1(kTrajectoryAnalysisKey), std::any(analysis_with_optimum(r_opt)),
-                     document.revision());
+  document.setTrajectoryAnalysis(analysis_with_optimum(r_opt), document.revision());
   ASSERT_TRUE(view.scene().hasOptimum());
   EXPECT_FALSE(view.scene().optimumIsStale());
   const auto& markers = view.scene().optimumMarkers();
@@ -289,8 +288,7 @@ TEST(OptimumMarker, EachBridgeMarksROptFromTheStoredAnalysis) {
   EXPECT_TRUE(view.scene().optimumIsStale());
   // An analysis that did not reach the optimum marks nothing.
   auto failed = std::make_shared<TrajectoryAnalysis>();
-  document.setResult(QString::fromLatin1(kTrajectoryAnalysisKey),
-                     std::any(std::shared_ptr<const TrajectoryAnalysis>(failed)), document.revision());
+  document.setTrajectoryAnalysis(std::shared_ptr<const TrajectoryAnalysis>(failed), document.revision());
   EXPECT_FALSE(view.scene().hasOptimum());
 }
 

@@ -156,7 +156,7 @@ TEST_F(TrajectoryWindow, JobFeedsResultsTimelineAndViewUntilAnEdit) {
   const auto analysis = window_->trajectoryAnalysis();
   ASSERT_NE(analysis, nullptr);
   ASSERT_TRUE(analysis->study.complete()) << analysis->study.message;
-  EXPECT_FALSE(doc->resultIsStale(QString::fromLatin1(kTrajectoryAnalysisKey)));
+  EXPECT_FALSE(doc->isStale(doc->results().trajectory));
   // The same numbers as the analysis run outside the window (the report is deterministic).
   EXPECT_NEAR(analysis->study.online.energy.total, paper_analysis()->study.online.energy.total,
               1e-9 * analysis->study.online.energy.total);
@@ -211,7 +211,7 @@ TEST_F(TrajectoryWindow, JobFeedsResultsTimelineAndViewUntilAnEdit) {
   ASSERT_TRUE(doc->setProperty({ElementKind::Platform, {}}, "mass", 2100.0));
   EXPECT_FALSE(window_->view()->hasDisplayOverride());
   expect_vector_near(window_->view()->shownParameters(), edited_r, 0.0, "view back to the document's r");
-  EXPECT_TRUE(doc->resultIsStale(QString::fromLatin1(kTrajectoryAnalysisKey)));
+  EXPECT_TRUE(doc->isStale(doc->results().trajectory));
   EXPECT_TRUE(timeline->statusLabel()->text().contains("stale"));
   EXPECT_TRUE(results->statusLabel()->text().contains("stale"));
   // A stale analysis can still be looked at.
@@ -221,21 +221,22 @@ TEST_F(TrajectoryWindow, JobFeedsResultsTimelineAndViewUntilAnEdit) {
 
 TEST_F(TrajectoryWindow, CancelledJobLeavesTheDocumentAsItWas) {
   CellDocument* doc = window_->document();
-  const QString key = QString::fromLatin1(kTrajectoryAnalysisKey);
-  doc->setResult(key, std::any(paper_analysis()), doc->revision());
+  doc->setTrajectoryAnalysis(paper_analysis(), doc->revision());
   ASSERT_EQ(window_->trajectoryAnalysis(), paper_analysis());
   const quint64 revision = doc->revision();
-  const QStringList keys = doc->resultKeys();
+  ASSERT_FALSE(doc->results().bounds);
   const int job = window_->runTrajectoryJob();
   window_->jobRunner()->cancel(job);
   ASSERT_TRUE(window_->jobRunner()->wait(job, 60000));
   EXPECT_EQ(window_->jobRunner()->info(job)->state, JobState::Cancelled);
   EXPECT_EQ(window_->trajectoryAnalysis(), paper_analysis());  // the very same result object
-  EXPECT_EQ(doc->resultKeys(), keys);
+  EXPECT_FALSE(doc->results().bounds);                         // nothing from the cancelled job was kept
+  ASSERT_TRUE(doc->results().trajectory);
+  EXPECT_EQ(doc->results().trajectory->value, paper_analysis());
   EXPECT_EQ(doc->revision(), revision);
   EXPECT_FALSE(doc->isModified());
   EXPECT_EQ(doc->undoStack()->count(), 0);
-  EXPECT_FALSE(doc->resultIsStale(key));
+  EXPECT_FALSE(doc->isStale(doc->results().trajectory));
   EXPECT_EQ(window_->playback()->analysis(), paper_analysis().get());
 }
 

@@ -98,7 +98,6 @@ QString ResultsPanel::value(const QString& quantity) const {
 
 void ResultsPanel::updateResults() {
   table_->setRowCount(0);
-  const QString key = QString::fromLatin1(kTrajectoryAnalysisKey);
   const std::shared_ptr<const TrajectoryAnalysis> held =
       document_ ? stored_trajectory_analysis(*document_) : nullptr;
   if (!held) {
@@ -111,10 +110,12 @@ void ResultsPanel::updateResults() {
                        .arg(QString::fromStdString(report.trajectory_id),
                             QString::fromLatin1(analysis::to_string(report.status)));
   if (!report.message.empty()) status += QStringLiteral(" — ") + QString::fromStdString(report.message);
-  if (document_->resultIsStale(key)) status += tr(" (stale: the cell changed after this analysis)");
+  if (document_->isStale(document_->results().trajectory))
+    status += tr(" (stale: the cell changed after this analysis)");
   status_->setText(status);
-  status_->setStyleSheet(
-      document_->resultIsStale(key) || !report.complete() ? QStringLiteral("color: #a00020") : QString());
+  status_->setStyleSheet(document_->isStale(document_->results().trajectory) || !report.complete()
+                             ? QStringLiteral("color: #a00020")
+                             : QString());
 
   // The paper's column only means something for the paper's cell.
   const bool paper = report.cell_id == "paper-2014";

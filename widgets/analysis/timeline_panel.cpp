@@ -193,7 +193,7 @@ void TimelinePanel::updateStatus() {
                      .arg(QString::fromStdString(analysis->study.trajectory_id))
                      .arg(analysis->sample_count())
                      .arg(analysis->duration(), 0, 'f', 2);
-  if (document_ && document_->resultIsStale(QString::fromLatin1(kTrajectoryAnalysisKey)))
+  if (document_ && document_->isStale(document_->results().trajectory))
     text += tr(" — stale: the cell changed after this analysis");
   status_->setText(text);
 }

@@ -7,9 +7,8 @@
 namespace cablecell::widgets {
 
 std::shared_ptr<const TrajectoryAnalysis> stored_trajectory_analysis(const CellDocument& document) {
-  const std::any* stored = document.result(QString::fromLatin1(kTrajectoryAnalysisKey));
-  const auto* held = stored ? std::any_cast<std::shared_ptr<const TrajectoryAnalysis>>(stored) : nullptr;
-  return held ? *held : nullptr;
+  const auto& kept = document.results().trajectory;
+  return kept ? kept->value : nullptr;
 }
 
 QString to_display_string(Strategy strategy) {

@@ -19,9 +19,6 @@ using analysis::PlaybackFrame;
 using analysis::Strategy;
 using analysis::TrajectoryAnalysis;
 
-// The document result of the trajectory job (a std::shared_ptr<const TrajectoryAnalysis>).
-inline constexpr char kTrajectoryAnalysisKey[] = "Trajectory analysis";
-
 class CellDocument;
 // The document's trajectory analysis, or null when there is none (stale ones included).
 std::shared_ptr<const TrajectoryAnalysis> stored_trajectory_analysis(const CellDocument& document);

@@ -55,7 +55,7 @@ void CellDocument::reset(model::Cell cell, const QString& file_path, bool modifi
   undo_.setClean();
   dirty_without_history_ = modified;
   pose_ = default_pose(cell_);
-  results_.clear();
+  results_ = {};
   if (file_path_ != file_path) {
     file_path_ = file_path;
     emit filePathChanged(file_path_);
@@ -175,25 +175,21 @@ void CellDocument::setPose(const compute::Pose& pose) {
   emit poseChanged();
 }
 
-void CellDocument::setResult(const QString& key, std::any value, quint64 revision) {
-  results_[key] = StoredResult{std::move(value), revision};
+void CellDocument::setFeasibility(compute::FeasibilityReport report, quint64 revision) {
+  results_.feasibility = KeptResult<compute::FeasibilityReport>{std::move(report), revision};
   emit resultsChanged();
 }
 
-const std::any* CellDocument::result(const QString& key) const {
-  const auto it = results_.find(key);
-  return it == results_.end() ? nullptr : &it->second.value;
+void CellDocument::setBounds(compute::BoundsResult bounds, quint64 revision) {
+  results_.bounds = KeptResult<compute::BoundsResult>{std::move(bounds), revision};
+  emit resultsChanged();
 }
 
-bool CellDocument::resultIsStale(const QString& key) const {
-  const auto it = results_.find(key);
-  return it != results_.end() && it->second.revision != revision_;
-}
-
-QStringList CellDocument::resultKeys() const {
-  QStringList keys;
-  for (const auto& [key, value] : results_) keys << key;
-  return keys;
+void CellDocument::setTrajectoryAnalysis(std::shared_ptr<const analysis::TrajectoryAnalysis> analysis,
+                                         quint64 revision) {
+  results_.trajectory =
+      KeptResult<std::shared_ptr<const analysis::TrajectoryAnalysis>>{std::move(analysis), revision};
+  emit resultsChanged();
 }
 
 }  // namespace cablecell::widgets

@@ -6,15 +6,15 @@
 #include "cablecell/compute/types.hpp"
 #include "cablecell/model/cell.hpp"
 #include "widgets/document/element.hpp"
+#include "widgets/document/job_results.hpp"
 
 #include <QObject>
 #include <QString>
 #include <QUndoStack>
 #include <QVariant>
 
-#include <any>
-#include <map>
-#include <vector>
+#include <memory>
+#include <optional>
 
 namespace cablecell::widgets {
 
@@ -57,11 +57,15 @@ class CellDocument : public QObject {
   [[nodiscard]] const compute::Pose& pose() const { return pose_; }
   void setPose(const compute::Pose& pose);
 
-  // Job results, kept with the revision of the cell they were computed from.
-  void setResult(const QString& key, std::any value, quint64 revision);
-  [[nodiscard]] const std::any* result(const QString& key) const;
-  [[nodiscard]] bool resultIsStale(const QString& key) const;
-  [[nodiscard]] QStringList resultKeys() const;
+  // Job results, each kept with the revision of the cell it was computed from.
+  [[nodiscard]] const JobResults& results() const { return results_; }
+  template <class T>
+  [[nodiscard]] bool isStale(const std::optional<KeptResult<T>>& kept) const {
+    return kept && kept->revision != revision_;
+  }
+  void setFeasibility(compute::FeasibilityReport report, quint64 revision);
+  void setBounds(compute::BoundsResult bounds, quint64 revision);
+  void setTrajectoryAnalysis(std::shared_ptr<const analysis::TrajectoryAnalysis> analysis, quint64 revision);
 
   // Mutators for the undo commands: no validation, no history.
   void applyProperty(const ElementRef& ref, const QString& key, const QVariant& value);
@@ -90,11 +94,7 @@ class CellDocument : public QObject {
   quint64 revision_ = 0;
   int last_drag_ = 0;
   compute::Pose pose_;
-  struct StoredResult {
-    std::any value;
-    quint64 revision = 0;
-  };
-  std::map<QString, StoredResult> results_;
+  JobResults results_;
 };
 
 // The pose shown when a cell opens: the centre of the performance set's position box,

@@ -17,14 +17,13 @@ namespace cablecell::widgets {
 ControllerExportJob prepare_controller_export(const CellDocument& document,
                                               const ControllerExportChoice& choice) {
   ControllerExportJob job;
-  const QString key = QString::fromLatin1(kTrajectoryAnalysisKey);
   const std::shared_ptr<const TrajectoryAnalysis> held = stored_trajectory_analysis(document);
   if (!held) {
     job.refusal =
         QObject::tr("There is no trajectory analysis to export: run Jobs → Analyse the trajectory first.");
     return job;
   }
-  if (document.resultIsStale(key)) {
+  if (document.isStale(document.results().trajectory)) {
     job.refusal = QObject::tr(
         "The trajectory analysis is stale: the cell changed after it was computed. "
         "Run the trajectory analysis again, then export.");

@@ -157,7 +157,6 @@ void JobRunner::finish(int id) {
     job.info.state = JobState::Finished;
     job.info.progress = 1.0;
     const std::any result = job.future.resultAt(0);
-    if (document_) document_->setResult(job.info.name, result, job.info.revision);
     if (job.done) job.done(result);
   } else {
     job.info.state = JobState::Failed;

@@ -1,8 +1,8 @@
 // Runs long computations off the GUI thread (QtConcurrent::run with a QPromise) and reports
 // their progress, stage, result or error back on the GUI thread. A job is any function
 // (ProgressSink&, std::stop_token) -> result, the shape of every long compute call; cancel
-// requests the stop token. Results are stored in the document with the revision they were
-// computed from, so an edit after them marks them stale.
+// requests the stop token. The runner remembers the document revision each job started from, so
+// an edit after it marks the job stale; `done` keeps the result where it belongs.
 #pragma once
 
 #include "cablecell/compute/progress.hpp"

@@ -552,6 +552,7 @@ AnalysisInput analysis_input(const CellDocument& document) {
 
 int MainWindow::runFeasibilityJob() {
   AnalysisInput in = analysis_input(*document_);
+  const quint64 revision = document_->revision();
   const int id = runner_->startTyped<compute::FeasibilityReport>(
       tr("Feasibility at current r"),
       [in](compute::ProgressSink& progress, std::stop_token stop) {
@@ -559,7 +560,8 @@ int MainWindow::runFeasibilityJob() {
         return analysis::check_performance_set(workcell, in.r, workcell.options().feasibility, progress,
                                                stop);
       },
-      [this](const compute::FeasibilityReport& report) {
+      [this, revision](const compute::FeasibilityReport& report) {
+        document_->setFeasibility(report, revision);
         log(tr("Feasibility: %1 cases, %2 tension failures, %3 interfering poses; tension margin %4 N, "
                "clearance %5 m")
                 .arg(report.case_count)
@@ -574,13 +576,15 @@ int MainWindow::runFeasibilityJob() {
 
 int MainWindow::runBoundsJob() {
   AnalysisInput in = analysis_input(*document_);
+  const quint64 revision = document_->revision();
   return runner_->startTyped<compute::BoundsResult>(
-      QString::fromLatin1(kBoundsResultKey),
+      tr("Bounds on r"),
       [in](compute::ProgressSink& progress, std::stop_token stop) {
         const analysis::Workcell workcell(in.cell, in.base_dir);
         return analysis::find_bounds(workcell, workcell.options().bounds, progress, stop);
       },
-      [this](const compute::BoundsResult& result) {
+      [this, revision](const compute::BoundsResult& result) {
+        document_->setBounds(result, revision);
         QStringList parts;
         const auto& cell = document_->cell();
         for (Eigen::Index k = 0;
@@ -615,15 +619,15 @@ int MainWindow::runTrajectoryJob(const QString& trajectory_id) {
   const std::string id = trajectory_id.toStdString();
   const quint64 revision = document_->revision();
   return runner_->startTyped<std::shared_ptr<const TrajectoryAnalysis>>(
-      QString::fromLatin1(kTrajectoryAnalysisKey),
+      tr("Trajectory analysis"),
       [in, id](compute::ProgressSink& progress, std::stop_token stop) {
         return analysis::analyse_trajectory(in.cell, in.base_dir, id, progress, stop);
       },
       [this, revision, id](const std::shared_ptr<const TrajectoryAnalysis>& analysis) {
+        document_->setTrajectoryAnalysis(analysis, revision);
         const analysis::TrajectoryStudy& report = analysis->study;
         // The analysis found certified bounds on the way: the view draws them like the bounds job's.
-        if (report.bounds.certified())
-          document_->setResult(QString::fromLatin1(kBoundsResultKey), std::any(report.bounds), revision);
+        if (report.bounds.certified()) document_->setBounds(report.bounds, revision);
         if (report.complete()) {
           log(tr("Trajectory \"%1\": E at r_min %2 kJ, at r_opt %3 kJ, online %4 kJ (savings %5 %, %6 %), %7 "
                  "s")

@@ -59,7 +59,7 @@ class MainWindow : public QMainWindow {
   [[nodiscard]] ResultsPanel* resultsPanel() const { return results_; }
   [[nodiscard]] TrajectoryPlots* trajectoryPlots() const { return plots_; }
   // The last trajectory analysis of this cell (null before one finished); stale when
-  // document()->resultIsStale(kTrajectoryAnalysisKey).
+  // document()->isStale(document()->results().trajectory).
   [[nodiscard]] std::shared_ptr<const TrajectoryAnalysis> trajectoryAnalysis() const;
 
   // Opens a cell file; warns when another designer window has it open too.

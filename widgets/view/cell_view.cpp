@@ -196,11 +196,9 @@ bool CellView::eventFilter(QObject* watched, QEvent* event) {
 
 void CellView::updateBounds() {
   if (!document_) return;
-  const QString key = QString::fromLatin1(kBoundsResultKey);
-  const std::any* stored = document_->result(key);
-  const auto* bounds = stored ? std::any_cast<compute::BoundsResult>(stored) : nullptr;
-  if (bounds && bounds->status == compute::BoundsStatus::Certified) {
-    scene_->setBounds(bounds->lower, bounds->upper, document_->resultIsStale(key));
+  const auto& bounds = document_->results().bounds;
+  if (bounds && bounds->value.status == compute::BoundsStatus::Certified) {
+    scene_->setBounds(bounds->value.lower, bounds->value.upper, document_->isStale(bounds));
   } else {
     scene_->clearBounds();
   }
@@ -209,8 +207,7 @@ void CellView::updateBounds() {
   if (analysis && analysis->study.offline.ok &&
       analysis->study.offline.r_opt.size() ==
           static_cast<Eigen::Index>(document_->cell().parameters.size())) {
-    scene_->setOptimum(analysis->study.offline.r_opt,
-                       document_->resultIsStale(QString::fromLatin1(kTrajectoryAnalysisKey)));
+    scene_->setOptimum(analysis->study.offline.r_opt, document_->isStale(document_->results().trajectory));
   } else {
     scene_->clearOptimum();
   }

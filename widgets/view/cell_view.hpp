@@ -24,9 +24,6 @@ class QStackedLayout;
 
 namespace cablecell::widgets {
 
-// The document result the view draws as intervals on the bridges (a compute::BoundsResult).
-inline constexpr char kBoundsResultKey[] = "Bounds on r";
-
 class CellDocument;
 class VtkOpenGLWidget;
 

@@ -86,6 +86,7 @@ class CellScene {
   void setBounds(const compute::ParameterVector& lower, const compute::ParameterVector& upper, bool stale);
   void clearBounds();
   [[nodiscard]] bool hasBounds() const { return bounds_lower_.size() > 0; }
+  [[nodiscard]] bool boundsAreStale() const { return bounds_stale_; }
   // The offline optimum r_opt marked on each bridge or rail (blue; grey when stale), beside the
   // bounds or without them.
   void setOptimum(const compute::ParameterVector& r_opt, bool stale);
