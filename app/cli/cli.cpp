@@ -8,6 +8,8 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
+#include <iostream>
 #include <ostream>
 #include <sstream>
 
@@ -110,16 +112,27 @@ std::optional<std::vector<double>> parse_numbers(std::string_view option, std::s
   return values;
 }
 
+model::Loaded<model::Cell> load_cell_source(const std::string& path, Context& ctx) {
+  if (path != kStandardInput) return model::load_cell(path);
+  // Relative mesh paths of a cell piped in are read from the current folder.
+  std::error_code ec;
+  return model::load_cell(ctx.in != nullptr ? *ctx.in : std::cin, std::filesystem::current_path(ec));
+}
+
 std::optional<model::Cell> load_cell_argument(const std::string& path, Context& ctx,
                                               std::filesystem::path* base_dir) {
-  auto loaded = model::load_cell(path);
+  auto loaded = load_cell_source(path, ctx);
   if (!loaded.ok()) {
     ctx.err << "cablecell: " << path << ": " << loaded.problems.size() << " problem"
             << (loaded.problems.size() == 1 ? "" : "s") << ":\n";
     for (const auto& p : loaded.problems) ctx.err << "  " << p.to_string() << '\n';
     return std::nullopt;
   }
-  if (base_dir != nullptr) *base_dir = std::filesystem::path(path).parent_path();
+  if (base_dir != nullptr) {
+    std::error_code ec;
+    *base_dir = path == kStandardInput ? std::filesystem::current_path(ec)
+                                       : std::filesystem::path(path).parent_path();
+  }
   return std::move(loaded.value);
 }
 
@@ -144,8 +157,18 @@ const OptionSpec* find_option(const Command& c, std::string_view name) {
 ParseOutcome parse_arguments(const Command& command, const std::vector<std::string>& args) {
   ParseOutcome outcome;
   Arguments parsed;
+  bool options_ended = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
+    // After "--" every argument is positional: a cell file named "-x.json", say.
+    if (options_ended) {
+      parsed.positional.push_back(a);
+      continue;
+    }
+    if (a == "--") {
+      options_ended = true;
+      continue;
+    }
     if (a == "--help" || a == "-h") {
       outcome.help = true;
       return outcome;
@@ -235,7 +258,8 @@ int run(const std::vector<std::string>& args, std::ostream& raw_out, std::ostrea
     return finish(kBadInput);
   }
   const std::vector<std::string> rest(args.begin() + 2, args.end());
-  json = std::find(rest.begin(), rest.end(), "--json") != rest.end();
+  const auto options_end = std::find(rest.begin(), rest.end(), "--");
+  json = std::find(rest.begin(), options_end, "--json") != options_end;
   ParseOutcome outcome = parse_arguments(*command, rest);
   if (outcome.help) {
     out << help_text(*command);

@@ -34,6 +34,7 @@ struct Context {
   std::ostream& err;
   bool terminal = false;             // stderr is a terminal: progress bars are drawn
   std::ostream* progress = nullptr;  // where bars are drawn (their \r kept); err when null
+  std::istream* in = nullptr;        // where a cell given as `-` is read from; std::cin when null
   [[nodiscard]] std::ostream& progress_stream() const { return progress != nullptr ? *progress : err; }
 };
 

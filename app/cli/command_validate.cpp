@@ -14,8 +14,8 @@ namespace {
 // The loader checks each field; planning a trajectory finds what only the whole trajectory
 // shows (a duration past the sample limit, limits that make a move take forever). `report`
 // would refuse the same.
-model::Loaded<model::Cell> load_and_plan(const std::string& path) {
-  auto loaded = model::load_cell(path);
+model::Loaded<model::Cell> load_and_plan(const std::string& path, Context& ctx) {
+  auto loaded = load_cell_source(path, ctx);
   if (!loaded.ok()) return loaded;
   for (std::size_t k = 0; k < loaded.value->trajectories.size(); ++k) {
     const auto planned = compute::plan_trajectory(loaded.value->trajectories[k]);
@@ -29,7 +29,7 @@ model::Loaded<model::Cell> load_and_plan(const std::string& path) {
 
 int run_validate(const Arguments& args, Context& ctx) {
   const std::string& path = args.positional.front();
-  const auto loaded = load_and_plan(path);
+  const auto loaded = load_and_plan(path, ctx);
   if (args.has("--json")) {
     nlohmann::json j;
     j["file"] = path;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "cablecell/model/cell.hpp"
+#include "cablecell/model/diagnostics.hpp"
 #include "cli/cli.hpp"
 
 #include <filesystem>
@@ -19,8 +20,13 @@ Command make_offline_command();
 Command make_report_command();
 Command make_export_command();
 
-// Loads and validates a cell file; on problems prints each (one a line) to ctx.err and
-// returns nullopt. `base_dir` receives the file's folder (for relative mesh paths).
+// The cell argument that means standard input.
+inline constexpr char kStandardInput[] = "-";
+
+// Loads and validates a cell file, or standard input for `-`.
+model::Loaded<model::Cell> load_cell_source(const std::string& path, Context& ctx);
+// As load_cell_source; on problems prints each (one a line) to ctx.err and returns nullopt.
+// `base_dir` receives the file's folder, or the current folder for `-` (for relative mesh paths).
 std::optional<model::Cell> load_cell_argument(const std::string& path, Context& ctx,
                                               std::filesystem::path* base_dir = nullptr);
 

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <fstream>
 #include <initializer_list>
+#include <istream>
 #include <set>
 #include <sstream>
 
@@ -1052,8 +1053,9 @@ Loaded<Cell> cell_from_json_text(std::string_view text, const std::filesystem::p
   // it (the rest of a binary file, a second document) would go unread.
   if (const auto nul = text.find('\0'); nul != std::string_view::npos) {
     Loaded<Cell> result;
-    result.problems.push_back({"", "", "not valid JSON at byte " + std::to_string(nul) +
-                                           ": a NUL byte, which JSON text cannot hold (is it a binary file?)"});
+    result.problems.push_back({"", "",
+                               "not valid JSON at byte " + std::to_string(nul) +
+                                   ": a NUL byte, which JSON text cannot hold (is it a binary file?)"});
     return result;
   }
   SyntaxCheck syntax(text.size());
@@ -1081,6 +1083,29 @@ Loaded<Cell> load_cell(const std::filesystem::path& file) {
     return result;
   }
   return cell_from_json_text(text, file.parent_path());
+}
+
+Loaded<Cell> load_cell(std::istream& in, const std::filesystem::path& base_dir,
+                       const std::string& source_name) {
+  // Read in blocks up to one byte past the limit, so that an endless stream costs no more.
+  std::string text;
+  std::array<char, 65536> block{};
+  while (in && text.size() <= kMaxCellFileBytes) {
+    in.read(block.data(), static_cast<std::streamsize>(block.size()));
+    text.append(block.data(), static_cast<std::size_t>(in.gcount()));
+  }
+  Loaded<Cell> result;
+  if (text.size() > kMaxCellFileBytes) {
+    result.problems.push_back(Problem{"", source_name,
+                                      "cannot read the cell: it is larger than 16 MiB, the most Cablecell "
+                                      "reads (docs/errors.md)"});
+    return result;
+  }
+  if (in.bad()) {
+    result.problems.push_back(Problem{"", source_name, "cannot read the cell: the stream failed"});
+    return result;
+  }
+  return cell_from_json_text(text, base_dir);
 }
 
 json cell_to_json(const Cell& cell) { return json(to_ordered_json(cell)); }

@@ -47,6 +47,39 @@ TEST_F(CellCommands, ValidateAcceptsThePaperCell) {
       << r.out;
 }
 
+TEST_F(CellCommands, ADashReadsTheCellFromStandardInput) {
+  const std::string paper(cablecell::model::example_json("paper-2014"));
+  auto r = run_cablecell({"validate", "-"}, paper);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "-: valid (2 cranes, 4 bases, 4 parameters, 8 cables, 9216 performance cases)\n");
+  r = run_cablecell({"info", "-", "--json"}, paper);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json::parse(r.out)["cables"].size(), 8U) << r.out;
+  // A bad cell piped in is refused with its pointer, as a file is.
+  json j = json::parse(paper);
+  j["platform"]["mass"] = -1;
+  r = run_cablecell({"validate", "-"}, j.dump());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("/platform/mass: -1"), std::string::npos) << r.out;
+  // Nothing piped in: empty text, not a wait.
+  r = run_cablecell({"validate", "-"});
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST_F(CellCommands, DoubleDashEndsTheOptions) {
+  const fs::path odd = dir_ / "-paper.json";
+  fs::copy_file(paper_, odd);
+  // Without "--" a name that starts with a dash is taken for an option.
+  const auto refused = run_cablecell({"validate", "-paper.json"});
+  EXPECT_EQ(refused.exit_code, 2);
+  EXPECT_NE(refused.err.find("unknown option '-paper.json'"), std::string::npos) << refused.err;
+  const auto r = run_cablecell({"validate", "--", odd.string()});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const auto after = run_cablecell({"validate", "--", "--json"});
+  EXPECT_EQ(after.exit_code, 2);  // a file named --json, which does not exist
+  EXPECT_NE(after.out.find("--json: 1 problem"), std::string::npos) << after.out << after.err;
+}
+
 TEST_F(CellCommands, ValidateListsEveryProblemOneALine) {
   json j = json::parse(cablecell::model::example_json("paper-2014"));
   j["platform"]["mass"] = -1;

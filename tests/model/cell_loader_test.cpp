@@ -13,6 +13,7 @@
 #include <fstream>
 #include <functional>
 #include <numbers>
+#include <sstream>
 
 namespace cablecell::model {
 namespace {
@@ -70,6 +71,23 @@ TEST(CellLoader, PaperExampleLoadsWithoutProblems) {
   ASSERT_TRUE(loaded.value.has_value());
   EXPECT_EQ(loaded.value->performance.theta_z.max, radians_from_degrees(70.0));
   EXPECT_DOUBLE_EQ(loaded.value->performance.theta_z.max, 70.0 * std::numbers::pi / 180.0);
+}
+
+TEST(CellLoader, FromAStreamAtMostTheFileLimit) {
+  std::istringstream paper{std::string(example_json("paper-2014"))};
+  const auto loaded = load_cell(paper, {});
+  ASSERT_TRUE(loaded.ok()) << loaded.problems.front().to_string();
+  EXPECT_EQ(loaded.value->cables.size(), 8U);
+  // One byte past the limit: refused without parsing, naming the source.
+  std::istringstream endless(std::string(kMaxCellFileBytes + 1, ' '));
+  const auto refused = load_cell(endless, {}, "-");
+  ASSERT_EQ(refused.problems.size(), 1U);
+  EXPECT_EQ(refused.problems[0].value, "-");
+  EXPECT_EQ(refused.problems[0].message,
+            "cannot read the cell: it is larger than 16 MiB, the most Cablecell reads (docs/errors.md)");
+  // What a stream gives is checked as a file's text is.
+  std::istringstream broken("{\"format\": \"cablecell\"");
+  EXPECT_FALSE(load_cell(broken, {}).ok());
 }
 
 TEST(CellLoader, NotJson) {

@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <filesystem>
+#include <iosfwd>
 #include <string>
 #include <string_view>
 
@@ -28,6 +29,10 @@ Loaded<Cell> cell_from_json_text(std::string_view text, const std::filesystem::p
 Loaded<Cell> cell_from_json(const nlohmann::json& j, const std::filesystem::path& base_dir = {});
 // Reads regular files only, of at most kMaxCellFileBytes.
 Loaded<Cell> load_cell(const std::filesystem::path& file);
+// Reads a cell from a stream (standard input: `cablecell validate -`), at most kMaxCellFileBytes;
+// `base_dir` resolves relative mesh paths. Problems name the source as `source_name`.
+Loaded<Cell> load_cell(std::istream& in, const std::filesystem::path& base_dir,
+                       const std::string& source_name = "-");
 
 nlohmann::json cell_to_json(const Cell& cell);
 std::string cell_to_json_text(const Cell& cell);  // pretty, two-space indent, trailing newline
