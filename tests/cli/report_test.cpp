@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -31,8 +32,11 @@ class Report : public ::testing::Test {
 
 TEST_F(Report, PaperExampleJsonFilesAndOrdering) {
   const fs::path out = dir_ / "out";
+  // As from cron or a container: Qt, drawing the PNG plots, would remark on the missing session.
+  ::unsetenv("XDG_RUNTIME_DIR");
   const auto r = run_cablecell({"report", "--example", "paper-2014", "--json", "--out", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  EXPECT_EQ(r.err, "");  // standard error holds problems only
   const json j = json::parse(r.out);
   EXPECT_EQ(j["status"], "complete");
   EXPECT_EQ(j["trajectory"], "paper-trajectory");

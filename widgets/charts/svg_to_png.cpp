@@ -13,8 +13,19 @@
 namespace cablecell::widgets {
 namespace {
 
+QtMessageHandler previous_handler = nullptr;
+
+// The command line's own application, started only to draw text: Qt's remarks about the session
+// it runs in (no XDG_RUNTIME_DIR when run from cron or a container) are not the user's concern
+// and would mix into the command's standard error. Everything else goes on as before.
+void quiet_session_remarks(QtMsgType type, const QMessageLogContext& context, const QString& message) {
+  if (message.startsWith(QLatin1String("QStandardPaths: "))) return;
+  if (previous_handler != nullptr) previous_handler(type, context, message);
+}
+
 void ensure_application() {
   if (QCoreApplication::instance() != nullptr) return;
+  previous_handler = qInstallMessageHandler(quiet_session_remarks);
   // Text needs a QGuiApplication; the offscreen platform needs no display.
   if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
   static int argc = 1;
