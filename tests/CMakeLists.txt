@@ -43,6 +43,27 @@ if(CABLECELL_GUI)
   # Render tests need a real GL context: the test command runs them under Xvfb (label render).
   cablecell_add_tests(render LABEL render LIBRARIES cablecell_widgets Qt6::Test
     ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+elseif(CABLECELL_TSAN)
+  # ThreadSanitizer over the designer's job runner: the runner, its panel and the document it
+  # reports to, built instrumented against Debian's Qt (which is not): what TSan checks is the
+  # runner's own state shared with the worker threads and the results handed back.
+  find_package(Qt6 6.4 QUIET COMPONENTS Widgets Concurrent Test)
+  if(Qt6_FOUND)
+    set(widgets_dir ${PROJECT_SOURCE_DIR}/widgets)
+    add_executable(widgets_job_runner_test widgets/job_runner_test.cpp
+      ${widgets_dir}/jobs/job_runner.cpp ${widgets_dir}/jobs/job_runner.hpp
+      ${widgets_dir}/jobs/jobs_panel.cpp ${widgets_dir}/jobs/jobs_panel.hpp
+      ${widgets_dir}/document/cell_document.cpp ${widgets_dir}/document/cell_document.hpp
+      ${widgets_dir}/document/properties.cpp
+      ${widgets_dir}/commands/change_property_command.cpp ${widgets_dir}/commands/replace_cell_command.cpp)
+    set_target_properties(widgets_job_runner_test PROPERTIES AUTOMOC ON)
+    target_include_directories(widgets_job_runner_test PRIVATE ${PROJECT_SOURCE_DIR} support)
+    target_link_libraries(widgets_job_runner_test PRIVATE cablecell_analysis Qt6::Widgets Qt6::Concurrent
+      Qt6::Test GTest::gtest GTest::gtest_main)
+    target_compile_definitions(widgets_job_runner_test PRIVATE CABLECELL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    gtest_discover_tests(widgets_job_runner_test DISCOVERY_MODE PRE_TEST TEST_PREFIX "widgets."
+      PROPERTIES LABELS widgets ENVIRONMENT "QT_QPA_PLATFORM=offscreen" DISCOVERY_TIMEOUT 60)
+  endif()
 endif()
 
 if(CABLECELL_BENCHMARKS)
