@@ -77,7 +77,7 @@ CableTerm hefty_term(const Vec3& u, double l, double tension, const CablePropert
 bool catenary_term(const Vec3& exit, const Vec3& anchor, const CatenarySolution& s,
                    const CableProperties& cable, CableTerm& out) {
   const Vec3 d = anchor - exit;
-  const double x = std::hypot(d.x(), d.y());
+  const double x = std::sqrt(d.x() * d.x() + d.y() * d.y());
   if (!(s.fx > 0) || !(x > kShortestChord)) return false;
   const double ea = cable.young_modulus * cable.area;
   const double w = cable.weight_per_length;
@@ -137,8 +137,9 @@ PlatformStiffness platform_stiffness(const CableChords& chords, std::span<const 
       const CatenarySolution* s = catenary != nullptr ? &(*catenary)[static_cast<std::size_t>(i)] : nullptr;
       if (s == nullptr) {
         const Vec3 d = chords.anchors.col(i) - chords.exit_points.col(i);
-        solved = solve_catenary_for_tension(std::hypot(d.x(), d.y()), d.z(), t, cable.weight_per_length,
-                                            cable.young_modulus * cable.area);
+        // The horizontal span as cable_state() computes it, so the two solve the same problem.
+        solved = solve_catenary_for_tension(std::sqrt(d.x() * d.x() + d.y() * d.y()), d.z(), t,
+                                            cable.weight_per_length, cable.young_modulus * cable.area);
         s = &solved;
       }
       if (s->slack) {
