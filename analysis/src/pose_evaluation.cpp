@@ -5,6 +5,7 @@
 #include "cablecell/compute/rotation.hpp"
 #include "cablecell/compute/wrench_matrix.hpp"
 
+#include <array>
 #include <stdexcept>
 #include <string>
 
@@ -32,8 +33,18 @@ PoseEvaluation evaluate(const compute::CellGeometry& geometry, const model::Cell
   out.required_wrench =
       compute::required_wrench(geometry.platform(), compute::rotation_matrix(pose.angles), out.motion);
   out.loading = compute::cable_loading(geometry, out.chords, out.cable_model);
-  if (out.distribution.feasible())
-    out.state = compute::cable_state(geometry, out.chords, out.distribution.tension, out.cable_model);
+  out.characteristic_length = compute::characteristic_length(geometry.anchors());
+  out.reference = compute::reference_wrench(out.motion.external_wrench);
+  if (out.distribution.feasible()) {
+    // The catenary's solutions serve the stiffness too (empty ones start nothing warm).
+    std::array<compute::CatenarySolution, compute::kMaxCables> catenary{};
+    out.state =
+        compute::cable_state(geometry, out.chords, out.distribution.tension, out.cable_model, &catenary);
+    out.stiffness = compute::platform_stiffness(geometry, out.chords, pose, out.distribution.tension,
+                                                out.cable_model, &catenary);
+    out.stiffness_indices =
+        compute::stiffness_indices(out.stiffness->matrix, out.characteristic_length, out.reference);
+  }
   return out;
 }
 

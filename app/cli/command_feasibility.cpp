@@ -21,6 +21,57 @@ std::string cables_of(const compute::CellGeometry& g, std::uint32_t mask) {
   return s.empty() ? "-" : s;
 }
 
+nlohmann::json pose_or_null(const compute::PerformanceCases& cases, int pose) {
+  if (pose < 0) return nullptr;
+  return pose_to_json(cases.poses[static_cast<std::size_t>(pose)]);
+}
+
+// The worst stiffness indices over the poses (docs/method.md, "Stiffness").
+nlohmann::json stiffness_json(const analysis::PerformanceStiffness& s,
+                              const compute::PerformanceCases& cases) {
+  nlohmann::json j;
+  j["poses_evaluated"] = s.evaluated;
+  j["unstable_poses"] = s.unstable;
+  j["characteristic_length_m"] = s.characteristic_length;
+  j["reference_force_N"] = s.reference.force;
+  j["reference_moment_Nm"] = s.reference.moment;
+  const bool any = s.evaluated > 0;
+  j["min_eigenvalue_N_per_m"] = any ? nlohmann::json(s.min_eigenvalue) : nlohmann::json(nullptr);
+  j["min_eigenvalue_pose"] = pose_or_null(cases, s.min_eigenvalue_pose);
+  j["max_displacement_m"] = any ? nlohmann::json(s.max_displacement) : nlohmann::json(nullptr);
+  j["max_displacement_pose"] = pose_or_null(cases, s.max_displacement_pose);
+  j["max_rotation_rad"] = any ? nlohmann::json(s.max_rotation) : nlohmann::json(nullptr);
+  j["max_rotation_pose"] = pose_or_null(cases, s.max_rotation_pose);
+  return j;
+}
+
+void print_pose(const compute::Pose& pose, std::ostream& o) {
+  o << std::setprecision(2) << "(" << pose.position.x() << ", " << pose.position.y() << ", "
+    << pose.position.z() << "; " << pose.angles.x() * 57.29577951308232 << ", "
+    << pose.angles.y() * 57.29577951308232 << ", " << pose.angles.z() * 57.29577951308232 << " deg)";
+}
+
+void print_stiffness(const analysis::PerformanceStiffness& s, const compute::PerformanceCases& cases,
+                     std::ostream& o) {
+  o << "stiffness at rest over " << s.evaluated << " of " << s.pose_count << " poses";
+  if (s.evaluated == 0) {
+    o << '\n';
+    return;
+  }
+  o << " (L_c " << std::setprecision(3) << s.characteristic_length << " m";
+  if (s.unstable > 0) o << ", " << s.unstable << " NOT stable";
+  o << "): smallest eigenvalue " << std::scientific << std::setprecision(4) << s.min_eigenvalue << std::fixed
+    << " N/m at ";
+  print_pose(cases.poses[static_cast<std::size_t>(s.min_eigenvalue_pose)], o);
+  o << "\n  largest displacement " << std::setprecision(3) << s.max_displacement * 1e3 << " mm under "
+    << std::setprecision(0) << s.reference.force << " N at ";
+  print_pose(cases.poses[static_cast<std::size_t>(s.max_displacement_pose)], o);
+  o << ", largest rotation " << std::setprecision(4) << s.max_rotation * 57.29577951308232 << " deg under "
+    << std::setprecision(0) << s.reference.moment << " N m at ";
+  print_pose(cases.poses[static_cast<std::size_t>(s.max_rotation_pose)], o);
+  o << '\n';
+}
+
 int run_feasibility(const Arguments& args, Context& ctx) {
   auto loaded = cell_from_arguments(args, ctx);
   if (!loaded) return kBadInput;
@@ -36,6 +87,8 @@ int run_feasibility(const Arguments& args, Context& ctx) {
   const auto t0 = std::chrono::steady_clock::now();
   const compute::FeasibilityReport report = analysis::check_performance_set(*workcell, *r, options, progress);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const analysis::PerformanceStiffness stiffness =
+      analysis::check_performance_stiffness(*workcell, *r, *cable_model, progress);
   const auto& cases = workcell->evaluator().cases();
   const auto& g = workcell->geometry();
 
@@ -75,6 +128,7 @@ int run_feasibility(const Arguments& args, Context& ctx) {
       failures.push_back(e);
     }
     j["failures"] = failures;
+    j["stiffness"] = stiffness_json(stiffness, cases);
     ctx.out << json_text(j) << '\n';
     return report.feasible() ? kOk : kInfeasible;
   }
@@ -88,6 +142,7 @@ int run_feasibility(const Arguments& args, Context& ctx) {
     << " cases fail the tension limits, " << report.interference_failures << " poses interfere\n";
   o << "tension margin " << std::setprecision(1) << report.tension_margin << " N, clearance margin "
     << std::setprecision(4) << report.interference_margin << " m\n";
+  print_stiffness(stiffness, cases, o);
   if (!report.failures.empty()) {
     o << "\nfailing cases (first " << report.failures.size() << "):\n";
     for (const auto& f : report.failures) {
@@ -117,7 +172,8 @@ Command make_feasibility_command() {
       "feasibility",
       "CELL.json [--r r1,...,rp] [options]",
       "Checks one configuration over the whole discretised performance set: wrench feasibility of every "
-      "case and interference at every pose, with counts, failing cases and margins.",
+      "case and interference at every pose, with counts, failing cases and margins, and the worst of the "
+      "platform's stiffness indices at rest over the poses.",
       {example_option(),
        configuration_option(),
        {"--model", "straight|hefty|catenary", "cable model; default: the cell's"},

@@ -5,6 +5,7 @@
 #include "cli/commands.hpp"
 #include "cli/terminal_text.hpp"
 
+#include <bit>
 #include <cmath>
 #include <iomanip>
 #include <limits>
@@ -47,6 +48,41 @@ std::optional<compute::Vec3> vec3_option(const Arguments& args, std::string_view
   const auto v = numbers_option(args, option, 3, limit, unit, ctx, ok);
   if (!v) return std::nullopt;
   return compute::Vec3((*v)[0], (*v)[1], (*v)[2]);
+}
+
+// The stiffness indices (docs/method.md, "Stiffness"); null when there are no tensions.
+nlohmann::json stiffness_json(const analysis::PoseEvaluation& e) {
+  if (!e.stiffness || !e.stiffness_indices) return nullptr;
+  const compute::StiffnessIndices& s = *e.stiffness_indices;
+  nlohmann::json j;
+  j["characteristic_length_m"] = e.characteristic_length;
+  j["reference_force_N"] = e.reference.force;
+  j["reference_moment_Nm"] = e.reference.moment;
+  j["stable"] = s.stable;
+  j["min_eigenvalue_N_per_m"] = s.min_eigenvalue;
+  j["max_eigenvalue_N_per_m"] = s.max_eigenvalue;
+  j["softest_direction_scaled"] = vector_json(s.softest_direction);
+  j["displacement_m"] = s.displacement;  // null (infinite) when not stable
+  j["rotation_rad"] = s.rotation;
+  j["matrix_SI"] = matrix_json(e.stiffness->matrix);
+  j["slack_cables"] = std::popcount(e.stiffness->slack_mask);
+  return j;
+}
+
+void print_stiffness(const analysis::PoseEvaluation& e, std::ostream& o) {
+  if (!e.stiffness_indices) return;
+  const compute::StiffnessIndices& s = *e.stiffness_indices;
+  o << std::setprecision(3) << "\nstiffness (rotations scaled by L_c = " << e.characteristic_length
+    << " m):" << (s.stable ? "" : " NOT stable") << '\n';
+  o << std::scientific << std::setprecision(4) << "  eigenvalues " << s.min_eigenvalue << " to "
+    << s.max_eigenvalue << " N/m\n"
+    << std::fixed;
+  if (s.stable) {
+    o << std::setprecision(3) << "  displacement " << s.displacement * 1e3 << " mm under "
+      << std::setprecision(0) << e.reference.force << " N, rotation " << std::setprecision(4)
+      << s.rotation * 180.0 / std::numbers::pi << " deg under " << std::setprecision(0) << e.reference.moment
+      << " N m\n";
+  }
 }
 
 int run_tensions(const Arguments& args, Context& ctx) {
@@ -126,10 +162,12 @@ int run_tensions(const Arguments& args, Context& ctx) {
         c["tension_exit"] = state.tension_exit[i];
         c["unstrained_length"] = state.unstrained_length[i];
         c["sag"] = state.sag[i];
+        c["axial_stiffness_N_per_m"] = e.stiffness->axial_stiffness[i];
       }
       cables.push_back(c);
     }
     j["cables"] = cables;
+    j["stiffness"] = stiffness_json(e);
     ctx.out << json_text(j) << '\n';
     return d.feasible() ? kOk : kInfeasible;
   }
@@ -167,30 +205,33 @@ int run_tensions(const Arguments& args, Context& ctx) {
     for (int i = 0; i < m; ++i) o << std::setw(9) << w(row, i);
     o << '\n';
   }
+  print_stiffness(e, o);
   return d.feasible() ? kOk : kInfeasible;
 }
 
 }  // namespace
 
 Command make_tensions_command() {
-  return Command{"tensions",
-                 "CELL.json --pose x,y,z,θx,θy,θz [--r r1,...,rp] [options]",
-                 "The tension distribution of one configuration at one pose: feasible or not, the tension of "
-                 "every cable at both ends, exit points and anchors in the world, chord and unstrained "
-                 "lengths, the wrench matrix and the required wrench. Angles in degrees.",
-                 {example_option(),
-                  configuration_option(),
-                  {"--pose", "x,y,z,θx,θy,θz", "platform pose (m, degrees)"},
-                  {"--acc", "ax,ay,az", "linear acceleration (m/s²)"},
-                  {"--alpha", "αx,αy,αz", "angular acceleration (rad/s²)"},
-                  {"--omega", "ωx,ωy,ωz", "angular velocity (rad/s); default: the performance set's"},
-                  {"--wrench", "Fx,Fy,Fz,Mx,My,Mz",
-                   "external wrench on the platform (N, N m); default: the performance set's"},
-                  {"--model", "straight|hefty|catenary", "cable model; default: the cell's"},
-                  {"--json", "", "print JSON (fields in docs/cli.md)"}},
-                 0,
-                 1,
-                 run_tensions};
+  return Command{
+      "tensions",
+      "CELL.json --pose x,y,z,θx,θy,θz [--r r1,...,rp] [options]",
+      "The tension distribution of one configuration at one pose: feasible or not, the tension of "
+      "every cable at both ends, exit points and anchors in the world, chord and unstrained "
+      "lengths, the wrench matrix, the required wrench and the platform's stiffness indices. Angles in "
+      "degrees.",
+      {example_option(),
+       configuration_option(),
+       {"--pose", "x,y,z,θx,θy,θz", "platform pose (m, degrees)"},
+       {"--acc", "ax,ay,az", "linear acceleration (m/s²)"},
+       {"--alpha", "αx,αy,αz", "angular acceleration (rad/s²)"},
+       {"--omega", "ωx,ωy,ωz", "angular velocity (rad/s); default: the performance set's"},
+       {"--wrench", "Fx,Fy,Fz,Mx,My,Mz",
+        "external wrench on the platform (N, N m); default: the performance set's"},
+       {"--model", "straight|hefty|catenary", "cable model; default: the cell's"},
+       {"--json", "", "print JSON (fields in docs/cli.md)"}},
+      0,
+      1,
+      run_tensions};
 }
 
 }  // namespace cablecell::cli

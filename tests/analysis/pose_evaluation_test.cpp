@@ -4,6 +4,7 @@
 // in equilibrium (W τ = f with massless straight cables).
 #include "cablecell/analysis/pose_evaluation.hpp"
 #include "cablecell/compute/feasibility.hpp"
+#include "cablecell/compute/stiffness.hpp"
 #include "cell_analysis.hpp"
 #include "paper_cell.hpp"
 
@@ -112,6 +113,50 @@ TEST(PoseEvaluation, TheWorkcellGivesTheSameAsTheCell) {
   ASSERT_TRUE(a.feasible());
   EXPECT_EQ(a.distribution.tension.matrix(), b.distribution.tension.matrix());
   EXPECT_EQ(a.state.unstrained_length.matrix(), b.state.unstrained_length.matrix());
+}
+
+// The stiffness is the compute library's at the evaluation's own tensions and cable model, and
+// handing the catenary's solutions on to it leaves the cable state bit for bit as it was.
+TEST(PoseEvaluation, StiffnessAtTheEvaluatedTensions) {
+  model::Cell cell = testing::paper_cell();
+  const compute::CellGeometry geometry(cell);
+  const auto r = initial_r(cell);
+  const compute::Pose pose{compute::Vec3(0.5, -1, 1.5), compute::Vec3(0, -0.05, 0.6)};
+  for (const model::CableModel cable_model :
+       {model::CableModel::Straight, model::CableModel::Hefty, model::CableModel::Catenary}) {
+    PoseOptions options;
+    options.cable_model = cable_model;
+    const PoseEvaluation e = evaluate_pose(cell, r, pose, options);
+    ASSERT_TRUE(e.feasible());
+    ASSERT_TRUE(e.stiffness.has_value());
+    ASSERT_TRUE(e.stiffness_indices.has_value());
+    const compute::CableState state =
+        compute::cable_state(geometry, e.chords, e.distribution.tension, cable_model);
+    EXPECT_EQ(e.state.unstrained_length.matrix(), state.unstrained_length.matrix());
+    EXPECT_EQ(e.state.tension_exit.matrix(), state.tension_exit.matrix());
+    const compute::PlatformStiffness k =
+        compute::platform_stiffness(geometry, e.chords, pose, e.distribution.tension, cable_model);
+    EXPECT_EQ(e.stiffness->matrix, k.matrix);
+    EXPECT_EQ(e.characteristic_length, compute::characteristic_length(geometry.anchors()));
+    EXPECT_EQ(e.reference.force, 1000.0);
+    EXPECT_EQ(e.reference.moment, 1000.0);
+    const compute::StiffnessIndices s = compute::stiffness_indices(k.matrix, e.characteristic_length);
+    EXPECT_EQ(e.stiffness_indices->min_eigenvalue, s.min_eigenvalue);
+    EXPECT_EQ(e.stiffness_indices->displacement, s.displacement);
+    EXPECT_TRUE(s.stable);
+  }
+
+  // The external wrench sets the reference; no tensions, no stiffness.
+  cell.performance.external_wrench << 0, 0, -800, 0, 600, 0;
+  const PoseEvaluation pushed = evaluate_pose(cell, r, pose);
+  EXPECT_EQ(pushed.reference.force, 800.0);
+  EXPECT_EQ(pushed.reference.moment, 600.0);
+  PoseOptions heavy;
+  heavy.acceleration = compute::Vec3(0, 0, 200);
+  const PoseEvaluation infeasible = evaluate_pose(cell, r, pose, heavy);
+  ASSERT_FALSE(infeasible.feasible());
+  EXPECT_FALSE(infeasible.stiffness.has_value());
+  EXPECT_FALSE(infeasible.stiffness_indices.has_value());
 }
 
 TEST(PoseEvaluation, AConfigurationOfTheWrongSizeIsRefused) {

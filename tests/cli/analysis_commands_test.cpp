@@ -4,8 +4,10 @@
 #include "text_file.hpp"
 
 #include <gtest/gtest.h>
+#include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -103,6 +105,106 @@ TEST(TensionsCommand, BadArgumentsNameTheOptionAndExitTwo) {
   r = run_cablecell({"tensions", "--example", "nope", "--pose", "0,-1,1,0,0,0"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("paper-2014"), std::string::npos) << r.err;  // lists the known examples
+}
+
+// The stiffness indices agree with the printed matrix: the compliance's translation block by a
+// singular value decomposition, the smallest eigenvalue with rotations scaled by L_c.
+TEST(TensionsCommand, StiffnessIndicesFollowFromTheMatrix) {
+  const auto r = run_cablecell(
+      {"tensions", "--example", "paper-2014", "--r", "3,3,3,3", "--pose", "0,-1,1,0,-5,30", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto s = parsed(r)["stiffness"];
+  ASSERT_TRUE(s.is_object()) << s;
+  Eigen::Matrix<double, 6, 6> k;
+  ASSERT_EQ(s["matrix_SI"].size(), 6u);
+  for (std::size_t i = 0; i < 6; ++i)
+    for (std::size_t j = 0; j < 6; ++j)
+      k(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = s["matrix_SI"][i][j].get<double>();
+  const double lc = s["characteristic_length_m"].get<double>();
+  // B2 = (0.28, -1.29, 2.07) m is the anchor farthest from O_p.
+  EXPECT_NEAR(lc, std::sqrt(0.28 * 0.28 + 1.29 * 1.29 + 2.07 * 2.07), 1e-12);
+  EXPECT_EQ(s["reference_force_N"].get<double>(), 1000.0);
+  EXPECT_EQ(s["reference_moment_Nm"].get<double>(), 1000.0);
+  EXPECT_TRUE(s["stable"].get<bool>());
+  const Eigen::Matrix<double, 6, 6> c = k.inverse();
+  const Eigen::JacobiSVD<Eigen::Matrix3d> translation(c.topLeftCorner<3, 3>());
+  const Eigen::JacobiSVD<Eigen::Matrix3d> rotation(c.bottomRightCorner<3, 3>());
+  EXPECT_NEAR(s["displacement_m"].get<double>(), 1000.0 * translation.singularValues()[0], 1e-9);
+  EXPECT_NEAR(s["rotation_rad"].get<double>(), 1000.0 * rotation.singularValues()[0], 1e-12);
+  // Eight 11-13 m steel cables of E A0 = 6.6 MN: a 1 kN force moves the platform by millimetres.
+  EXPECT_GT(s["displacement_m"].get<double>(), 1e-4);
+  EXPECT_LT(s["displacement_m"].get<double>(), 1e-2);
+  Eigen::Matrix<double, 6, 6> scaled = k;
+  scaled.topRightCorner<3, 3>() /= lc;
+  scaled.bottomLeftCorner<3, 3>() /= lc;
+  scaled.bottomRightCorner<3, 3>() /= lc * lc;
+  const Eigen::Matrix<double, 6, 6> symmetric = 0.5 * (scaled + scaled.transpose());
+  const double smallest = symmetric.selfadjointView<Eigen::Lower>().eigenvalues().minCoeff();
+  EXPECT_NEAR(s["min_eigenvalue_N_per_m"].get<double>(), smallest, 1e-9 * std::abs(smallest));
+  // The softest direction is a unit vector with that Rayleigh quotient.
+  Eigen::Matrix<double, 6, 1> v;
+  for (std::size_t i = 0; i < 6; ++i)
+    v[static_cast<Eigen::Index>(i)] = s["softest_direction_scaled"][i].get<double>();
+  EXPECT_NEAR(v.norm(), 1.0, 1e-12);
+  EXPECT_NEAR(v.dot(symmetric * v), smallest, 1e-9 * std::abs(smallest));
+  for (const auto& cable : parsed(r)["cables"]) {
+    // E A0 / L0 of an 11-13 m cable, a little softer for its sag.
+    EXPECT_GT(cable["axial_stiffness_N_per_m"].get<double>(), 4.5e5);
+    EXPECT_LT(cable["axial_stiffness_N_per_m"].get<double>(), 6.6e6 / 11.0);
+  }
+
+  // An infeasible pose has no tensions, so no stiffness; an external wrench is the reference.
+  const auto infeasible = run_cablecell(
+      {"tensions", "--example", "paper-2014", "--pose", "0,-1,1,0,0,0", "--acc", "0,0,200", "--json"});
+  EXPECT_EQ(infeasible.exit_code, 1);
+  EXPECT_TRUE(parsed(infeasible)["stiffness"].is_null());
+  const auto pushed = run_cablecell({"tensions", "--example", "paper-2014", "--pose", "0,-1,1,0,0,0",
+                                     "--wrench", "300,0,-400,0,0,0", "--json"});
+  ASSERT_EQ(pushed.exit_code, 0) << pushed.err;
+  EXPECT_DOUBLE_EQ(parsed(pushed)["stiffness"]["reference_force_N"].get<double>(), 500.0);
+  EXPECT_EQ(parsed(pushed)["stiffness"]["reference_moment_Nm"].get<double>(), 1000.0);
+
+  const auto text =
+      run_cablecell({"tensions", "--example", "paper-2014", "--r", "3,3,3,3", "--pose", "0,-1,1,0,-5,30"});
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("stiffness (rotations scaled by L_c = 2.455 m)"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find(" mm under 1000 N, rotation "), std::string::npos) << text.out;
+}
+
+// The worst over the performance set is the worst of the per-pose figures `tensions` prints.
+TEST(FeasibilityCommand, StiffnessIsTheWorstOverThePoses) {
+  const auto r = run_cablecell({"feasibility", "--example", "paper-2014", "--r", "3,3,3,3", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto s = parsed(r)["stiffness"];
+  ASSERT_TRUE(s.is_object()) << s;
+  EXPECT_EQ(s["poses_evaluated"], 144);
+  EXPECT_EQ(s["unstable_poses"], 0);
+  auto at = [](const nlohmann::json& pose) {
+    const auto& p = pose["position"];
+    const auto& a = pose["angles_deg"];
+    auto number = [](const nlohmann::json& v) { return std::to_string(v.get<double>()); };
+    const auto one = run_cablecell({"tensions", "--example", "paper-2014", "--r", "3,3,3,3",
+                                    "--pose=" + number(p[0]) + "," + number(p[1]) + "," + number(p[2]) + "," +
+                                        number(a[0]) + "," + number(a[1]) + "," + number(a[2]),
+                                    "--json"});
+    EXPECT_EQ(one.exit_code, 0) << one.err;
+    return parsed(one)["stiffness"];
+  };
+  const double smallest = s["min_eigenvalue_N_per_m"].get<double>();
+  EXPECT_NEAR(at(s["min_eigenvalue_pose"])["min_eigenvalue_N_per_m"].get<double>(), smallest,
+              1e-6 * smallest);
+  const double displacement = s["max_displacement_m"].get<double>();
+  EXPECT_NEAR(at(s["max_displacement_pose"])["displacement_m"].get<double>(), displacement,
+              1e-6 * displacement);
+  const double rotation = s["max_rotation_rad"].get<double>();
+  EXPECT_NEAR(at(s["max_rotation_pose"])["rotation_rad"].get<double>(), rotation, 1e-6 * rotation);
+  // No pose is softer than the worst: the example pose of the tensions test is stiffer.
+  const auto example = at(nlohmann::json{{"position", {0.0, -1.0, 1.0}}, {"angles_deg", {0.0, -5.0, 30.0}}});
+  EXPECT_GT(example["min_eigenvalue_N_per_m"].get<double>(), smallest);
+  EXPECT_LT(example["displacement_m"].get<double>(), displacement);
+
+  const auto text = run_cablecell({"feasibility", "--example", "paper-2014", "--r", "3,3,3,3"});
+  EXPECT_NE(text.out.find("stiffness at rest over 144 of 144 poses"), std::string::npos) << text.out;
 }
 
 TEST(FeasibilityCommand, CountsCasesAndFailures) {

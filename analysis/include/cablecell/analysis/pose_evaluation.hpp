@@ -7,6 +7,7 @@
 #include "cablecell/analysis/workcell.hpp"
 #include "cablecell/compute/cable_models.hpp"
 #include "cablecell/compute/cell_geometry.hpp"
+#include "cablecell/compute/stiffness.hpp"
 #include "cablecell/compute/tension_distribution.hpp"
 #include "cablecell/compute/types.hpp"
 #include "cablecell/model/cell.hpp"
@@ -41,6 +42,14 @@ struct PoseEvaluation {
   compute::CableLoading loading;
   compute::CableState state;  // at both ends, lengths and sag; only when feasible
   TensionLimits limits;
+  // The platform stiffness at these tensions with the same cable model, and its indices
+  // (docs/method.md, "Stiffness"); only when feasible. The indices scale rotations by
+  // characteristic_length and measure the platform against reference (the motion's external
+  // wrench where it has a force or a moment, 1 kN and 1 kN m otherwise).
+  std::optional<compute::PlatformStiffness> stiffness;
+  std::optional<compute::StiffnessIndices> stiffness_indices;
+  double characteristic_length = 1.0;  // L_c (m)
+  compute::ReferenceWrench reference;
   [[nodiscard]] bool feasible() const { return distribution.feasible(); }
 };
 
