@@ -37,9 +37,18 @@ double sinhc(double t) {
   return 1.0 + t2 * (1.0 / 6.0 + t2 * (1.0 / 120.0 + t2 * (1.0 / 5040.0 + t2 * (1.0 / 362880.0))));
 }
 
+// -∂F/∂B of one cable as α u uᵀ + β 1 + u pᵀ + q uᵀ + general (the straight and hefty cables
+// need only the first four, whose J_iᵀ (.) J_i is a few rank-one terms; the catenary fills
+// `general`), and F, the force on the platform at B.
 struct CableTerm {
-  Mat3 g;      // -∂F/∂B
-  Vec3 force;  // F, on the platform at B
+  double alpha = 0, beta = 0;
+  Vec3 p = Vec3::Zero(), q = Vec3::Zero();
+  bool has_general = false;
+  Mat3 general = Mat3::Zero();
+  Vec3 force = Vec3::Zero();
+  [[nodiscard]] double along(const Vec3& u) const {
+    return alpha + beta + u.dot(p) + q.dot(u) + (has_general ? u.dot(general * u) : 0.0);
+  }
 };
 
 // Hefty cable at fixed L0: L0 (1 + τ/EA) = l (1 + (w l c)²/(24 τ²)), c = cos θ, defines τ(l, c).
@@ -48,23 +57,25 @@ struct CableTerm {
 // dl = -u·δB, dc = -e_hᵀ (1 - u uᵀ) δB / l, and F = τ u - (w l/2) e_z, so
 //   G = τ_l u uᵀ + (τ_c/l) u e_hᵀ (1 - u uᵀ) + (τ/l)(1 - u uᵀ) - (w/2) e_z uᵀ.
 // w = 0 is the straight cable, G = (E A0/L0) u uᵀ + (τ/l)(1 - u uᵀ).
-CableTerm hefty_term(const Vec3& u, double l, double tension, const CableProperties& cable) {
-  const double ea = cable.young_modulus * cable.area;
-  const double w = cable.weight_per_length;
-  const Vec3 horizontal(u.x(), u.y(), 0.0);  // c e_h
+CableTerm hefty_term(const Vec3& u, double l, double tension, double ea, double w) {
   const double wl = w * l;
-  const double s2 = wl * wl * horizontal.squaredNorm() / (tension * tension);  // (w l c / τ)²
+  const double horizontal2 = u.x() * u.x() + u.y() * u.y();       // c²
+  const double s2 = wl * wl * horizontal2 / (tension * tension);  // (w l c / τ)²
   const double l0 = l * (1.0 + s2 / 24.0) / (1.0 + tension / ea);
   const double compliance = l0 / ea + s2 * l / (12.0 * tension);
-  const double along = (1.0 + s2 / 8.0) / compliance;                                      // ∂τ/∂l
-  const Vec3 turn = horizontal * (wl * wl * l / (12.0 * tension * tension * compliance));  // τ_c e_h
-  const Vec3 turn_across = (turn - turn.dot(u) * u) / l;
-  const Mat3 across = Mat3::Identity() - u * u.transpose();
+  const double along = (1.0 + s2 / 8.0) / compliance;  // ∂τ/∂l
   CableTerm t;
-  t.g = along * (u * u.transpose()) + u * turn_across.transpose() + (tension / l) * across;
-  t.g.row(2) -= 0.5 * w * u.transpose();
+  t.beta = tension / l;
+  t.alpha = along - t.beta;
   t.force = tension * u;
-  t.force.z() -= 0.5 * wl;
+  if (w > 0) {
+    // τ_c e_h / l, across the chord (c e_h is u's horizontal part).
+    const double turn = wl * wl / (12.0 * tension * tension * compliance);
+    const Vec3 horizontal(u.x() * turn, u.y() * turn, 0.0);
+    t.p = horizontal - horizontal.dot(u) * u;
+    t.q = Vec3(0.0, 0.0, -0.5 * w);
+    t.force.z() -= 0.5 * wl;
+  }
   return t;
 }
 
@@ -99,7 +110,8 @@ bool catenary_term(const Vec3& exit, const Vec3& anchor, const CatenarySolution&
   Eigen::Matrix<double, 3, 2> p;
   p.col(0) = ex;
   p.col(1) = ez;
-  out.g = p * in_plane * p.transpose() + (h / x) * (ey * ey.transpose());
+  out.has_general = true;
+  out.general = p * in_plane * p.transpose() + (h / x) * (ey * ey.transpose());
   out.force = -(h * ex + s.fz * ez);
   return true;
 }
@@ -118,7 +130,17 @@ PlatformStiffness platform_stiffness(const CableChords& chords, std::span<const 
   }
   PlatformStiffness out;
   out.axial_stiffness = CableVector::Zero(m);
-  Mat6 cables_part = Mat6::Zero();
+  // Columns w_i = [u_i; r_i × u_i] (W's), v_p,i = [p_i; r_i × p_i] and v_q,i = [q_i; r_i × q_i]:
+  // J_iᵀ (α u uᵀ + u pᵀ + q uᵀ) J_i = α w wᵀ + w v_pᵀ + v_q wᵀ, summed as matrix products.
+  WrenchMatrix w = WrenchMatrix::Zero(6, m), vp = WrenchMatrix::Zero(6, m), vq = WrenchMatrix::Zero(6, m);
+  CableVector along_minus_alpha = CableVector::Zero(m);
+  // Σ β J_iᵀ J_i = [Σβ 1, -[Σβ r]×; [Σβ r]×, Σβ (|r|² 1 - r rᵀ)] and the anchors turning,
+  // -[F]×[r]× = (F·r) 1 - r Fᵀ.
+  double beta = 0, beta_r2 = 0, force_r = 0;
+  Vec3 beta_r = Vec3::Zero();
+  Mat3 beta_rr = Mat3::Zero(), r_force = Mat3::Zero();
+  Mat6 general = Mat6::Zero();
+  bool any_p = false, any_general = false;
   for (Eigen::Index i = 0; i < m; ++i) {
     const CableProperties& cable = cables[static_cast<std::size_t>(i)];
     const double t = tension[i];
@@ -150,25 +172,53 @@ PlatformStiffness platform_stiffness(const CableChords& chords, std::span<const 
       done = s->converged && catenary_term(chords.exit_points.col(i), chords.anchors.col(i), *s, cable, term);
     }
     if (!done) {
-      CableProperties weighed = cable;
-      if (model == CableModel::Straight) weighed.weight_per_length = 0.0;
-      term = hefty_term(u, l, t, weighed);
+      term = hefty_term(u, l, t, cable.young_modulus * cable.area,
+                        model == CableModel::Straight ? 0.0 : cable.weight_per_length);
     }
     const Vec3 r = chords.relative_anchors.col(i);
-    const Mat3 rx = cross_matrix(r);
-    const Mat3 g_rx = term.g * rx;
-    cables_part.topLeftCorner<3, 3>() += term.g;
-    cables_part.topRightCorner<3, 3>() -= g_rx;
-    cables_part.bottomLeftCorner<3, 3>() += rx * term.g;
-    cables_part.bottomRightCorner<3, 3>() -= rx * g_rx + cross_matrix(term.force) * rx;
-    const double k = u.dot(term.g * u);
+    w.col(i) << u, r.cross(u);
+    const double k = term.along(u);
     out.axial_stiffness[i] = k;
-    Vec6 column;
-    column << u, r.cross(u);
-    out.elastic.noalias() += k * column * column.transpose();
+    along_minus_alpha[i] = k - term.alpha;
+    if (term.p != Vec3::Zero() || term.q != Vec3::Zero()) {
+      any_p = true;
+      vp.col(i) << term.p, r.cross(term.p);
+      vq.col(i) << term.q, r.cross(term.q);
+    }
+    if (term.has_general) {
+      any_general = true;
+      const Mat3 rx = cross_matrix(r);
+      const Mat3 g_rx = term.general * rx;
+      general.topLeftCorner<3, 3>() += term.general;
+      general.topRightCorner<3, 3>() -= g_rx;
+      general.bottomLeftCorner<3, 3>() += rx * term.general;
+      general.bottomRightCorner<3, 3>() -= rx * g_rx;
+    }
+    beta += term.beta;
+    beta_r += term.beta * r;
+    beta_rr.noalias() += (term.beta * r) * r.transpose();
+    beta_r2 += term.beta * r.squaredNorm();
+    force_r += term.force.dot(r);
+    r_force.noalias() += r * term.force.transpose();
   }
-  out.geometric = cables_part - out.elastic;
-  out.matrix = cables_part;
+  // Coefficient-wise products: at 6 x m x 6 the blocked matrix product only packs and unpacks.
+  const WrenchMatrix wk = w * out.axial_stiffness.asDiagonal();
+  out.elastic.noalias() = wk.lazyProduct(w.transpose());
+  Mat6& g = out.geometric;
+  const WrenchMatrix wa = w * (-along_minus_alpha).asDiagonal();
+  g.noalias() = wa.lazyProduct(w.transpose());
+  if (any_p) {
+    g.noalias() += w.lazyProduct(vp.transpose());
+    g.noalias() += vq.lazyProduct(w.transpose());
+  }
+  if (any_general) g += general;
+  const Mat3 beta_rx = cross_matrix(beta_r);
+  g.topLeftCorner<3, 3>().diagonal().array() += beta;
+  g.topRightCorner<3, 3>() -= beta_rx;
+  g.bottomLeftCorner<3, 3>() += beta_rx;
+  g.bottomRightCorner<3, 3>() -= beta_rr + r_force;
+  g.bottomRightCorner<3, 3>().diagonal().array() += beta_r2 + force_r;
+  out.matrix = out.elastic + out.geometric;
   return out;
 }
 
@@ -194,8 +244,11 @@ PlatformStiffness platform_stiffness(const CellGeometry& geometry, const CableCh
   PlatformStiffness out =
       platform_stiffness(chords, std::span<const CableProperties>(cables.data(), static_cast<std::size_t>(m)),
                          tension, model, catenary);
-  out.load = weight_stiffness(geometry.platform(), rotation_matrix(pose.angles), gravity);
-  out.matrix += out.load;
+  // A centre of mass on O_p (the paper cell's) has no term and needs no rotation matrix.
+  if (geometry.platform().center_of_mass != Vec3::Zero()) {
+    out.load = weight_stiffness(geometry.platform(), rotation_matrix(pose.angles), gravity);
+    out.matrix += out.load;
+  }
   return out;
 }
 
