@@ -3,6 +3,7 @@
 // Target: K and its indices within 1 µs for 8 cables (straight and hefty). Figures go to
 // docs/performance.md ("Stiffness").
 #include "../support/paper_cell.hpp"
+#include "cablecell/analysis/jobs.hpp"
 #include "cablecell/compute/cable_models.hpp"
 #include "cablecell/compute/stiffness.hpp"
 
@@ -74,5 +75,22 @@ void BM_StiffnessAtOnePose8Cables(benchmark::State& state, CableModel model) {
 }
 BENCHMARK_CAPTURE(BM_StiffnessAtOnePose8Cables, straight, CableModel::Straight);
 BENCHMARK_CAPTURE(BM_StiffnessAtOnePose8Cables, hefty, CableModel::Hefty);
+
+// What `cablecell feasibility` adds: the paper cell's 144 poses at rest, r = (3, 3, 3, 3) m,
+// hefty cables, each pose's tension distribution, cable state, stiffness and indices.
+void BM_PerformanceSetStiffness(benchmark::State& state) {
+  const analysis::Workcell workcell(testing::paper_cell());
+  const ParameterVector r = ParameterVector::Constant(4, 3.0);
+  compute::NullProgress progress;
+  for (auto _ : state) {
+    analysis::PerformanceStiffness s =
+        analysis::check_performance_stiffness(workcell, r, CableModel::Hefty, progress);
+    benchmark::DoNotOptimize(s);
+  }
+  state.counters["per_pose"] =
+      benchmark::Counter(static_cast<double>(workcell.evaluator().cases().poses.size()),
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_PerformanceSetStiffness)->Unit(benchmark::kMillisecond);
 
 }  // namespace
