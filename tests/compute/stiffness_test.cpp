@@ -3,7 +3,8 @@
 // unperturbed unstrained length L0 (straight: τ = E A0 (l - L0)/L0; hefty: its sagged length;
 // catenary: Irvine's closed form for the end point), the cables' wrench summed again, and its
 // change compared with -K δx (central differences). Also a cell where K has closed-form entries,
-// the symmetry of K at static equilibrium, the indices, and no heap allocation on the hot path.
+// the symmetry of K at static equilibrium, the indices against the loaded equilibrium, and no
+// heap allocation on the hot path.
 // This executable replaces the global operator new to count allocations (as
 // no_heap_allocation_test.cpp does), so the replacement touches no other test.
 #include "cablecell/compute/stiffness.hpp"
@@ -15,6 +16,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <Eigen/SVD>
 
 #include <cmath>
 #include <cstdlib>
@@ -370,6 +373,73 @@ TEST(Stiffness, WeightTermAndSymmetryAtEquilibrium) {
   const Mat6 cables = k.elastic + k.geometric;
   EXPECT_GT((cables - cables.transpose()).norm(), 100.0);
   EXPECT_LE((k.matrix - k.matrix.transpose()).cwiseAbs().maxCoeff(), 1e-6 * k.matrix.cwiseAbs().maxCoeff());
+}
+
+// The indices end to end: the platform held by straight elastic cables at fixed L0 under its
+// weight, then loaded by the reference force (moment) in the direction the index says is worst;
+// the new equilibrium, found by Newton on the cables' own law until the wrenches balance, moves
+// (turns) the platform by the index, to the first order in the load.
+TEST(Stiffness, IndicesAreTheMotionToTheLoadedEquilibrium) {
+  const model::Cell cell = cablecell::testing::paper_cell();
+  const CellGeometry g(cell);
+  const ParameterVector r = ParameterVector::Constant(4, 4.0);
+  const Pose pose{Vec3(0.5, -1.0, 1.0), Vec3(0.0, deg(-3), deg(20))};
+  const PoseTensions solved = solve_pose(g, r, pose, Motion{}, CableModel::Straight);
+  ASSERT_TRUE(solved.distribution.feasible());
+  const CableVector& tension = solved.distribution.tension;
+  const PlatformStiffness k = platform_stiffness(g, solved.chords, pose, tension, CableModel::Straight);
+  const double lc = characteristic_length(g.anchors());
+  const StiffnessIndices s = stiffness_indices(k.matrix, lc, ReferenceWrench{1000, 1000});
+  ASSERT_TRUE(s.stable);
+
+  const Cables c = paper_cables(r);
+  const Unstrained u = unstrained(c, solved.chords, tension, CableModel::Straight);
+  Vec6 weight = Vec6::Zero();
+  weight[2] = -g.platform().mass * model::kGravity;
+  const Mat6 compliance = k.matrix.inverse();
+  // The loaded equilibrium: cables + weight + load = 0.
+  auto motion_under = [&](const Vec6& load) {
+    Vec3 p = pose.position;
+    Mat3 rot = rotation_matrix(pose.angles);
+    for (int it = 0; it < 50; ++it) {
+      const Vec6 residual = cable_wrench(c, u, p, rot, CableModel::Straight) + weight + load;
+      if (residual.head<3>().norm() < 1e-9 && residual.tail<3>().norm() < 1e-9) break;
+      const Vec6 step = compliance * residual;  // K as the iteration matrix; the root is the law's
+      p += step.head<3>();
+      const double angle = step.tail<3>().norm();
+      if (angle > 0) rot = Eigen::AngleAxisd(angle, step.tail<3>() / angle).toRotationMatrix() * rot;
+    }
+    const Vec6 residual = cable_wrench(c, u, p, rot, CableModel::Straight) + weight + load;
+    EXPECT_LT(residual.norm(), 1e-8);
+    Vec6 moved;
+    moved.head<3>() = p - pose.position;
+    const Eigen::AngleAxisd turned(rot * rotation_matrix(pose.angles).transpose());
+    moved.tail<3>() = turned.angle() * turned.axis();
+    return moved;
+  };
+  // At the unloaded pose the cables hold the weight already.
+  EXPECT_LT(motion_under(Vec6::Zero()).norm(), 1e-12);
+
+  const Eigen::JacobiSVD<Mat3> translation(compliance.topLeftCorner<3, 3>(), Eigen::ComputeFullV);
+  Vec6 force = Vec6::Zero();
+  force.head<3>() = 1000.0 * translation.matrixV().col(0);
+  const Vec6 pushed = motion_under(force);
+  EXPECT_NEAR(pushed.head<3>().norm(), s.displacement, 1e-3 * s.displacement);
+  EXPECT_GT(s.displacement, 1e-4);  // millimetres, so the load's second order is small
+
+  const Eigen::JacobiSVD<Mat3> rotation(compliance.bottomRightCorner<3, 3>(), Eigen::ComputeFullV);
+  Vec6 moment = Vec6::Zero();
+  moment.tail<3>() = 1000.0 * rotation.matrixV().col(0);
+  const Vec6 twisted = motion_under(moment);
+  EXPECT_NEAR(twisted.tail<3>().norm(), s.rotation, 1e-4 * s.rotation);
+
+  // No other force of 1 kN moves it farther (to the first order): the axes and a diagonal.
+  for (const Vec3& direction :
+       {Vec3(Vec3::UnitX()), Vec3(Vec3::UnitY()), Vec3(Vec3::UnitZ()), Vec3(Vec3(1, -1, 1).normalized())}) {
+    Vec6 f = Vec6::Zero();
+    f.head<3>() = 1000.0 * direction;
+    EXPECT_LT(motion_under(f).head<3>().norm(), s.displacement * (1 + 2e-3));
+  }
 }
 
 TEST(Stiffness, SlackCablesAddNothing) {
