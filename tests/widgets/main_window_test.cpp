@@ -2,9 +2,11 @@
 // rest of the designer works: tree, property editor, pose panel, tension chart, title, saving.
 #include "qt_test_app.hpp"
 
+#include "cablecell/analysis/pose_evaluation.hpp"
 #include "paper_cell.hpp"
 #include "widgets/charts/tension_chart.hpp"
 #include "widgets/document/cell_document.hpp"
+#include "widgets/document/pose_evaluation.hpp"
 #include "widgets/main_window/main_window.hpp"
 #include "widgets/pose/pose_panel.hpp"
 #include "widgets/properties/property_editor.hpp"
@@ -13,6 +15,7 @@
 #include "widgets/view/vtk_opengl_widget.hpp"
 
 #include <QBarSet>
+#include <QChart>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -53,6 +56,41 @@ TEST(CellView, FallsBackToAMessageWithoutOpenGL) {
     EXPECT_GE(t, 100.0 - 1e-6);
     EXPECT_LE(t, 31000.0 + 1e-6);
   }
+}
+
+// The tension chart reads out the platform stiffness at the pose shown: the indices
+// `cablecell tensions` prints for the same cell, r and pose.
+TEST(TensionChart, ShowsTheStiffnessIndices) {
+  const model::Cell cell = testing::paper_cell();
+  compute::ParameterVector r(4);
+  r << 3, 3, 3, 3;
+  const compute::Pose pose{compute::Vec3(0, -1, 1), compute::Vec3(0, -0.05, 0.5)};
+  const PoseEvaluation e = evaluate_pose(cell, r, pose);
+  ASSERT_EQ(e.status, PoseEvaluation::Status::Feasible) << e.message.toStdString();
+  ASSERT_TRUE(e.has_stiffness);
+  const analysis::PoseEvaluation expected = analysis::evaluate_pose(cell, r, pose);
+  ASSERT_TRUE(expected.stiffness_indices.has_value());
+  EXPECT_EQ(e.stiffness_min_eigenvalue, expected.stiffness_indices->min_eigenvalue);
+  EXPECT_EQ(e.stiffness_displacement, expected.stiffness_indices->displacement);
+  EXPECT_EQ(e.stiffness_rotation, expected.stiffness_indices->rotation);
+  // Millimetres under 1 kN for eight steel cables of 11-13 m.
+  EXPECT_GT(e.stiffness_displacement, 1e-4);
+  EXPECT_LT(e.stiffness_displacement, 1e-2);
+  const QString millimetres = QString::number(e.stiffness_displacement * 1e3, 'f', 2);
+  EXPECT_TRUE(e.stiffness.contains(millimetres + " mm under 1000 N")) << e.stiffness.toStdString();
+
+  TensionChart chart;
+  chart.setEvaluation(e);
+  const QString title = chart.chart()->title();
+  EXPECT_TRUE(title.contains("margin")) << title.toStdString();
+  EXPECT_TRUE(title.contains(e.stiffness)) << title.toStdString();
+  EXPECT_TRUE(title.contains("N/m")) << title.toStdString();
+
+  // No tensions, no stiffness in the title.
+  PoseEvaluation none = e;
+  none.status = PoseEvaluation::Status::Infeasible;
+  chart.setEvaluation(none);
+  EXPECT_FALSE(chart.chart()->title().contains("N/m")) << chart.chart()->title().toStdString();
 }
 
 class MainWindowTest : public ::testing::Test {

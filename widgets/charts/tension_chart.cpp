@@ -63,7 +63,9 @@ void TensionChart::setEvaluation(const PoseEvaluation& evaluation) {
   switch (evaluation.status) {
     case PoseEvaluation::Status::Feasible:
       bars_->setColor(QColor(60, 110, 200));
-      c->setTitle(tr("Cable tensions (%1)").arg(evaluation.message));
+      c->setTitle(evaluation.stiffness.isEmpty()
+                      ? tr("Cable tensions (%1)").arg(evaluation.message)
+                      : tr("Cable tensions (%1); %2").arg(evaluation.message, evaluation.stiffness));
       c->setTitleBrush(QBrush(Qt::black));
       break;
     case PoseEvaluation::Status::Infeasible:

@@ -23,6 +23,15 @@ struct PoseEvaluation {
   std::vector<double> tension_max;
   std::uint32_t conflict_mask = 0;  // bit i: cable i cannot meet its limits (Infeasible)
   double margin = 0;                // N, distance of τ to the nearest limit
+  // The platform stiffness indices (docs/method.md, "Stiffness"); only when Feasible and
+  // computed here (a trajectory sample shown in playback has none): the smallest eigenvalue of
+  // the scaled metric (N/m), the largest displacement (m) under the reference force and rotation
+  // (rad) under the reference moment, and the same in words.
+  bool has_stiffness = false;
+  double stiffness_min_eigenvalue = 0;
+  double stiffness_displacement = 0;
+  double stiffness_rotation = 0;
+  QString stiffness;
 };
 
 PoseEvaluation evaluate_pose(const model::Cell& cell, const compute::ParameterVector& r,
