@@ -8,6 +8,10 @@ file(GLOB CABLECELL_INSTALLED_CELLS ${PROJECT_SOURCE_DIR}/resources/cells/*.json
 install(FILES ${CABLECELL_INSTALLED_CELLS} DESTINATION ${CMAKE_INSTALL_DATADIR}/cablecell/cells)
 file(GLOB CABLECELL_INSTALLED_DOCS ${PROJECT_SOURCE_DIR}/docs/*.md)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${CABLECELL_INSTALLED_DOCS} DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# The guide's pictures beside it, so that its links work where it is installed.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/images DESTINATION ${CMAKE_INSTALL_DOCDIR})
+# GPL-3.0-or-later (LICENSE), in the machine-readable form Debian packages carry.
+install(FILES ${PROJECT_SOURCE_DIR}/packaging/linux/copyright DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # The man page is generated from the program's --help, after the program is built.
 set(CABLECELL_MANPAGE ${PROJECT_BINARY_DIR}/cablecell.1)

@@ -15,9 +15,15 @@ bin="$root/usr/bin/cablecell"
 test -x "$bin"
 for f in usr/share/applications/cablecell.desktop usr/share/icons/hicolor/scalable/apps/cablecell.svg \
          usr/share/mime/packages/cablecell.xml usr/share/man/man1/cablecell.1 \
-         usr/share/cablecell/cells/paper-2014.json; do
+         usr/share/cablecell/cells/paper-2014.json usr/share/doc/cablecell/copyright \
+         usr/share/doc/cablecell/user-guide.md; do
   test -s "$root/$f" || { echo "test-package: $f missing from the package" >&2; exit 1; }
 done
+# Every picture the installed guide links to is installed beside it.
+for image in $(grep -oh 'images/[A-Za-z0-9_.-]*' "$root"/usr/share/doc/cablecell/*.md | sort -u); do
+  test -s "$root/usr/share/doc/cablecell/$image" || { echo "test-package: docs link to $image, which is not installed" >&2; exit 1; }
+done
+grep -q "GPL-3.0-or-later" "$root/usr/share/doc/cablecell/copyright"
 "$bin" --version
 "$bin" validate "$root/usr/share/cablecell/cells/paper-2014.json"
 "$bin" report "$root/usr/share/cablecell/cells/paper-2014.json" --out "$root/report" > "$root/report.txt"
