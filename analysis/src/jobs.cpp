@@ -1,8 +1,11 @@
 #include "cablecell/analysis/jobs.hpp"
 
 #include "cablecell/compute/performance_set.hpp"
+#include "cablecell/compute/trajectory_check.hpp"
 
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace cablecell::analysis {
 
@@ -31,6 +34,104 @@ OfflineStudy find_offline_optimum(const Workcell& workcell, const AnalysisOption
   out.offline = compute::optimise_offline(
       workcell.geometry(), compute::boundary_poses(workcell.cell().performance), out.bounds.lower,
       out.bounds.upper, options.offline, progress, stop, options.bounds.tolerance);
+  return out;
+}
+
+compute::TrajectoryOptimum trajectory_optimum_in_box(
+    const Workcell& workcell, const compute::SampledTrajectory& trajectory,
+    const compute::ParameterVector& lower, const compute::ParameterVector& upper,
+    const AnalysisOptions& options, compute::TrajectoryCriterion criterion,
+    std::vector<compute::ParameterVector> seeds, compute::ProgressSink& progress, std::stop_token stop) {
+  compute::TrajectoryOptimumOptions o;
+  o.cable_model = options.cable_model;
+  o.mode = options.mode;
+  o.criterion = criterion;
+  for (auto& seed : seeds) {
+    if (seed.size() == lower.size()) o.seeds.push_back(std::move(seed));
+  }
+  try {
+    return compute::optimise_for_trajectory(workcell.geometry(), trajectory, lower, upper, o, progress, stop);
+  } catch (const std::invalid_argument& e) {
+    compute::TrajectoryOptimum out;
+    out.criterion = criterion;
+    out.mode = options.mode;
+    out.lower = lower;
+    out.upper = upper;
+    out.message = e.what();
+    return out;
+  }
+}
+
+TrajectoryOptimumStudy find_trajectory_optimum(const Workcell& workcell, const std::string& trajectory_id,
+                                               const AnalysisOptions& options,
+                                               compute::TrajectoryCriterion criterion,
+                                               compute::ProgressSink& progress, std::stop_token stop) {
+  TrajectoryOptimumStudy out;
+  const model::Cell& cell = workcell.cell();
+  const model::Trajectory* trajectory = nullptr;
+  if (trajectory_id.empty()) {
+    if (cell.trajectories.empty()) {
+      out.message = "/trajectories: the cell has no trajectory";
+      out.bad_input = true;
+      return out;
+    }
+    trajectory = &cell.trajectories.front();
+  } else {
+    trajectory = cell.find_trajectory(trajectory_id);
+    if (trajectory == nullptr) {
+      std::string known;
+      for (const auto& t : cell.trajectories) known += (known.empty() ? "" : ", ") + t.id;
+      out.message = "trajectory id '" + trajectory_id +
+                    "': no such trajectory in the cell (it has: " + (known.empty() ? "none" : known) + ")";
+      out.bad_input = true;
+      return out;
+    }
+  }
+  out.trajectory_id = trajectory->id;
+  const auto index = static_cast<std::size_t>(trajectory - cell.trajectories.data());
+  auto sampled = compute::sample_trajectory(*trajectory);
+  if (!sampled.ok()) {
+    out.message = "trajectory '" + trajectory->id + "' cannot be sampled:";
+    for (const auto& p : sampled.problems) {
+      out.message +=
+          " /trajectories/" + std::to_string(index) + p.pointer + ": " + p.value + " — " + p.message + ";";
+    }
+    out.bad_input = true;
+    return out;
+  }
+  out.trajectory = std::move(*sampled.value);
+  const compute::TrajectoryCheck check =
+      compute::check_trajectory(cell, out.trajectory, &workcell.interference());
+  if (!check.ok()) {
+    out.message = "trajectory '" + trajectory->id + "' (/trajectories/" + std::to_string(index) + ") " +
+                  compute::to_string(check.fault) + ": " + check.message;
+    out.bad_input = true;
+    return out;
+  }
+
+  const OfflineStudy offline = find_offline_optimum(workcell, options, progress, stop);
+  out.bounds = offline.bounds;
+  out.offline = offline.offline;
+  if (stop.stop_requested()) {
+    out.message = "cancelled";
+    return out;
+  }
+  if (!out.bounds.certified()) {
+    out.message = "no certified bounds: " + std::string(compute::to_string(out.bounds.status));
+    return out;
+  }
+  std::vector<compute::ParameterVector> seeds;
+  if (out.offline.ok) seeds.push_back(out.offline.r_opt);
+  out.optimum = trajectory_optimum_in_box(workcell, out.trajectory, out.bounds.lower, out.bounds.upper,
+                                          options, criterion, seeds, progress, stop);
+  out.at_r_min = compute::trajectory_criterion(workcell.geometry(), out.trajectory, out.bounds.lower,
+                                               options.cable_model, criterion, options.mode);
+  if (out.offline.ok) {
+    out.at_r_opt = compute::trajectory_criterion(workcell.geometry(), out.trajectory, out.offline.r_opt,
+                                                 options.cable_model, criterion, options.mode);
+  }
+  out.ok = out.optimum.ok;
+  if (!out.ok) out.message = out.optimum.message;
   return out;
 }
 

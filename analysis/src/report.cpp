@@ -75,25 +75,52 @@ nlohmann::json report_json(const TrajectoryStudy& r) {
                     {"distance_to_upper_m", r.offline.distance_to_upper},
                     {"poses", r.offline.poses.size()}};
   }
+  if (r.trajectory_optimum.ok || !r.trajectory_optimum.message.empty()) {
+    const TrajectoryOptimum& t = r.trajectory_optimum;
+    nlohmann::json o = {
+        {"ok", t.ok}, {"criterion", to_string(t.criterion)}, {"energy_mode", to_string(t.mode)}};
+    if (!t.message.empty()) o["message"] = t.message;
+    if (t.ok) {
+      o["r"] = vector_json(t.r);
+      o["energy_J"] = t.energy.total;
+      o["sum_of_tensions_N"] = t.sum_of_tensions;
+      o["tension_margin_N"] = t.tension_margin;
+      o["grid_points_per_parameter"] = t.grid_points;
+      o["grid_size"] = t.grid_size;
+      o["grid_feasible"] = t.grid_feasible;
+      o["local_method"] = "LD_SLSQP";
+      o["local_status"] = t.optimiser_status;
+      o["cross_check"] = {{"method", "LN_COBYLA"},
+                          {"r", vector_json(t.cross_check_r)},
+                          {"energy_J", t.cross_check_value},
+                          {"status", t.cross_check_status}};
+      o["evaluations"] = t.evaluations;
+    }
+    j["trajectory_optimum"] = o;
+  }
   j["trajectory_samples"] = r.trajectory.samples.size();
   j["trajectory_duration_s"] = r.trajectory.duration();
   nlohmann::json energies;
   energies["r_min"] = energy_json(r.at_r_min);
   energies["r_opt"] = energy_json(r.at_r_opt);
   energies["online"] = energy_json(r.online.energy);
+  if (r.trajectory_optimum.ok) energies["trajectory_optimum"] = energy_json(r.trajectory_optimum.energy);
   if (!r.at_search_r_min.samples.empty()) energies["search_r_min"] = energy_json(r.at_search_r_min);
   j["energy"] = energies;
   j["E_OffM_J"] = r.at_r_min.total;
   j["E_Offline_J"] = r.at_r_opt.total;
   j["E_Online_J"] = r.online.energy.total;
+  if (r.trajectory_optimum.ok) j["E_TrajectoryOptimum_J"] = r.trajectory_optimum.energy.total;
   j["saving_offline"] = r.saving_offline;
   j["saving_online"] = r.saving_online;
+  if (r.trajectory_optimum.ok) j["saving_trajectory_optimum"] = r.saving_trajectory_optimum;
   j["ordering_holds"] = r.ordering_holds;
   j["seconds"] = {{"upper_bounds", r.seconds.upper_bounds},
                   {"bounds", r.seconds.bounds},
                   {"offline", r.seconds.offline},
                   {"trajectory", r.seconds.trajectory},
                   {"fixed_energies", r.seconds.fixed_energies},
+                  {"trajectory_optimum", r.seconds.trajectory_optimum},
                   {"online", r.seconds.online},
                   {"online_sample_median", r.seconds.online_sample_median},
                   {"online_sample_max", r.seconds.online_sample_max},

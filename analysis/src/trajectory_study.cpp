@@ -1,5 +1,7 @@
 #include "cablecell/analysis/trajectory_study.hpp"
 
+#include "cablecell/analysis/jobs.hpp"
+
 #include "cablecell/compute/performance_set.hpp"
 #include "cablecell/compute/trajectory_check.hpp"
 
@@ -152,6 +154,16 @@ TrajectoryStudy study_trajectory(const Workcell& workcell, const std::string& tr
   progress.progress(1.0);
   study.seconds.fixed_energies = since(start);
 
+  // The trajectory's own offline optimum in B_r, never worse than r_opt (a seed) when r_opt is
+  // feasible along it.
+  start = Clock::now();
+  study.trajectory_optimum =
+      trajectory_optimum_in_box(workcell, study.trajectory, study.bounds.lower, study.bounds.upper, options,
+                                TrajectoryCriterion::Energy, {study.offline.r_opt}, progress, stop);
+  study.seconds.trajectory_optimum = since(start);
+  if (study.trajectory_optimum.cancelled)
+    return finish(StudyStatus::Cancelled, "cancelled during the trajectory's offline optimum");
+
   // Online reconfiguration from r_opt (paper V.B).
   const OnlineOptions online = options.online(study.bounds.lower, study.bounds.upper, &interference);
   start = Clock::now();
@@ -166,10 +178,16 @@ TrajectoryStudy study_trajectory(const Workcell& workcell, const std::string& tr
   study.saving_offline = saving(e_min, e_opt);
   study.saving_online = saving(e_opt, e_on);
   study.ordering_holds = e_min > e_opt && e_opt > e_on;
+  if (study.trajectory_optimum.ok)
+    study.saving_trajectory_optimum = saving(e_opt, study.trajectory_optimum.energy.total);
 
   std::string infeasible;
   for (const auto* e : {&study.at_r_min, &study.at_r_opt, &study.online.energy}) {
     if (!e->feasible) infeasible += (infeasible.empty() ? "" : "; ") + e->label + ": " + e->message;
+  }
+  if (!study.trajectory_optimum.ok) {
+    infeasible += (infeasible.empty() ? "" : "; ") + std::string("trajectory optimum: ") +
+                  study.trajectory_optimum.message;
   }
   if (!infeasible.empty()) return finish(StudyStatus::Infeasible, infeasible);
   return finish(StudyStatus::Complete, "");

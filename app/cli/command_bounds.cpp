@@ -1,4 +1,5 @@
-// `cablecell bounds` and `cablecell offline`: the box B_r and the offline optimum in it.
+// `cablecell bounds` and `cablecell offline`: the box B_r and the offline optimum in it, and with
+// --trajectory the fixed configuration in it that is best along that trajectory.
 #include "cablecell/analysis/jobs.hpp"
 #include "cli/analysis_support.hpp"
 #include "cli/commands.hpp"
@@ -7,6 +8,8 @@
 
 #include <iomanip>
 #include <ostream>
+#include <sstream>
+#include <string>
 
 namespace cablecell::cli {
 namespace {
@@ -99,9 +102,151 @@ int run_bounds(const Arguments& args, Context& ctx) {
   return result.certified() ? kOk : kInfeasible;
 }
 
+std::string criterion_unit(compute::TrajectoryCriterion c) {
+  return c == compute::TrajectoryCriterion::Energy ? " J" : " N";
+}
+
+std::string scientific_text(double v) {
+  std::ostringstream s;
+  s << std::scientific << std::setprecision(4) << v;
+  return s.str();
+}
+
+nlohmann::json trajectory_optimum_json(const model::Cell& cell, const analysis::TrajectoryOptimumStudy& s) {
+  const compute::TrajectoryOptimum& o = s.optimum;
+  nlohmann::json j;
+  j["trajectory"] = s.trajectory_id;
+  j["samples"] = s.trajectory.samples.size();
+  j["criterion"] = compute::to_string(o.criterion);
+  j["energy_mode"] = compute::to_string(o.mode);
+  j["ok"] = s.ok;
+  if (!s.ok) j["message"] = s.message;
+  if (!s.ok) return j;
+  j["r"] = parameters_to_json(cell, o.r);
+  j["value"] = o.value;
+  j["energy_J"] = o.energy.total;
+  j["sum_of_tensions_N"] = o.sum_of_tensions;
+  j["tension_margin_N"] = o.tension_margin;
+  j["at_r_min"] = {{"value", s.at_r_min.value}, {"feasible", s.at_r_min.feasible()}};
+  if (s.offline.ok) j["at_r_opt"] = {{"value", s.at_r_opt.value}, {"feasible", s.at_r_opt.feasible()}};
+  j["grid"] = {{"points_per_parameter", o.grid_points},
+               {"size", o.grid_size},
+               {"feasible", o.grid_feasible},
+               {"best_r", parameters_to_json(cell, o.grid_best_r)},
+               {"best_value", o.grid_best_value}};
+  j["local"] = {{"method", "LD_SLSQP"},
+                {"r", parameters_to_json(cell, o.local_r)},
+                {"value", o.local_value},
+                {"status", o.optimiser_status}};
+  j["cross_check"] = {{"method", "LN_COBYLA"},
+                      {"r", parameters_to_json(cell, o.cross_check_r)},
+                      {"value", o.cross_check_value},
+                      {"status", o.cross_check_status}};
+  j["evaluations"] = o.evaluations;
+  j["seconds"] = o.seconds;
+  return j;
+}
+
+void print_trajectory_optimum(std::ostream& o, const analysis::TrajectoryOptimumStudy& s) {
+  const compute::TrajectoryOptimum& t = s.optimum;
+  const std::string unit = criterion_unit(t.criterion);
+  const bool energy = t.criterion == compute::TrajectoryCriterion::Energy;
+  o << "trajectory optimum along " << s.trajectory_id << " (" << s.trajectory.samples.size() << " samples), "
+    << (energy ? std::string("energy counted ") + compute::to_string(t.mode) : std::string("sum of tensions"))
+    << ", r fixed in B_r:\n";
+  if (!s.ok) {
+    o << "  " << s.message << '\n';
+    return;
+  }
+  o << "  r = " << format_vector(t.r, 4) << "  " << (energy ? "E" : "Σ τ") << " = "
+    << scientific_text(t.value) << unit << "  (LD_SLSQP: " << t.optimiser_status << ")\n";
+  o << "  COBYLA cross-check: r = " << format_vector(t.cross_check_r, 4) << "  "
+    << scientific_text(t.cross_check_value) << unit << '\n';
+  o << "  grid: " << t.grid_points << " points per parameter, " << t.grid_feasible << " of " << t.grid_size
+    << " feasible, best " << scientific_text(t.grid_best_value) << unit << '\n';
+  o << "  at r_min: "
+    << (s.at_r_min.feasible() ? scientific_text(s.at_r_min.value) + unit : std::string("infeasible"));
+  if (s.offline.ok) {
+    o << ", at r_opt: "
+      << (s.at_r_opt.feasible() ? scientific_text(s.at_r_opt.value) + unit : std::string("infeasible"));
+    if (s.at_r_opt.feasible() && s.at_r_opt.value != 0) {
+      o << " (" << std::fixed << std::setprecision(2)
+        << 100.0 * (s.at_r_opt.value - t.value) / s.at_r_opt.value << " % less at the trajectory optimum)";
+    }
+  }
+  o << '\n';
+  if (!energy)
+    o << "  energy at the optimum (" << compute::to_string(t.mode) << "): " << scientific_text(t.energy.total)
+      << " J\n";
+  o << "  every sample feasible, least tension margin " << std::fixed << std::setprecision(1)
+    << t.tension_margin << " N; " << t.evaluations << " trajectory evaluations in " << std::setprecision(2)
+    << t.seconds << " s\n";
+}
+
+int run_trajectory_optimum(const Arguments& args, Context& ctx, Run& run) {
+  const auto& cell = run.loaded->cell;
+  const auto trajectory = trajectory_from_arguments(args, cell, ctx, "offline");
+  if (!trajectory) return kBadInput;
+  compute::TrajectoryCriterion criterion = compute::TrajectoryCriterion::Energy;
+  if (const auto text = args.value("--criterion");
+      text && !compute::trajectory_criterion_from_string(*text, criterion)) {
+    ctx.err << "cablecell offline: --criterion: '" << *text << "' is not energy or tensions\n";
+    return kBadInput;
+  }
+  // The energy mode as `report` reads it (--mode, default the cell's).
+  const auto read = analysis_options_from_arguments(args, cell, ctx, "offline", "--mode");
+  if (!read) return kBadInput;
+  analysis::AnalysisOptions options = options_of(*run.workcell, run.cable_model, args);
+  options.mode = read->mode;
+
+  TerminalProgress progress(ctx.progress_stream(),
+                            args.has("--progress") || (ctx.terminal && !args.has("--json")));
+  const analysis::TrajectoryOptimumStudy s =
+      analysis::find_trajectory_optimum(*run.workcell, *trajectory, options, criterion, progress);
+  progress.finish();
+  if (s.bad_input) {
+    ctx.err << "cablecell offline: --trajectory: " << s.message << '\n';
+    return kBadInput;
+  }
+  if (args.has("--json")) {
+    nlohmann::json j;
+    j["cell"] = run.loaded->source;
+    j["model"] = to_string(run.cable_model);
+    j["bounds"] = bounds_json(cell, s.bounds);
+    j["ok"] = s.offline.ok;
+    if (!s.offline.ok) j["message"] = s.offline.message;
+    if (s.offline.ok) {
+      j["r_opt"] = parameters_to_json(cell, s.offline.r_opt);
+      j["criterion"] = s.offline.criterion;
+      j["on_upper_bounds"] = s.offline.on_upper_bounds;
+    }
+    j["trajectory_optimum"] = trajectory_optimum_json(cell, s);
+    ctx.out << json_text(j) << '\n';
+    return s.ok ? kOk : kInfeasible;
+  }
+  auto& o = ctx.out;
+  o << "cell " << run.loaded->source << ", model " << to_string(run.cable_model) << '\n';
+  print_bounds(o, cell, s.bounds);
+  if (s.offline.ok) {
+    o << "offline optimum over the boundary poses: r_opt = " << format_vector(s.offline.r_opt, 4) << '\n';
+  } else {
+    o << "offline: " << s.offline.message << '\n';
+  }
+  print_trajectory_optimum(o, s);
+  return s.ok ? kOk : kInfeasible;
+}
+
 int run_offline(const Arguments& args, Context& ctx) {
   auto run = prepare(args, ctx, "offline");
   if (!run) return kBadInput;
+  if (args.has("--trajectory")) return run_trajectory_optimum(args, ctx, *run);
+  for (const char* option : {"--criterion", "--mode"}) {
+    if (args.has(option)) {
+      ctx.err << "cablecell offline: " << option
+              << ": applies to the optimum along a trajectory; give --trajectory ID too\n";
+      return kBadInput;
+    }
+  }
   const auto& cell = run->loaded->cell;
   TerminalProgress progress(ctx.progress_stream(),
                             args.has("--progress") || (ctx.terminal && !args.has("--json")));
@@ -189,8 +334,20 @@ Command make_offline_command() {
       "offline",
       "CELL.json [options]",
       "Finds the bounds, then the offline optimum r_opt that minimises the sum of cable tensions over the "
-      "boundary poses by the global criterion (paper, equations 11 and 12).",
-      common_options(),
+      "boundary poses by the global criterion (paper, equations 11 and 12). With --trajectory, then the "
+      "configuration in B_r, fixed along that trajectory, of least energy (or sum of tensions) over its "
+      "samples, every sample feasible.",
+      [] {
+        std::vector<OptionSpec> options = common_options();
+        options.push_back(
+            {"--trajectory", "ID", "also the optimum fixed configuration along this trajectory"});
+        options.push_back(
+            {"--criterion", "energy|tensions",
+             "with --trajectory: minimise the energy (default) or the sum of tensions over the samples"});
+        options.push_back({"--mode", "absolute|motoring|regenerative",
+                           "with --trajectory: how energy is counted; default: the cell's"});
+        return options;
+      }(),
       0,
       1,
       run_offline};

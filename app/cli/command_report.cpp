@@ -1,5 +1,6 @@
 // `cablecell report`: the paper's section V end to end (bounds, offline optimum, energies at
-// r_min and r_opt, online reconfiguration) printed beside the paper's numbers.
+// r_min, at r_opt and at the trajectory's own optimum, online reconfiguration) printed beside the
+// paper's numbers.
 #include "cablecell/analysis/report.hpp"
 #include "cablecell/analysis/trajectory_study.hpp"
 #include "cli/analysis_support.hpp"
@@ -79,6 +80,10 @@ void print_report(std::ostream& o, const analysis::TrajectoryStudy& r, const std
       o << "  r_opt " << (r.offline.on_upper_bounds ? "lies on" : "does not lie on")
         << " the upper bounds (paper eq. 20: r_opt = r_max)\n";
     }
+    if (r.trajectory_optimum.ok) {
+      o << "  the trajectory's own optimum, fixed in B_r: r = " << format_vector(r.trajectory_optimum.r, 4)
+        << " m\n";
+    }
     o << '\n';
   }
 
@@ -87,9 +92,18 @@ void print_report(std::ostream& o, const analysis::TrajectoryStudy& r, const std
            scientific(PaperNumbers::energy_r_min) + " J");
   o << row("E_ΣOffline (fixed at r_opt)", scientific(r.at_r_opt.total) + " J",
            scientific(PaperNumbers::energy_r_opt) + " J");
+  if (r.trajectory_optimum.ok || !r.trajectory_optimum.message.empty()) {
+    o << row("E_Σ at the trajectory's own optimum",
+             r.trajectory_optimum.ok ? scientific(r.trajectory_optimum.energy.total) + " J"
+                                     : std::string("not found"),
+             "- (the paper's conclusion)");
+  }
   o << row("E_ΣOnline  (online from r_opt)", scientific(r.online.energy.total) + " J",
            scientific(PaperNumbers::energy_online) + " J");
   o << row("saving r_min -> r_opt", percent(r.saving_offline), percent(PaperNumbers::saving_offline));
+  if (r.trajectory_optimum.ok) {
+    o << row("saving r_opt -> trajectory optimum", percent(r.saving_trajectory_optimum, 4), "");
+  }
   if (!r.at_search_r_min.samples.empty()) {
     const double e = r.at_search_r_min.total;
     o << row("E_Σ at the search's r_min (not in B_r)",
@@ -106,6 +120,7 @@ void print_report(std::ostream& o, const analysis::TrajectoryStudy& r, const std
   o << row("bounds with every check", seconds_text(r.seconds.bounds), "40-50 min");
   o << row("offline optimum", seconds_text(r.seconds.offline), "-");
   o << row("energies at r_min and r_opt", seconds_text(r.seconds.fixed_energies), "-");
+  o << row("the trajectory's own optimum", seconds_text(r.seconds.trajectory_optimum), "-");
   o << row("online, per sample (median)", seconds_text(r.seconds.online_sample_median),
            "30-40 ms per iteration");
   o << row("online, per sample (max)", seconds_text(r.seconds.online_sample_max), "-");
@@ -198,8 +213,8 @@ Command make_report_command() {
       "CELL.json [--trajectory ID] [options]",
       "Reproduces the paper's section V: bounds B_r, the offline optimum r_opt, the energy along a "
       "trajectory "
-      "with the configuration fixed at r_min and at r_opt and with online reconfiguration from r_opt, the "
-      "two "
+      "with the configuration fixed at r_min, at r_opt and at the trajectory's own optimum in B_r and with "
+      "online reconfiguration from r_opt, the "
       "saving rates and the time of each step, beside the paper's numbers. With --out it writes report.json, "
       "samples.csv (one row per sample) and the plots (trajectory, r(t), cumulative energy, power) as SVG, "
       "and as PNG in builds with the designer.",

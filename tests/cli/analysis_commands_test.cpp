@@ -1,4 +1,5 @@
-// The analysis subcommands end to end: tensions, feasibility, bounds, offline (exit codes, JSON).
+// The analysis subcommands end to end: tensions, feasibility, bounds, offline and its optimum along
+// a trajectory (exit codes, JSON, messages).
 #include "run_process.hpp"
 #include "test_folder.hpp"
 #include "text_file.hpp"
@@ -143,6 +144,52 @@ TEST(BoundsAndOfflineCommands, PaperCellBoxIsCertifiedAndROptIsRMax) {
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("certified"), std::string::npos);
   EXPECT_NE(text.out.find("r4"), std::string::npos);
+}
+
+TEST(OfflineCommand, TheTrajectoryOptimumIsAtMostRMinAndROpt) {
+  for (const char* criterion : {"energy", "tensions"}) {
+    const auto r = run_cablecell({"offline", "--example", "paper-2014", "--trajectory", "paper-trajectory",
+                                  "--criterion", criterion, "--mode", "motoring", "--json"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = parsed(r);
+    EXPECT_TRUE(j["bounds"]["certified"].get<bool>());
+    const auto& t = j["trajectory_optimum"];
+    ASSERT_TRUE(t["ok"].get<bool>()) << t.dump();
+    EXPECT_EQ(t["criterion"], criterion);
+    EXPECT_EQ(t["energy_mode"], "motoring");
+    EXPECT_EQ(t["samples"], 4181);
+    const double value = t["value"];
+    EXPECT_LE(value, t["at_r_opt"]["value"].get<double>()) << criterion;
+    EXPECT_LE(value, t["at_r_min"]["value"].get<double>()) << criterion;
+    EXPECT_EQ(value, t[std::string(criterion) == "energy" ? "energy_J" : "sum_of_tensions_N"].get<double>());
+    for (const char* id : {"r1", "r2", "r3", "r4"}) {
+      EXPECT_GE(t["r"][id].get<double>(), j["bounds"]["r_min"][id].get<double>()) << id;
+      EXPECT_LE(t["r"][id].get<double>(), j["bounds"]["r_max"][id].get<double>()) << id;
+    }
+    EXPECT_EQ(t["local"]["method"], "LD_SLSQP");
+    EXPECT_EQ(t["cross_check"]["method"], "LN_COBYLA");
+  }
+  const auto text = run_cablecell({"offline", "--example", "paper-2014", "--trajectory", "paper-trajectory"});
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("trajectory optimum along paper-trajectory"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("every sample feasible"), std::string::npos) << text.out;
+}
+
+TEST(OfflineCommand, BadTrajectoryOptionsAreNamed) {
+  auto r = run_cablecell({"offline", "--example", "paper-2014", "--trajectory", "nowhere"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--trajectory: no trajectory 'nowhere'"), std::string::npos) << r.err;
+  r = run_cablecell(
+      {"offline", "--example", "paper-2014", "--trajectory", "paper-trajectory", "--criterion", "sum"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--criterion: 'sum' is not energy or tensions"), std::string::npos) << r.err;
+  r = run_cablecell(
+      {"offline", "--example", "paper-2014", "--trajectory", "paper-trajectory", "--mode", "fast"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--mode: 'fast'"), std::string::npos) << r.err;
+  r = run_cablecell({"offline", "--example", "paper-2014", "--criterion", "energy"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--criterion: applies to the optimum along a trajectory"), std::string::npos) << r.err;
 }
 
 }  // namespace

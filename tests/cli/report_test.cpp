@@ -65,6 +65,29 @@ TEST_F(Report, PaperExampleJsonFilesAndOrdering) {
   }
   EXPECT_GT(j["seconds"]["total"].get<double>(), 0.0);
 
+  // The trajectory's own optimum in B_r: at most the energies at r_opt and at r_min, inside the
+  // box, every sample feasible.
+  const auto& t = j["trajectory_optimum"];
+  ASSERT_TRUE(t["ok"].get<bool>()) << t.dump();
+  EXPECT_EQ(t["criterion"], "energy");
+  EXPECT_EQ(t["energy_mode"], j["energy_mode"]);
+  const double e_traj = j["E_TrajectoryOptimum_J"];
+  EXPECT_EQ(t["energy_J"].get<double>(), e_traj);
+  EXPECT_EQ(j["energy"]["trajectory_optimum"]["total_J"].get<double>(), e_traj);
+  EXPECT_TRUE(j["energy"]["trajectory_optimum"]["feasible"].get<bool>());
+  EXPECT_EQ(j["energy"]["trajectory_optimum"]["samples"], j["trajectory_samples"]);
+  EXPECT_LE(e_traj, e_opt);
+  EXPECT_LE(e_traj, e_min);
+  EXPECT_NEAR(j["saving_trajectory_optimum"].get<double>(), (e_opt - e_traj) / e_opt, 1e-12);
+  ASSERT_EQ(t["r"].size(), 4U);
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_GE(t["r"][k].get<double>(), lower[k].get<double>()) << k;
+    EXPECT_LE(t["r"][k].get<double>(), upper[k].get<double>()) << k;
+  }
+  EXPECT_GE(t["tension_margin_N"].get<double>(), 0.0);
+  EXPECT_EQ(t["cross_check"]["method"], "LN_COBYLA");
+  EXPECT_GT(j["seconds"]["trajectory_optimum"].get<double>(), 0.0);
+
   // Files: report.json equals the printed report (but for the files list), the CSV has one row
   // per sample, the plots are SVG with axes and a legend.
   // A build with the designer also rasterises every plot (Qt's SVG renderer) at twice its size.

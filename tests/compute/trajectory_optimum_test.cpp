@@ -111,7 +111,7 @@ TEST_F(TrajectoryOptimumTest, EnergyIsAtMostEveryBruteForceGridPoint) {
   }
   EXPECT_EQ(opt.value, opt.energy.total);
   EXPECT_NEAR(opt.value, by_hand(t, opt.r, TrajectoryCriterion::Energy), 1e-9 * opt.value);
-  EXPECT_EQ(opt.grid_size, 25);  // 5 x 5: the fixed parameters take one point each
+  EXPECT_EQ(opt.grid_size, 16);  // 4 x 4: the fixed parameters take one point each
 
   const Brute b = brute_force(t, lower, upper, 21, TrajectoryCriterion::Energy);
   ASSERT_EQ(b.feasible, 21 * 21);

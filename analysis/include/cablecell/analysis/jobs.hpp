@@ -7,8 +7,12 @@
 #include "cablecell/compute/feasibility.hpp"
 #include "cablecell/compute/offline.hpp"
 #include "cablecell/compute/progress.hpp"
+#include "cablecell/compute/trajectory.hpp"
+#include "cablecell/compute/trajectory_optimum.hpp"
 
 #include <stop_token>
+#include <string>
+#include <vector>
 
 namespace cablecell::analysis {
 
@@ -28,5 +32,36 @@ struct OfflineStudy {
 };
 OfflineStudy find_offline_optimum(const Workcell& workcell, const AnalysisOptions& options,
                                   compute::ProgressSink& progress, std::stop_token stop = {});
+
+// The trajectory's own offline optimum in [lower, upper]: the fixed configuration that minimises
+// `criterion` along `trajectory` with the options' cable model and energy mode, every sample
+// feasible, the `seeds` tried beside the search's grid. A bad input (an empty box, a trajectory
+// without samples) gives !ok with the message that names it, not an exception.
+compute::TrajectoryOptimum trajectory_optimum_in_box(
+    const Workcell& workcell, const compute::SampledTrajectory& trajectory,
+    const compute::ParameterVector& lower, const compute::ParameterVector& upper,
+    const AnalysisOptions& options, compute::TrajectoryCriterion criterion,
+    std::vector<compute::ParameterVector> seeds, compute::ProgressSink& progress, std::stop_token stop = {});
+
+// The bounds, the offline optimum r_opt over the boundary poses, then the trajectory's own
+// offline optimum in B_r (r_opt a seed), with the criterion at r_min and r_opt beside it.
+struct TrajectoryOptimumStudy {
+  bool ok = false;
+  bool bad_input = false;  // the trajectory is unknown, cannot be sampled or leaves the performance set
+  std::string message;     // why not, naming the field and value, when !ok
+  std::string trajectory_id;
+  compute::BoundsResult bounds;
+  compute::OfflineResult offline;
+  compute::SampledTrajectory trajectory;
+  compute::TrajectoryOptimum optimum;
+  compute::TrajectoryCriterionValue at_r_min;  // the criterion along the trajectory at r_min
+  compute::TrajectoryCriterionValue at_r_opt;  // and at r_opt
+};
+// An empty `trajectory_id` takes the cell's first trajectory; an unknown one, or one that cannot be
+// sampled or leaves the performance set, gives !ok before the bound search.
+TrajectoryOptimumStudy find_trajectory_optimum(const Workcell& workcell, const std::string& trajectory_id,
+                                               const AnalysisOptions& options,
+                                               compute::TrajectoryCriterion criterion,
+                                               compute::ProgressSink& progress, std::stop_token stop = {});
 
 }  // namespace cablecell::analysis

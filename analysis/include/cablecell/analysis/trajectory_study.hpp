@@ -1,6 +1,8 @@
 // A trajectory studied end to end (the method of Nguyen et al. 2014, V.A-V.B): bounds B_r, the
 // offline optimum r_opt, the trajectory sampled, the energy with the configuration fixed at r_min
-// and at r_opt, online reconfiguration from r_opt, the two saving rates and the time of each step.
+// and at r_opt, the trajectory's own offline optimum (the fixed r in B_r of least energy along
+// it, the application the paper's conclusion names), online reconfiguration from r_opt, the
+// saving rates and the time of each step.
 #pragma once
 
 #include "cablecell/analysis/strategy.hpp"
@@ -11,6 +13,7 @@
 #include "cablecell/compute/online.hpp"
 #include "cablecell/compute/progress.hpp"
 #include "cablecell/compute/trajectory.hpp"
+#include "cablecell/compute/trajectory_optimum.hpp"
 #include "cablecell/model/cell.hpp"
 
 #include <filesystem>
@@ -34,6 +37,7 @@ struct StudyTimes {
   double offline = 0;
   double trajectory = 0;
   double fixed_energies = 0;        // both fixed-configuration energies
+  double trajectory_optimum = 0;    // the trajectory's own offline optimum
   double online = 0;                // the whole online run
   double online_sample_median = 0;  // per sample
   double online_sample_max = 0;
@@ -56,10 +60,14 @@ struct TrajectoryStudy {
   // At the search's extreme lower configuration (paper eq. 8's r_min, before certification),
   // which the paper's E_OffM may mean when its box is not certified; empty when not computed.
   compute::TrajectoryEnergy at_search_r_min;
-  compute::OnlineResult online;  // E_Online
-  double saving_offline = 0;     // (E_OffM - E_Offline) / E_OffM
-  double saving_online = 0;      // (E_Offline - E_Online) / E_Offline
-  bool ordering_holds = false;   // E_OffM > E_Offline > E_Online
+  // The fixed configuration in B_r of least energy along this trajectory (the study's energy
+  // mode), every sample feasible; r_opt is one of its seeds.
+  compute::TrajectoryOptimum trajectory_optimum;
+  compute::OnlineResult online;          // E_Online
+  double saving_offline = 0;             // (E_OffM - E_Offline) / E_OffM
+  double saving_online = 0;              // (E_Offline - E_Online) / E_Offline
+  double saving_trajectory_optimum = 0;  // (E_Offline - E_TrajectoryOptimum) / E_Offline
+  bool ordering_holds = false;           // E_OffM > E_Offline > E_Online
   StudyTimes seconds;
   [[nodiscard]] bool complete() const { return status == StudyStatus::Complete; }
 };

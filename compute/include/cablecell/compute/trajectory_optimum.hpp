@@ -38,8 +38,8 @@ struct TrajectoryOptimumOptions {
   model::CableModel cable_model = model::CableModel::Hefty;
   TrajectoryCriterion criterion = TrajectoryCriterion::Energy;
   EnergyMode mode = EnergyMode::Absolute;  // for the energy criterion, and the energy reported
-  int grid_points = 5;                     // per parameter, lower and upper included (>= 2)
-  int max_grid_size = 4096;                // fewer points per parameter when p is large (>= 1)
+  int grid_points = 4;                     // per parameter, lower and upper included (>= 2)
+  int max_grid_size = 1024;                // fewer points per parameter when p is large (>= 1)
   int starts = 3;                          // local solves (LD_SLSQP) from the best distinct points
   int max_evaluations = 300;               // criterion evaluations per NLopt run
   bool cross_check = true;                 // also solve with derivative-free LN_COBYLA
