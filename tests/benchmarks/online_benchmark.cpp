@@ -72,7 +72,8 @@ BENCHMARK(BM_OnlineReconfigurationPaperTrajectoryOneCore)
     ->Arg(10)
     ->Unit(benchmark::kMillisecond);
 
-// Bounds, offline optimum, trajectory, both fixed energies and online: the `cablecell report` run.
+// Bounds, offline optimum, trajectory, both fixed energies, the trajectory's own optimum and
+// online: the `cablecell report` run.
 void BM_PaperReportWall(benchmark::State& state) {
   const auto cell = testing::paper_cell();
   const auto options = analysis_options(cell);
@@ -82,6 +83,7 @@ void BM_PaperReportWall(benchmark::State& state) {
     if (!report.complete()) state.SkipWithError(report.message.c_str());
     state.counters["bounds_s"] = report.seconds.bounds;
     state.counters["offline_s"] = report.seconds.offline;
+    state.counters["trajectory_optimum_s"] = report.seconds.trajectory_optimum;
     state.counters["online_s"] = report.seconds.online;
     state.counters["E_OffM_J"] = report.at_r_min.total;
     state.counters["E_Offline_J"] = report.at_r_opt.total;
