@@ -168,6 +168,17 @@ TEST_F(TrajectoryWindow, JobFeedsResultsTimelineAndViewUntilAnEdit) {
   EXPECT_EQ(results->value("E at r_opt (kJ)"), QString::number(analysis->study.at_r_opt.total / 1e3, 'f', 1));
   EXPECT_EQ(results->value("E online (kJ)"),
             QString::number(analysis->study.online.energy.total / 1e3, 'f', 1));
+  // The fourth number: the trajectory's own optimum in B_r, never above E at r_opt.
+  ASSERT_TRUE(analysis->study.trajectory_optimum.ok) << analysis->study.trajectory_optimum.message;
+  EXPECT_EQ(results->value("E at the trajectory optimum (kJ)"),
+            QString::number(analysis->study.trajectory_optimum.energy.total / 1e3, 'f', 1));
+  EXPECT_LE(results->value("E at the trajectory optimum (kJ)").toDouble(),
+            results->value("E at r_opt (kJ)").toDouble());
+  EXPECT_EQ(results->value("r2 trajectory opt (m)"),
+            QString::number(analysis->study.trajectory_optimum.r[1], 'f', 3));
+  EXPECT_EQ(results->value("Saving r_opt → trajectory optimum"),
+            QString::number(analysis->study.saving_trajectory_optimum * 100, 'f', 2) + " %");
+  EXPECT_FALSE(results->value("Time: trajectory optimum (s)").isEmpty());
   EXPECT_EQ(results->value("r1 min (m)"), QString::number(analysis->study.bounds.lower[0], 'f', 3));
   EXPECT_EQ(results->value("r1 max (m)"), QString::number(analysis->study.bounds.upper[0], 'f', 3));
   EXPECT_EQ(results->value("r1 opt (m)"), QString::number(analysis->study.offline.r_opt[0], 'f', 3));

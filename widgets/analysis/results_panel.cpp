@@ -31,7 +31,8 @@ ResultsPanel::ResultsPanel(QWidget* parent) : QWidget(parent) {
   trajectory_->setObjectName(QStringLiteral("trajectoryChoice"));
   analyse_ = new QPushButton(tr("Analyse"), this);
   analyse_->setToolTip(
-      tr("Bounds, offline optimum r_opt, energies at r_min and r_opt, online reconfiguration"));
+      tr("Bounds, offline optimum r_opt, energies at r_min, at r_opt and at the trajectory's own "
+         "optimum, online reconfiguration"));
   top->addWidget(new QLabel(tr("Trajectory"), this));
   top->addWidget(trajectory_, 1);
   top->addWidget(analyse_);
@@ -128,6 +129,8 @@ void ResultsPanel::updateResults() {
     }
     if (report.offline.ok && K < report.offline.r_opt.size())
       addRow(tr("%1 opt (m)").arg(id), QString::number(report.offline.r_opt[K], 'f', 3));
+    if (report.trajectory_optimum.ok && K < report.trajectory_optimum.r.size())
+      addRow(tr("%1 trajectory opt (m)").arg(id), QString::number(report.trajectory_optimum.r[K], 'f', 3));
   }
   if (!report.at_r_min.samples.empty())
     addRow(tr("E at r_min (kJ)"), kilojoules(report.at_r_min.total),
@@ -135,6 +138,12 @@ void ResultsPanel::updateResults() {
   if (!report.at_r_opt.samples.empty())
     addRow(tr("E at r_opt (kJ)"), kilojoules(report.at_r_opt.total),
            paper ? kilojoules(P::energy_r_opt) : QString());
+  // The trajectory's own offline optimum, fixed in B_r (the application the paper's conclusion
+  // names, so the paper has no number for it).
+  if (report.trajectory_optimum.ok)
+    addRow(tr("E at the trajectory optimum (kJ)"), kilojoules(report.trajectory_optimum.energy.total));
+  else if (!report.trajectory_optimum.message.empty())
+    addRow(tr("E at the trajectory optimum (kJ)"), tr("not found"));
   if (!report.online.energy.samples.empty()) {
     addRow(tr("E online (kJ)"), kilojoules(report.online.energy.total),
            paper ? kilojoules(P::energy_online) : QString());
@@ -143,6 +152,8 @@ void ResultsPanel::updateResults() {
     addRow(tr("Saving r_opt → online"), percent(report.saving_online),
            paper ? percent(P::saving_online) : QString());
   }
+  if (report.trajectory_optimum.ok)
+    addRow(tr("Saving r_opt → trajectory optimum"), percent(report.saving_trajectory_optimum));
   addRow(tr("Samples"), QString::number(analysis.sample_count()));
   addRow(tr("Duration (s)"), QString::number(analysis.duration(), 'f', 2));
   const auto& s = report.seconds;
@@ -151,6 +162,7 @@ void ResultsPanel::updateResults() {
   addRow(tr("Time: offline (s)"), seconds(s.offline));
   addRow(tr("Time: trajectory (s)"), seconds(s.trajectory));
   addRow(tr("Time: energies at r_min, r_opt (s)"), seconds(s.fixed_energies));
+  addRow(tr("Time: trajectory optimum (s)"), seconds(s.trajectory_optimum));
   addRow(tr("Time: online (s)"), seconds(s.online));
   addRow(tr("Time: online per sample, median (ms)"), QString::number(s.online_sample_median * 1e3, 'f', 3),
          paper ? QStringLiteral("30–40") : QString());

@@ -1,7 +1,8 @@
-// The results of the trajectory analysis as a table: bounds r_min, r_max and the offline optimum
-// r_opt per parameter, the energies at r_min, at r_opt and with online reconfiguration, the two
-// saving rates and the time of each step (the paper's numbers beside ours for the paper cell),
-// marked stale once the cell changed after it. The trajectory is chosen here.
+// The results of the trajectory analysis as a table: bounds r_min, r_max, the offline optimum
+// r_opt and the trajectory's own optimum per parameter, the energies at r_min, at r_opt, at the
+// trajectory's own optimum and with online reconfiguration, the saving rates and the time of each
+// step (the paper's numbers beside ours for the paper cell), marked stale once the cell changed
+// after it. The trajectory is chosen here.
 #pragma once
 
 #include <QWidget>
