@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # What a user runs, assembled once for the command line and the designer: the workcell built from
 # a cell (geometry, interference, feasibility, the options of its analysis settings), the jobs
 # (performance set, bounds, offline optimum, trajectory study, one pose, controller package) and

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The command line (no Qt), then the executable that opens the designer when run without
 # arguments (GUI builds) and runs the command line otherwise.
 file(GLOB CABLECELL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

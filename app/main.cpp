@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `cablecell`: without arguments opens the designer (GUI builds); otherwise the command line.
 #include "cli/cli.hpp"
 

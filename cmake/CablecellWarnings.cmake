@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Strict warnings for our own targets only (not for Eigen, VTK or Qt headers, which are SYSTEM).
 function(cablecell_warnings target)
   if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")

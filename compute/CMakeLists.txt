@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Kinematics, dynamics, cable models, tension distribution, interference, bounds, offline and
 # online optimisation, trajectories, energy. C++20 + Eigen + NLopt + FCL + oneTBB. No Qt, no VTK.
 # The tension distribution, one file per algorithm, in src/tension/ with its private headers.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The cell description: plain C++20 + Eigen + nlohmann-json. No Qt, no VTK.
 file(GLOB CABLECELL_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 file(GLOB CABLECELL_EXAMPLE_CELLS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/resources/cells/*.json)

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Installs the Debian 12 packages Cablecell needs that are not installed yet
 # (list: packaging/debian-packages.txt). Works as root or through sudo; otherwise prints the
 # exact command to run. Exits non-zero only when something is missing and cannot be installed.

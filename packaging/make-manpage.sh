@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Writes the cablecell(1) man page from the program's own --help texts, so the two never differ.
 # Usage: make-manpage.sh CABLECELL_BINARY OUTPUT.1
 set -euo pipefail

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The main job (README): installs what is missing, builds, and opens the designer on the bundled
 # paper cell. Without a display it runs the headless paper report instead and says how to get
 # the window.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Reliability runs (called by run-tests.sh): model, compute, analysis and the command line under
 # AddressSanitizer + UBSan; the parallel feasibility, bound, offline and online searches under
 # ThreadSanitizer; every libFuzzer target, first on the inputs of tests/fuzz/regressions/ (each

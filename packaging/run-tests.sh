@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # The test command (README, .ci/run): installs what is missing, builds everything with warnings
 # as errors, and runs every test; render tests run under Xvfb because a QOpenGLWidget needs a
 # real GL context.

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Makes docs/images/main-window.png: the designer with the paper cell and its computed bounds,
 # under a virtual X server (Xvfb + Mesa), so anyone can rerun it on a machine without a screen.
 # Usage: scripts/screenshot.sh [path/to/cablecell] (default: build/release/app/cablecell)

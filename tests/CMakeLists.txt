@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -68,4 +69,12 @@ endif()
 
 if(CABLECELL_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+
+# Every source file names its licence (packaging/licence-headers.py lists the ones that do not).
+find_package(Python3 COMPONENTS Interpreter QUIET)
+if(Python3_FOUND)
+  add_test(NAME repository.EverySourceFileNamesItsLicence
+    COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/packaging/licence-headers.py)
+  set_tests_properties(repository.EverySourceFileNamesItsLicence PROPERTIES LABELS repository)
 endif()

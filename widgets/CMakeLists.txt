@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Qt6 widgets, the VTK 3D view (through our own QOpenGLWidget bridge), undo commands.
 # GLOBAL: the widget and render tests (tests/) link these imported targets too.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets OpenGLWidgets OpenGL Concurrent Charts Svg Test GLOBAL)

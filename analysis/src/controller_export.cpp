@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "cablecell/analysis/controller_export.hpp"
 
 #include "cablecell/analysis/csv.hpp"

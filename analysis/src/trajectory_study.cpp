@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "cablecell/analysis/trajectory_study.hpp"
 
 #include "cablecell/analysis/jobs.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "cablecell/analysis/workcell.hpp"
 
 #include "cablecell/compute/performance_set.hpp"

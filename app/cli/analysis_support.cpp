@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "cli/analysis_support.hpp"
 
 #include "cablecell/model/validation.hpp"

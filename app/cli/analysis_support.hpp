@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What the analysis subcommands share: reading a cell (file or --example), configurations,
 // poses and cable models from options, and JSON forms of compute results.
 #pragma once

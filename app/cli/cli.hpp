@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The `cablecell` command line: subcommands that print human text or JSON (--json) and exit
 // 0 on success, 1 when the analysis says "infeasible", 2 on bad input or usage.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `cablecell bounds` and `cablecell offline`: the box B_r and the offline optimum in it, and with
 // --trajectory the fixed configuration in it that is best along that trajectory.
 #include "cablecell/analysis/jobs.hpp"

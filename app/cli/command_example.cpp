@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `cablecell example [NAME] [-o FILE]`: the bundled example cells.
 #include "cablecell/model/cell_io.hpp"
 #include "cablecell/model/examples.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `cablecell export`: runs the analysis (bounds, r_opt, the trajectory's three cases) and writes
 // the controller package of one case (docs/export-format.md).
 #include "cablecell/analysis/controller_export.hpp"

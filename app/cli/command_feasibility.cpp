@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `cablecell feasibility`: one configuration over the whole discretised performance set.
 #include "cablecell/analysis/jobs.hpp"
 #include "cli/analysis_support.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `cablecell info CELL.json [--json]`: what a cell holds, in a page.
 #include "cablecell/model/cell_io.hpp"
 #include "cablecell/model/units.hpp"

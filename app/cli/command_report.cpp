@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `cablecell report`: the paper's section V end to end (bounds, offline optimum, energies at
 // r_min, at r_opt and at the trajectory's own optimum, online reconfiguration) printed beside the
 // paper's numbers.

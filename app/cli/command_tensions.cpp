@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `cablecell tensions`: the tension distribution of one configuration at one pose.
 #include "cablecell/analysis/pose_evaluation.hpp"
 #include "cablecell/model/validation.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `cablecell validate CELL.json [--json]`: every problem of a cell file, one a line.
 #include "cablecell/compute/trajectory.hpp"
 #include "cablecell/model/cell_io.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One factory per subcommand; each lives in command_<name>.cpp.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Raster copies of the SVG plots. The command line has no Qt, so a build with the designer
 // registers a converter (Qt's SVG renderer, app/gui/svg_to_png.cpp) at start-up; a headless
 // build writes SVG only and says so.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A progress bar on stderr for long command-line runs (--progress, or a terminal).
 #pragma once
 

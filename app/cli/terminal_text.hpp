@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Text the command line prints: control characters in names, ids, paths and values from a file
 // must not reach a terminal raw, where an ESC or OSC sequence could rewrite the screen, the
 // window title or the clipboard.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "gui/gui_main.hpp"
 
 #include "widgets/analysis/playback.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The designer's entry point: `cablecell` (the paper cell) or `cablecell open FILE`.
 #pragma once
 

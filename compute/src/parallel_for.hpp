@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // body(i) for every i in [0, n), in parallel, in any order; the first exception a body throws
 // is rethrown once every started body has returned.
 //

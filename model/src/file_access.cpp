@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "cablecell/model/file_access.hpp"
 
 #include <nlohmann/json.hpp>

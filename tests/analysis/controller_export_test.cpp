@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The controller package of the paper cell: config.json read back reproduces the configuration,
 // setpoints.csv has one row per sample whose numbers are the analysis's, the ROS 2 YAML matches
 // it, and the folder is written as a whole or not at all.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The stiffness over the performance set: the worst of each index over the poses, each found by
 // evaluating every pose on its own as `cablecell tensions` does, and where it is.
 #include "cablecell/analysis/jobs.hpp"

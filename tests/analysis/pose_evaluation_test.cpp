@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The tensions at one pose that `cablecell tensions` and the designer's view both show: the
 // defaults are the cell's (cable model, the performance set's angular velocity and external
 // wrench, no acceleration), each option replaces one of them, and the tensions hold the platform

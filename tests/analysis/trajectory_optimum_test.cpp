@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The paper cell's trajectory optimum in B_r, as the offline command and the report compute it:
 // at most the energy (or sum of tensions) at r_opt and r_min, every sample feasible, and bad
 // trajectory ids and boxes named.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The trajectory study of the paper cell as the designer plays it back (analyse_trajectory,
 // frame_at), the strategies' one name table, and a workcell that cannot be built saying which
 // field and value stop it.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 find_package(benchmark REQUIRED)
 # One benchmark program per file; run them with `cmake --build --preset release --target benchmarks`
 # or directly. They are never part of ctest: speed is measured, not asserted.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The reconfiguration analysis on the paper cell: one full feasibility check (9216 cases with
 // interference), the bound search, the offline optimum. Targets in docs/performance.md.
 #include "cablecell/compute/bounds.hpp"

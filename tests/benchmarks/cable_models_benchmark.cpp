@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Cable models for the paper cell's 8 cables at one pose: the catenary solve (warm and cold
 // start) and the hefty loading. Figures go to docs/performance.md ("Cable models").
 #include "../support/paper_cell.hpp"

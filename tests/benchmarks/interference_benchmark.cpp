@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One interference check at one pose: the paper cell (8 cables, cube, no obstacles: closed forms
 // only) and the same cell with mesh, cylinder and box obstacles (FCL on the path).
 #include "cablecell/compute/interference.hpp"

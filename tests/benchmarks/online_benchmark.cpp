@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Online reconfiguration per sample (target: median <= 0.2 ms on one core) and the whole paper
 // report (target: <= 10 s wall on the 2-core machine). Figures in docs/performance.md.
 #include "cablecell/analysis/trajectory_study.hpp"

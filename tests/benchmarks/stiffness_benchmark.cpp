@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The platform stiffness of the paper cell's 8 cables at one pose: the 6 x 6 matrix K for each
 // cable model, and the indices (the scaled metric's eigenvalues, K⁻¹ under the reference wrench).
 // Target: K and its indices within 1 µs for 8 cables (straight and hefty). Figures go to

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tension distribution on the paper cell (docs/paper-cell.md) at the poses of its
 // discretised performance set: 144 position-orientation pairs x 64 acceleration cases, r = 4 m.
 // Run with --benchmark_repetitions=9 --benchmark_report_aggregates_only=true for medians.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Sampling the paper trajectory (section V.B, 4181 samples at dt = 0.01 s), stopping and blended,
 // and evaluating one sample. Figures in docs/performance.md ("Trajectory").
 #include "cablecell/compute/trajectory.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The offline optimum for the paper trajectory (4181 samples) in the paper cell's certified box
 // B_r, r_opt as a seed (target: <= 5 s wall on the 2-core machine), for both criteria, and one
 // evaluation of the criterion along the trajectory. Figures in docs/performance.md.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The analysis subcommands end to end: tensions, feasibility, bounds, offline and its optimum along
 // a trajectory (exit codes, JSON, messages).
 #include "run_process.hpp"

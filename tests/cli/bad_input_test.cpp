@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Bad input end to end (docs/errors.md, "Bad input, end to end"): every file in tests/data/bad
 // through the real binary, by `validate` (the problem list on standard output) and by an analysis
 // command (the problems on standard error); each exits with 2 and names the field (JSON pointer)

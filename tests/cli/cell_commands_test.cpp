@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // End-to-end tests of `cablecell validate`, `example` and `info`: the real binary, its exit
 // codes, and its --json output parsed back.
 #include "cablecell/model/cell_io.hpp"

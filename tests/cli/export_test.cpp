@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // End-to-end test of `cablecell export`: the package of the paper cell, the options refused
 // with their names, an infeasible case refused with exit code 1, and a user folder left alone.
 #include "cablecell/model/examples.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Values no analysis can take are refused by validation with their JSON pointer, before any
 // work; what the command line prints never carries a raw control character; ids cannot break
 // the CSV or YAML a controller reads.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The command line never deletes or replaces what it did not write, never writes through a
 // special file, refuses a bad output folder before the analysis runs, and never blocks or
 // recurses without bound on its input.

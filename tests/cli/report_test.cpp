@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // End-to-end test of `cablecell report` on the paper cell: exit code, JSON fields checked
 // against each other, the files written, and the paper's ordering of the three energies.
 #include "cablecell/model/examples.hpp"

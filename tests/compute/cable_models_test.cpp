@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Cable models at the cell level: weight wrench, exact hefty chord limits, end tensions and
 // lengths, and the catenary against the hefty model on the paper cell.
 #include "cablecell/compute/cable_models.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Irvine elastic catenary of one cable: closed form, limits, Jacobian, Newton solve.
 #include "cablecell/compute/cable_models.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Energy along a trajectory (paper eq. 18-19): the three counting modes by hand, and the winch
 // work of a rest-to-rest vertical lift against the closed form m g h.
 #include "cablecell/compute/energy.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The tension distribution's hot paths allocate nothing: this executable replaces the global
 // operator new and counts the calls made while a path runs. One executable of its own, so the
 // replacement touches no other test.

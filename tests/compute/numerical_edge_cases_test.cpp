@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Numerical edge cases: rank-deficient W (every cable in one plane, anchors at one or two
 // points), zero-area feasible polygons, zero-length cables, the platform exactly at an exit
 // point's height, a catenary with near-zero tension. No NaN leaves compute: each gives a finite

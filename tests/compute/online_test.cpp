@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Online reconfiguration (paper IV.D.2, eq. 13-16): steps within Δr, inside B_r, never worse
 // than staying put, every sample feasible, deterministic; infeasible trajectories reported.
 #include "cablecell/compute/online.hpp"

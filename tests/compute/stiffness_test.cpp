@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The platform stiffness against an independent computation: the pose is perturbed by small
 // translations and rotations, every cable's tension re-solved from its own elastic law at the
 // unperturbed unstrained length L0 (straight: τ = E A0 (l - L0)/L0; hefty: its sagged length;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "cablecell/compute/tension_distribution.hpp"
 
 #include "cablecell/compute/cell_geometry.hpp"

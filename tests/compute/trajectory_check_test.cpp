@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A trajectory is reported at its first sample outside the performance set, outside the
 // building, or into an obstacle; the paper's own trajectory passes.
 #include "cablecell/compute/trajectory_check.hpp"

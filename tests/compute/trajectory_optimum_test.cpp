@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The offline optimum for a given trajectory: against brute-force grids of the energy and of the
 // sum of tensions (computed sample by sample from solve_pose), every sample feasible at the
 // answer, infeasible corners of the box handled as a constraint, and bad inputs named.

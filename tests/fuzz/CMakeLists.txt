@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # libFuzzer targets (clang only): configure with CC=clang-14 CXX=clang++-14 -DCABLECELL_FUZZ=ON
 # (the preset `fuzz`). packaging/run-sanitizers.sh seeds, runs and replays them.
 # libFuzzer steers by the code coverage it sees, and -fsanitize=fuzzer instruments only the fuzz

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target: any bytes given to the cell loader give a cell or problems, never a crash
 // nor half a value, and a cell that loads is saved to text that loads again and saves to the
 // same text (what the designer writes, it reads back unchanged).

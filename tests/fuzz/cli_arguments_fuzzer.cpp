@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target: the argument parser of every subcommand, and the number lists, on arbitrary
 // argument vectors (NUL-separated in the input). Nothing is run: only parsed.
 #include "cli/cli.hpp"

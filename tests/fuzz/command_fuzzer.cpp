@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target: whole commands, run in-process as `cablecell ...` would run them, on a cell
 // file made of the input: validate and info always; tensions on a cell that loads; feasibility and
 // bounds when the cell's performance set (and bound search) are small enough for a run to stay

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target: reading a controller package's config.json back, from a file
 // (read_controller_config) and from parsed JSON (controller_config_from_json). Either a config
 // whose lists agree in length (one value per parameter, one exit point per cable) and whose version

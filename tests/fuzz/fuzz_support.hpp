@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What the fuzz targets that read files share: a folder of the process's own for the files they
 // write (the readers take paths), and the mesh files the seed cells name, copied into it so that a
 // cell loaded with that folder as its base finds them.

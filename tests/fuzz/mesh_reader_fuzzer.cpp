@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target: the mesh reader (STL binary and ASCII, OBJ) on any file. The first byte picks
 // the extension (even: .stl, odd: .obj), the rest is the file. A mesh that reads has triangles whose
 // indices name its vertices, finite vertices, and no more vertices or triangles than the file has

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // libFuzzer target: trajectory planning and sampling on any via points and limits, extremes
 // included (huge and tiny doubles, denormals, repeated via points, non-finite values that must be
 // refused). plan_trajectory either refuses with problems or gives a plan whose segments follow each

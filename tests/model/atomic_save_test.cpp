@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Saving is atomic: a failed write leaves the old file intact and says why.
 #include "cablecell/model/cell_io.hpp"
 #include "paper_cell.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One test per kind of bad input: each checks the JSON pointer and the message, and that
 // nothing is half-loaded.
 #include "cablecell/model/cell_io.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Where bases, cranes and exit points are for a configuration r (docs/paper-cell.md).
 #include "cablecell/model/drive_rule.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The bundled examples must be exactly the cell the C++ fixture builds from
 // docs/paper-cell.md, so compute tests and users see the same cell.
 #include "cablecell/model/examples.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The field table's limits are the loader's and validation's: each number field's extremes load,
 // and a value just beyond either end is refused on the field's own pointer.
 #include "cablecell/model/field_table.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Inputs are read only from regular files of bounded size; outputs replace only regular files the
 // user may write and folders that hold nothing but what the same writer put there.
 #include "cablecell/model/file_access.hpp"

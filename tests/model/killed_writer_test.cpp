@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Data safety: a writer killed at any moment (no handler, no clean-up) leaves the cell file as it
 // was before that save, or as that save completed it: never empty, never half a file.
 #include "cablecell/model/cell_io.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Every enumeration's names, both ways, as the file format writes them.
 #include "cablecell/model/names.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // load(save(c)) == c, bit for bit, including angles stored in degrees.
 #include "cablecell/model/cell_io.hpp"
 #include "cablecell/model/units.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // validate() on in-memory cells, as an editor calls it before applying a change.
 #include "cablecell/model/validation.hpp"
 #include "paper_cell.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Dragging in the drawn view (Xvfb, Mesa): a press on a base and a drag along its bridge's image
 // move r of its parameter, as one undo step, and the base's pixels move with it; a movable
 // crane drags along its rails the same way; the time per drag update is reported.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The paper cell drawn for real (Xvfb, Mesa): the platform and the cables are where the
 // geometry says, the bounds overlay appears on the bridges, the picture matches the baseline,
 // and clicking a cable selects it in the tree.

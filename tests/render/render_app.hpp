@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The QApplication of a render test program: GL 3.2 core without multisampling (set before
 // the application exists), on xcb under Xvfb.
 #pragma once

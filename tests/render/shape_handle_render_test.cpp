@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Box handles dragged for real (Xvfb, Mesa): mouse events on the GL widget go through the
 // interactor to vtkBoxWidget2, the obstacle's face follows as one undo step, the handle snaps to
 // the model on release, a value model::validate refuses is not applied and its reason is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One animation frame drawn for real (Xvfb, Mesa): after seeking the timeline, the platform is
 // drawn at the trajectory's pose, the bases at the mode's r (not the cell's), the cables between
 // them in their tension colours; switching mode moves the bases; the 3D view's screenshot export

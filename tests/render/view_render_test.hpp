@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A CellView on its own document under Xvfb, and mouse events sent to its GL widget as a user
 // makes them: the base of the render tests that drive the view (bridge drags, box handles).
 #pragma once

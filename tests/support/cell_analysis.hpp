@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The compute objects a reconfiguration analysis needs, built from one cell (tests, benchmarks).
 #pragma once
 

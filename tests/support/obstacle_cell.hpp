@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The paper cell with one obstacle of each shape (a box, a cylinder and a mesh), so that every
 // kind of element the designer edits is present.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The designer's trajectory analysis of the paper cell, for widget and render tests. The whole
 // report takes seconds in unoptimised builds, so each test program computes it once.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The paper's example cell (docs/paper-cell.md) built in C++, so compute tests do
 // not depend on the file loader. resources/cells/paper-2014.json must describe the same cell
 // (tests/model checks that they are equal).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The main window on the paper cell, shown and exposed, that discards unsaved changes when
 // closed: where the widget and render tests of the whole window start.
 #pragma once

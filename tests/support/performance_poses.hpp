@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Every discretised pose of a cell's performance set, positions x orientations (paper cell:
 // 18 x 8 = 144), in x, y, z, θy, θz loop order; θx stays 0 as in the paper. Shared by the
 // interference tests and benchmarks.

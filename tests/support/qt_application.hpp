@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One QApplication per Qt test program, made before the first test and destroyed after the
 // last (gtest_main provides main()). Settings and autosaves go to Qt's test locations.
 // Each test program registers one environment (widgets: qt_test_app.hpp, render: render_app.hpp).

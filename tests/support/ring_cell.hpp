@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A cell whose bounds follow in closed form: 8 cables from exit points on a horizontal ring of
 // radius ρ (one base per radial bridge, all driven by one parameter r = ρ) at height H down to
 // anchors on a small ring of radius a, twisted by ±δ so that W has full rank. Every cable has

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Runs a program and captures its standard output, standard error and exit status, for tests
 // of the command line. POSIX only (posix_spawn + poll, so neither pipe can fill up and block).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A fresh folder for one test, named after the test and the process, removed afterwards even
 // where the test made parts of it read-only.
 #pragma once

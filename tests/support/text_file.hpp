@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A whole file as text, for tests that compare what was written ("" when it cannot be read).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The event loop while the paper cell's trajectory analysis is applied to the main window (the
 // results panel, the timeline and the five plots fill, the view draws r_opt): the longest gap
 // between the ticks of a 5 ms timer is printed (docs/performance.md, "Designer: the event loop

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Autosave and recovery never lose an edit: an autosave loads from where it is, belongs to the
 // window that wrote it until that window's process dies (a zombie counts as dead), and is deleted
 // only once its content is saved or taken over by a window that autosaves it again. A cell file

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A designer process that opens a cell file, edits it, autosaves and dies without cleaning up,
 // as a crash would. autosave_test.cpp runs it and recovers what it left.
 // Arguments: organisation name, application name (the test program's, so that both use the same

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Dragging a base along its bridge or a crane along its rails, without OpenGL: which parameter
 // a press drives and within which limits, the mapping of a screen displacement to a change of r,
 // a whole drag as one undo step that undo reverts, and the tensions following the drag.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What the scene draws, without OpenGL (a renderer needs no window until it renders): cables as
 // their catenary curves when that model is selected, and the cables and obstacles that
 // interfere at the pose shown in red with their contact points.

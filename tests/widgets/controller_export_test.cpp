@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // File → Export in the designer: refused without an analysis or with a stale one (the folder
 // left as it was), and the package of a current analysis written and read back.
 #include "qt_test_app.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The document: edits through commands, undo/redo, drags merged into one step, refused values,
 // open/save/modified tracking, stale results.
 #include "qt_test_app.hpp"

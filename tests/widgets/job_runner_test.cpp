@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The job runner: progress arrives on the GUI thread, cancel stops the job through its stop
 // token, a finished job goes stale after an edit, exceptions become errors.
 #include "qt_test_app.hpp"

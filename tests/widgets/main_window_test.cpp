@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Without OpenGL (QT_QPA_PLATFORM=offscreen) the 3D view shows a message in its place and the
 // rest of the designer works: tree, property editor, pose panel, tension chart, title, saving.
 #include "qt_test_app.hpp"

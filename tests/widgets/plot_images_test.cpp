@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The report's SVG plots rasterised by Qt's SVG renderer (what `cablecell report --out` writes
 // as PNG in designer builds): the right size, a white page with black text and axes, and the
 // first series' colour drawn, not a black box where the SVG clips the curves.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The tree and the property editor edit the model; refused values are not applied.
 #include "qt_test_app.hpp"
 

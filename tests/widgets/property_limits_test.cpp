@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The property editor offers every field of the model's field table with the table's label,
 // unit, pointer and limits, shows those limits, and takes exactly the values they admit.
 #include "qt_test_app.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The QApplication of a widget test program (offscreen platform, set by CMake).
 #pragma once
 

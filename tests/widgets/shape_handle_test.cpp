@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Box handles for the building, the workspace box and the obstacles, without OpenGL: which box
 // an element shows, a representation's corners turned into the model's fields, the clamps that
 // keep an edit valid, a refusal of model::validate that leaves the cell as it was, one undo step

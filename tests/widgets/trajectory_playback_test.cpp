@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Trajectory analysis in the designer (the analysis itself: tests/analysis/trajectory_study_test.cpp):
 // playback at a given time in each mode, the view following playback without editing the cell,
 // results going stale after an edit, and a cancelled job leaving the document as it was.

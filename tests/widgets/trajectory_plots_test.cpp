@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The trajectory plots on the paper cell: the expected series with the expected ranges, the
 // cursor following playback, a click seeking, and PNG / SVG exports.
 #include "qt_test_app.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The animation clock of a computed trajectory: play, pause, step, seek, loop and speed, and the
 // mode shown (r_min, r_opt, online). It only reads the analysis (frame_at), so playback costs an
 // interpolation per frame. The time shown is view state, not an edit of the cell.

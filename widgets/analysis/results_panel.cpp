@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/analysis/results_panel.hpp"
 
 #include "cablecell/analysis/report.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The results of the trajectory analysis as a table: bounds r_min, r_max, the offline optimum
 // r_opt and the trajectory's own optimum per parameter, the energies at r_min, at r_opt, at the
 // trajectory's own optimum and with online reconfiguration, the saving rates and the time of each

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/analysis/timeline_panel.hpp"
 
 #include "widgets/document/cell_document.hpp"

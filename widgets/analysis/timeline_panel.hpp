@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The timeline of the computed trajectory: play/pause, step, a scrub slider (one position per
 // sample), loop, speed x0.1 to x10, the mode shown (r_min, r_opt, online) and the current time,
 // pose, r, tensions and energy. It drives a Playback; the view follows the Playback.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The designer's side of a trajectory analysis (analysis::TrajectoryAnalysis, computed in a job):
 // where the document keeps it, and the words and colours the view and the tension chart show
 // for a playback frame.

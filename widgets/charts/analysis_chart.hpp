@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One Qt Charts plot of the trajectory analysis: value axes, a vertical cursor at the playback
 // time (plots on the trajectory's clock), click or drag in the plot area to seek, and export to
 // PNG and SVG (written atomically).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SVG plots to PNG with Qt's SVG renderer, for the command line of a designer build.
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Per-cable tension bars at the shown pose, with the cable limits as the axis range.
 // Grey bars: not computed; red title: infeasible.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The trajectory analysis plotted (Qt Charts), one tab each: cable tensions against time with
 // the τ_min..τ_max band (the mode played), r(t) of online reconfiguration with the bounds, the
 // cumulative energy of the three modes, their instantaneous power, and the sum of tensions at

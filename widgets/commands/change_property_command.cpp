@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/commands/change_property_command.hpp"
 
 #include "widgets/document/cell_document.hpp"

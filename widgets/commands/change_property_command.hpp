@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Sets one property of one element (Tiled's ChangeValue shape): a drag pushes one command per
 // step with the same drag id, and they merge into one undo step; a drag that ends where it
 // started leaves nothing on the stack.

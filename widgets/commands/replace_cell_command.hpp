@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A structural edit kept as the whole cell before and after: adding or removing an element,
 // or a handle drag that moves several fields at once. Cells are small (kilobytes), so storing
 // both is simpler and safer than an inverse operation per kind of edit.

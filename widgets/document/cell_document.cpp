@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/document/cell_document.hpp"
 
 #include "cablecell/model/cell_io.hpp"

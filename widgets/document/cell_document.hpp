@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The open cell: the model, its file, its undo history and the view state that is not saved
 // (the platform pose shown). Every edit goes through a command on the undo stack; views react
 // to the change signals, never to the commands themselves.

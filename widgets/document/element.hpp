@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Which part of the cell a tree item, a 3D object or a property editor refers to.
 #pragma once
 

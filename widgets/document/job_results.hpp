@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What the designer's jobs found, each kept with the document revision of the cell it was
 // computed from: an edit after it makes the result stale, and the views then say so.
 #pragma once

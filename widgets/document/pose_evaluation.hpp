@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Cable tensions at the pose shown and the current r, for the 3D view and the tension chart:
 // analysis::evaluate_pose with its defaults (static equilibrium with the performance set's
 // angular velocity and external wrench, the cell's cable model), in the words the view shows.

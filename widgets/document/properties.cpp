@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/document/properties.hpp"
 
 #include "cablecell/model/field_table.hpp"

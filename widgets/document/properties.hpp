@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The editable properties of each kind of cell element: label, unit, limits and pointer from
 // the model's field table (model/field_table.hpp), and the field of model::Cell behind them. The
 // property editor, the undo commands and the tests all go through these functions, so a value is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/export/controller_export.hpp"
 
 #include "widgets/analysis/trajectory_analysis.hpp"

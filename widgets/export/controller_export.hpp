@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // File → Export: the controller package (docs/export-format.md) of the document's trajectory
 // analysis. The export itself is a plain function of the document so that the main window runs
 // it off the GUI thread and tests call it directly; the dialog only gathers the choices.

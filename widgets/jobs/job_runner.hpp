@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Runs long computations off the GUI thread (QtConcurrent::run with a QPromise) and reports
 // their progress, stage, result or error back on the GUI thread. A job is any function
 // (ProgressSink&, std::stop_token) -> result, the shape of every long compute call; cancel

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/jobs/jobs_panel.hpp"
 
 #include "widgets/jobs/job_runner.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One row per job: name, progress bar with its stage, state (stale when the cell changed after
 // it) and a cancel button while it runs.
 #pragma once

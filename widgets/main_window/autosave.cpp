@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/main_window/autosave.hpp"
 
 #include "cablecell/model/cell_io.hpp"

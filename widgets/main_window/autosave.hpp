@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A window's autosave: its unsaved cell, kept in the application data folder until the content is
 // safely elsewhere (saved by the user, or taken over by a window that autosaves it again).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/main_window/file_guard.hpp"
 
 #include "widgets/main_window/autosave.hpp"

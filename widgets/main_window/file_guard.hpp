@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Guards a cell file against a second writer: another designer window that has it open (a lock
 // keyed by the file's path in the autosave folder), or any program that changed it since this
 // window read or wrote it (a fingerprint of its content).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/main_window/main_window.hpp"
 
 #include "cablecell/analysis/jobs.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The designer's window: 3D view in the centre, cell tree on the left, property editor, pose
 // panel and tension chart on the right, jobs and log at the bottom. Docks are movable and
 // remembered (QSettings); File New/Open/Save/Save As/Recent/Examples; autosave and recovery.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/pose/pose_panel.hpp"
 
 #include "cablecell/model/units.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Sliders and fields for the platform pose shown (x, y, z, θx, θy, θz; view state, not saved)
 // and for the reconfiguration parameters r (saved as each parameter's value; a slider drag is
 // one undo step).

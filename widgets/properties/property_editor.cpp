@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/properties/property_editor.hpp"
 
 #include "cablecell/model/units.hpp"

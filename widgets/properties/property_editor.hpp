@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The properties of the selected element with their units. A typed value goes through
 // CellDocument::setProperty: refused values (limits, model::validate) are not applied, the
 // field returns to the current value and the reason is shown under the form.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The cell as a tree: building and obstacles, cranes with their bases and exit points,
 // parameters, platform and anchors, cable types, cables, performance set, trajectories.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/view/bridge_drag.hpp"
 
 #include "widgets/document/cell_document.hpp"

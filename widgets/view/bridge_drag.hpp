@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Direct manipulation of the reconfiguration: a base dragged along its bridge, or a crane along
 // its rails, in the 3D view. The drag edits the parameter r_k that drives the element (its
 // `initial`, the r shown) through the document, all moves of one drag under one drag id so the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/view/cell_view.hpp"
 
 #include "cablecell/compute/bounds.hpp"

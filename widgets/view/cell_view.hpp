@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The 3D view of the document: the VTK bridge when OpenGL works, a message in its place
 // otherwise (no context, e.g. QT_QPA_PLATFORM=offscreen), with everything else unaffected.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The cell as VTK actors: floor grid, translucent walls, bridges, bases with their exit
 // points, cables coloured by tension, the platform with its frame and anchors, obstacles and
 // the workspace box with its discretised positions. GUI thread only.

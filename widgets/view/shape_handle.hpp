@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Direct manipulation of the building, the workspace box (the performance set's position box)
 // and the obstacles: a box handle in the 3D view (vtkBoxWidget2) moves and resizes them. This
 // file is the part without OpenGL: which box a selected element shows, how the handle's eight

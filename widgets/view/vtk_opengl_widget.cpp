@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/view/vtk_opengl_widget.hpp"
 
 #include <QGuiApplication>

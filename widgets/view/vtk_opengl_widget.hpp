@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // VTK rendered inside a Qt6 QOpenGLWidget without VTK's Qt module (Debian builds that for
 // Qt5): a vtkGenericOpenGLRenderWindow drawing into the widget's framebuffer, mouse events
 // forwarded to a vtkGenericRenderWindowInteractor. See docs/qt6-vtk-bridge.md.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // What the tension distribution's files share: two-lane vectors, the input checks, the bound
 // lines of the polygon walk and the walk's results. Private to compute/src/tension/ (and the
 // tests that check these parts).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Gauss-Jordan elimination of the 8-cable W in vector lanes, shared by the solver's factor and
 // the one-wrench path of distribute_tensions().
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // W factored once per pose: W⁺, an orthonormal basis N of ker W, and for 8 cables the rows of N
 // for the walk's bound lines.
 #include "elimination.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The polygon hint: remembering the edge cycles of the last polygons at a pose, and the warm
 // start of one 8-cable wrench from them.
 #include "hint.hpp"

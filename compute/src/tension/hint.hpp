@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The polygon hint's state (PolygonHint holds it as bytes) and what reads and changes it.
 #pragma once
 

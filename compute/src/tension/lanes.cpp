@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Many wrenches at one 8-cable pose, four at a time: each lane of a vector does the warm start's
 // arithmetic for its wrench, so one vector operation proves a remembered cycle for four. The
 // kernels are built for AVX2 and for the x86-64 baseline.

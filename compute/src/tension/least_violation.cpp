@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The m = n + 2 distribution without a hint: the centroid of the walk's polygon and, when the
 // polygon is empty, the least violation (the smallest widening of the limits, by the simplex
 // method, confirmed or found by bisection).

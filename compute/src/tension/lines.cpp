@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The bound lines of the m = n + 2 polygon in angular order (built once per pose) and the edge
 // walk that intersects them for each wrench, with the clipping that cross-checks it.
 #include "common.hpp"

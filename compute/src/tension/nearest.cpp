@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The general method for any m >= 6: the feasible τ nearest to the middle of the limits (a dual
 // active-set QP), and the least uniform widening of the limits when there is none.
 #include "common.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // distribute_tensions(): one wrench at a time, with an 8-cable path of its own that keeps
 // nothing for other wrenches.
 #include "elimination.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The solver's paths for 8 cables that more than one file takes: the warm start of one wrench,
 // the walk after it, the vector lanes of many wrenches, and the two factorisations.
 #pragma once

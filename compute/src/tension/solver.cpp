@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // TensionSolver: W factored once per pose, then solved for many wrenches; the entry points pick
 // the warm start, the walk, the vector lanes or the general method.
 #include "common.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A controller package (docs/export-format.md): what a winch and base controller needs to play a
 // computed trajectory, written atomically into one folder:
 //   config.json     the configuration: exit points (world frame, and how they move with r),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // One field of a CSV file as RFC 4180 writes it: as is, or in double quotes (inner quotes
 // doubled) when it holds a comma, a quote or a line break. Ids are restricted to letters, digits,
 // '.', '_' and '-' by validation, so headers need no quotes today; this keeps a header one column

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The jobs a user runs on a workcell, the same for the command line and the designer. Each
 // reports progress to a sink, stops when its stop token asks and returns its result by value.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The tensions of one configuration at one pose, the same for `cablecell tensions` and the
 // designer's view: the motion defaults to static equilibrium with the performance set's angular
 // velocity and external wrench (the cell's values), and the cable model to the cell's; each can

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The writers of a trajectory study: report.json (numbers, times, and the paper's numbers beside
 // ours for comparison), samples.csv (one row per trajectory sample) and SVG figures, gathered in
 // one report folder written as a whole.

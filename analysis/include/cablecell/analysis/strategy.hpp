@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The three ways of driving one trajectory that the method compares: the configuration fixed at
 // r_min, fixed at the offline optimum r_opt, or changed at every sample (online reconfiguration).
 #pragma once

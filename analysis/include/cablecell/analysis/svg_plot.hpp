@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A small SVG line-plot writer for reports: axes with "nice" ticks, labels, a legend, several
 // series per panel and several panels stacked in one figure. Plain C++, no plotting library,
 // so the command line can draw its figures without Qt or a display.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A trajectory study with what playing it back needs beside it: the cable limits, the cumulative
 // energy of each strategy, and the sum of tensions at every boundary pose of the performance set
 // for r_min and r_opt. Computed once in a job; playback and plots only read it, so nothing is

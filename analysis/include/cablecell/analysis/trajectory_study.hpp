@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A trajectory studied end to end (the method of Nguyen et al. 2014, V.A-V.B): bounds B_r, the
 // offline optimum r_opt, the trajectory sampled, the energy with the configuration fixed at r_min
 // and at r_opt, the trajectory's own offline optimum (the fixed r in B_r of least energy along

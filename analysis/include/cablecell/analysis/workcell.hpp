@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A cell made ready for analysis, once, for every job the command line and the designer run: the
 // cell, its folder (relative obstacle mesh paths resolve there), the cell geometry, the
 // interference checker, the feasibility evaluator over the discretised performance set, and the

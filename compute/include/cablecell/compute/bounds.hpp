@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Bounds on the reconfiguration parameters (paper eq. 8 and section VI): the box
 // B_r = [r_min, r_max] inside which every configuration is feasible over the performance set.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Cable models (docs/method.md, "Cable models"):
 // - straight massless (the paper's model): the chord carries τ; length = chord;
 // - hefty (simplified, Gouttefarde et al. ICRA 2012, Nguyen et al. IROS 2013): the chord carries

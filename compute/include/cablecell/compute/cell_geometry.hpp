@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A cell flattened for computation: per-cable data in arrays, exit points as affine functions
 // of the reconfiguration parameters. Built once from a validated model::Cell.
 #pragma once

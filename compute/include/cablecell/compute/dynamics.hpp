@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Platform dynamics (paper eq. 3-6): the wrench the cables must apply, W·τ = f.
 #pragma once
 

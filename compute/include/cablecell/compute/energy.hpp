@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Energy along a trajectory (paper eq. 18-19): E_on(s) = Σ_i τ_i(s) · Δl_i(s), counted in the
 // chosen mode, for a fixed configuration or for configurations that change per sample.
 #pragma once

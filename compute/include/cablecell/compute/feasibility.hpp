@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Feasibility of one configuration r over the whole discretised performance set: every case
 // wrench-feasible with the chosen cable model, every pose interference-free (paper IV.C.1).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Geometric constraints at one pose: cable-cable, cable-platform, cable-obstacle,
 // platform-obstacle, and the platform inside the building. Cables are straight chords with
 // their diameters (capsules). Closed-form tests for segments and boxes, FCL for meshes and

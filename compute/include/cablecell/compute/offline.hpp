@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Offline reconfiguration (paper IV.D.1, eq. 11-12, 17): the configuration in B_r that is best
 // for the sum of cable tensions over the boundary poses, by the global criterion method.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Online reconfiguration (paper IV.D.2, eq. 13-16): along a trajectory, at every sample choose r
 // in [r(s-1) - Δr, r(s-1) + Δr] ∩ B_r that minimises E_on(s), with a few optimiser iterations.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The discretised performance set (paper IV.B, V): every combination of the sampled positions,
 // orientations, linear and angular accelerations. Interference depends on the poses only.
 #pragma once

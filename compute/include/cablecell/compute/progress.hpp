@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Long computations report progress through a sink and stop when their stop token asks.
 // Sinks may be called from worker threads: implementations must be thread-safe.
 #pragma once

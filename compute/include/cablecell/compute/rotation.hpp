@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Orientation conventions: R = Rz(θz)·Ry(θy)·Rx(θx) (docs/paper-cell.md, "Rotation").
 #pragma once
 

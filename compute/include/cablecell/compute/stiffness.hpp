@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The platform's stiffness at a pose (docs/method.md, "Stiffness"): how the wrench the cables
 // apply to the platform changes when the platform moves a little, the winches holding every
 // cable's unstrained length L0 fixed.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tension distribution: tensions τ with W τ = f and τ_min <= τ <= τ_max.
 // All solutions of W τ = f are τ = τ_p + N λ (τ_p the minimum-norm solution, N an orthonormal
 // basis of ker W). For m = n + 2 cables (the paper's 8 cables, 6 DOF) the feasible set is a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Trajectories through via points with the smoothed trapezoidal velocity profile
 // (Khalil & Dombre): one scalar profile per segment drives all six coordinates, so they start
 // and end together; the slowest coordinate sets the segment time.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Whether a sampled trajectory stays where the analysis holds: inside the performance set (the
 // poses the bounds were certified for) and, for the platform's shape, inside the building and
 // clear of the obstacles. A trajectory that does not is reported with its first bad sample.

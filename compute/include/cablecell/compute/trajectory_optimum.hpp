@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The offline optimum for a given trajectory (the application the paper's conclusion names for
 // its offline method): the one configuration r in a box [lower, upper], fixed for the whole
 // trajectory, that minimises a criterion over the trajectory's samples, every sample

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fixed-capacity Eigen types for the hot paths: a cell has at most kMaxCables cables, so these
 // live on the stack and the tension distribution allocates nothing.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The wrench matrix W (paper eq. 1): column i is [u_i ; (R b_i) × u_i].
 #pragma once
 

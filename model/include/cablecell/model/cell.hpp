@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The description of one working cell of a reconfigurable suspended cable robot.
 // Plain data, SI units, z up, angles in radians (the file format stores degrees).
 // No Qt, no VTK: everything above this layer reads and edits these structs.

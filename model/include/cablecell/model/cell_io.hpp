@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Reading, validating and writing cell files (JSON, "format": "cablecell", "version": 1).
 // Angles are degrees in the file and radians in memory; everything else is SI in both.
 #pragma once

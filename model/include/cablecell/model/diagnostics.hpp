@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Problems found in user input: each names where (a JSON pointer), what was found and what
 // was expected, so a message can always point at the field to fix.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Where the moving parts of a cell are for a reconfiguration vector r: a parameter's drive sets
 // a base's s along its bridge or a crane's p along its rails (coordinate = origin + direction·r);
 // a part no parameter drives stays at its fixed value. The computation, the 3D view and the

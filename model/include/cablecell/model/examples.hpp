@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The example cells embedded in the binary (sources in resources/cells/).
 #pragma once
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Every field of a cell the designer edits: its key, label, unit, limits and JSON pointer. The
 // property editor offers and checks values by this table and validation enforces its limits, so
 // a value the editor takes is one the file may hold, and the other way round.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Reading input files and replacing output files without losing anything: inputs are read only
 // when they are regular files of bounded size (never a FIFO that blocks or a device that never
 // ends), and a writer replaces only a regular file the user may write, or a folder that holds

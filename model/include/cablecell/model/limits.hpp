@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The most cables and reconfiguration parameters a cell may have: validation refuses more, and
 // the compute library sizes its fixed-capacity vectors by them (compute/types.hpp).
 #pragma once

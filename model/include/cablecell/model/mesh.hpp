@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Triangle meshes for obstacles and platform collision shapes, read from STL (ASCII or binary)
 // and Wavefront OBJ files. Coordinates are taken as written (metres in the cell's frame before
 // the MeshShape placement is applied).

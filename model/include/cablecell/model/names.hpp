@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The names of the model's enumerations as the file format, the command line and the designer
 // write them: one table per enumeration, read both ways, so a name cannot be spelt twice.
 #pragma once

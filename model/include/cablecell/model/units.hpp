@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Degrees in files and on screen, radians inside. Everyone converts with these two functions so
 // that an angle typed or read in degrees becomes the same radian value everywhere (and a cell
 // saved after loading gives back the same bits).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Semantic checks of a cell that is well-formed JSON-wise: physical values, references, ids,
 // geometry. Used by the loader and by editors before they apply a change.
 #pragma once
