@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 cmake_minimum_required(VERSION 3.25)
 # C is enabled because Debian's VTK config needs MPI::MPI_C (see docs/building.md, "CMake").
 project(Cablecell VERSION 0.1.0 DESCRIPTION "Workcell designer for reconfigurable suspended cable robots"
@@ -24,6 +25,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 set(CMAKE_INSTALL_DOCDIR "share/doc/cablecell" CACHE PATH "Documentation root")
 include(GNUInstallDirs)
 include(CablecellWarnings)
+include(CablecellHardening)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(NLopt REQUIRED)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Install layout (GNUInstallDirs) and the Debian package (CPack, dependencies from shlibdeps).
 install(FILES ${PROJECT_SOURCE_DIR}/packaging/linux/cablecell.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/cablecell.svg
@@ -20,13 +21,31 @@ add_custom_command(OUTPUT ${CABLECELL_MANPAGE}
           bash ${PROJECT_SOURCE_DIR}/packaging/make-manpage.sh $<TARGET_FILE:cablecell> ${CABLECELL_MANPAGE}
   DEPENDS cablecell ${PROJECT_SOURCE_DIR}/packaging/make-manpage.sh
   COMMENT "Writing the cablecell(1) man page from --help" VERBATIM)
-add_custom_target(manpage ALL DEPENDS ${CABLECELL_MANPAGE})
-install(FILES ${CABLECELL_MANPAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+# Debian installs man pages and its changelog compressed, without timestamps (gzip -n).
+add_custom_command(OUTPUT ${CABLECELL_MANPAGE}.gz
+  COMMAND gzip -9nc ${CABLECELL_MANPAGE} > ${CABLECELL_MANPAGE}.gz
+  DEPENDS ${CABLECELL_MANPAGE} VERBATIM)
+set(CABLECELL_CHANGELOG ${PROJECT_BINARY_DIR}/changelog.Debian.gz)
+add_custom_command(OUTPUT ${CABLECELL_CHANGELOG}
+  COMMAND gzip -9nc ${PROJECT_SOURCE_DIR}/packaging/linux/changelog > ${CABLECELL_CHANGELOG}
+  DEPENDS ${PROJECT_SOURCE_DIR}/packaging/linux/changelog VERBATIM)
+add_custom_target(manpage ALL DEPENDS ${CABLECELL_MANPAGE}.gz ${CABLECELL_CHANGELOG})
+install(FILES ${CABLECELL_MANPAGE}.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${CABLECELL_CHANGELOG} DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 set(CPACK_PACKAGE_NAME "cablecell")
 set(CPACK_PACKAGE_VENDOR "Cablecell developers")
 set(CPACK_PACKAGE_CONTACT "Cablecell developers <cablecell@example.invalid>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "${PROJECT_DESCRIPTION}
+Cablecell designs workcells for large suspended cable-driven parallel robots
+whose cable exit points ride in pairs on mobile bases along two overhead
+bridge cranes. It computes the bounds on the reconfiguration parameters over a
+discretised performance set (wrench feasibility and cable interference), the
+offline optimum, online reconfiguration along a trajectory and the energy of
+each, and exports controller packages. It has a Qt designer with a 3D view and
+a command line, cablecell, for scripts.")
+set(CPACK_STRIP_FILES ON)
 set(CPACK_GENERATOR "DEB")
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)

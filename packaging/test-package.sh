@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Builds the .deb from a configured build folder, unpacks it into a temporary root and runs the
 # installed program there: --version, and the paper report on the installed example cell.
 # Usage: test-package.sh BUILD_DIR
@@ -14,7 +15,7 @@ dpkg-deb -x "$deb" "$root"
 bin="$root/usr/bin/cablecell"
 test -x "$bin"
 for f in usr/share/applications/cablecell.desktop usr/share/icons/hicolor/scalable/apps/cablecell.svg \
-         usr/share/mime/packages/cablecell.xml usr/share/man/man1/cablecell.1 \
+         usr/share/mime/packages/cablecell.xml usr/share/man/man1/cablecell.1.gz \
          usr/share/cablecell/cells/paper-2014.json usr/share/doc/cablecell/copyright \
          usr/share/doc/cablecell/user-guide.md; do
   test -s "$root/$f" || { echo "test-package: $f missing from the package" >&2; exit 1; }
@@ -24,6 +25,8 @@ for image in $(grep -oh 'images/[A-Za-z0-9_.-]*' "$root"/usr/share/doc/cablecell
   test -s "$root/usr/share/doc/cablecell/$image" || { echo "test-package: docs link to $image, which is not installed" >&2; exit 1; }
 done
 grep -q "GPL-3.0-or-later" "$root/usr/share/doc/cablecell/copyright"
+# Debian's policy checks: no error and no warning.
+lintian --fail-on error,warning "$deb"
 "$bin" --version
 "$bin" validate "$root/usr/share/cablecell/cells/paper-2014.json"
 "$bin" report "$root/usr/share/cablecell/cells/paper-2014.json" --out "$root/report" > "$root/report.txt"
