@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Optimised builds, which the Debian package is made from, take Debian's hardening flags from
 # dpkg-buildflags (fortified functions, stack protector, read-only relocations, immediate
 # binding), as Debian's own packages do. Optimisation and debug flags stay the build type's.
