@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cablecell/analysis/jobs.hpp"
 
+#include "trajectory_lookup.hpp"
+
 #include "cablecell/analysis/pose_evaluation.hpp"
 #include "cablecell/compute/performance_set.hpp"
 #include "cablecell/compute/trajectory_check.hpp"
@@ -109,24 +111,10 @@ TrajectoryOptimumStudy find_trajectory_optimum(const Workcell& workcell, const s
                                                compute::ProgressSink& progress, std::stop_token stop) {
   TrajectoryOptimumStudy out;
   const model::Cell& cell = workcell.cell();
-  const model::Trajectory* trajectory = nullptr;
-  if (trajectory_id.empty()) {
-    if (cell.trajectories.empty()) {
-      out.message = "/trajectories: the cell has no trajectory";
-      out.bad_input = true;
-      return out;
-    }
-    trajectory = &cell.trajectories.front();
-  } else {
-    trajectory = cell.find_trajectory(trajectory_id);
-    if (trajectory == nullptr) {
-      std::string known;
-      for (const auto& t : cell.trajectories) known += (known.empty() ? "" : ", ") + t.id;
-      out.message = "trajectory id '" + trajectory_id +
-                    "': no such trajectory in the cell (it has: " + (known.empty() ? "none" : known) + ")";
-      out.bad_input = true;
-      return out;
-    }
+  const model::Trajectory* trajectory = find_study_trajectory(cell, trajectory_id, out.message);
+  if (trajectory == nullptr) {
+    out.bad_input = true;
+    return out;
   }
   out.trajectory_id = trajectory->id;
   const auto index = static_cast<std::size_t>(trajectory - cell.trajectories.data());

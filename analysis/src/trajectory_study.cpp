@@ -5,6 +5,7 @@
 
 #include "cablecell/compute/performance_set.hpp"
 #include "cablecell/compute/trajectory_check.hpp"
+#include "trajectory_lookup.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -68,20 +69,9 @@ TrajectoryStudy study_trajectory(const Workcell& workcell, const std::string& tr
     return study;
   };
 
-  const model::Trajectory* trajectory = nullptr;
-  if (trajectory_id.empty()) {
-    if (cell.trajectories.empty())
-      return finish(StudyStatus::BadInput, "the cell has no trajectory (/trajectories is empty)");
-    trajectory = &cell.trajectories.front();
-  } else {
-    trajectory = cell.find_trajectory(trajectory_id);
-    if (trajectory == nullptr) {
-      std::string known;
-      for (const auto& t : cell.trajectories) known += (known.empty() ? "" : ", ") + t.id;
-      return finish(StudyStatus::BadInput, "no trajectory '" + trajectory_id + "' in the cell (it has: " +
-                                               (known.empty() ? "none" : known) + ")");
-    }
-  }
+  std::string missing;
+  const model::Trajectory* trajectory = find_study_trajectory(cell, trajectory_id, missing);
+  if (trajectory == nullptr) return finish(StudyStatus::BadInput, std::move(missing));
   study.trajectory_id = trajectory->id;
 
   // The trajectory first: a bad one is bad input, found before minutes of bound search.

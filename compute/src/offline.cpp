@@ -2,6 +2,7 @@
 #include "cablecell/compute/offline.hpp"
 
 #include "cablecell/compute/feasibility.hpp"
+#include "nlopt_result.hpp"
 #include "parallel_for.hpp"
 
 #include <nlopt.hpp>
@@ -64,7 +65,7 @@ class BoxMinimiser {
     double value = 0;
     try {
       const nlopt::result r = opt.optimize(x, value);
-      best_.status = result_name(r);
+      best_.status = nlopt_result_name(r);
     } catch (const nlopt::roundoff_limited&) {
       best_.status = "roundoff-limited";
     } catch (const nlopt::forced_stop&) {
@@ -78,25 +79,6 @@ class BoxMinimiser {
 
  private:
   static std::vector<double> to_std(const ParameterVector& v) { return {v.data(), v.data() + v.size()}; }
-
-  static std::string result_name(nlopt::result r) {
-    switch (r) {
-      case nlopt::SUCCESS:
-        return "success";
-      case nlopt::STOPVAL_REACHED:
-        return "stopval-reached";
-      case nlopt::FTOL_REACHED:
-        return "ftol-reached";
-      case nlopt::XTOL_REACHED:
-        return "xtol-reached";
-      case nlopt::MAXEVAL_REACHED:
-        return "maxeval-reached";
-      case nlopt::MAXTIME_REACHED:
-        return "maxtime-reached";
-      default:
-        return "nlopt-" + std::to_string(static_cast<int>(r));
-    }
-  }
 
   double evaluate(const ParameterVector& x) {
     ++best_.evaluations;

@@ -2,6 +2,7 @@
 #include "cablecell/compute/trajectory_optimum.hpp"
 
 #include "cablecell/compute/feasibility.hpp"
+#include "nlopt_result.hpp"
 #include "parallel_for.hpp"
 
 #include <nlopt.hpp>
@@ -94,25 +95,6 @@ std::string format_r(const ParameterVector& r) {
   return s.str();
 }
 
-std::string result_name(nlopt::result r) {
-  switch (r) {
-    case nlopt::SUCCESS:
-      return "success";
-    case nlopt::STOPVAL_REACHED:
-      return "stopval-reached";
-    case nlopt::FTOL_REACHED:
-      return "ftol-reached";
-    case nlopt::XTOL_REACHED:
-      return "xtol-reached";
-    case nlopt::MAXEVAL_REACHED:
-      return "maxeval-reached";
-    case nlopt::MAXTIME_REACHED:
-      return "maxtime-reached";
-    default:
-      return "nlopt-" + std::to_string(static_cast<int>(r));
-  }
-}
-
 // One evaluated configuration.
 struct Point {
   ParameterVector r;
@@ -190,7 +172,7 @@ class ConstrainedRun {
     double value = 0;
     Outcome out;
     try {
-      out.status = result_name(opt.optimize(x, value));
+      out.status = nlopt_result_name(opt.optimize(x, value));
     } catch (const nlopt::roundoff_limited&) {
       out.status = "roundoff-limited";
     } catch (const nlopt::forced_stop&) {

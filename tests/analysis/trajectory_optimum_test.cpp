@@ -118,7 +118,7 @@ TEST(TrajectoryOptimum, AnUnknownTrajectoryIsNamed) {
   const TrajectoryOptimumStudy s = find_trajectory_optimum(
       paper_workcell(), "nowhere", paper_workcell().options(), TrajectoryCriterion::Energy, progress);
   EXPECT_FALSE(s.ok);
-  EXPECT_NE(s.message.find("trajectory id 'nowhere'"), std::string::npos) << s.message;
+  EXPECT_NE(s.message.find("no trajectory 'nowhere'"), std::string::npos) << s.message;
   EXPECT_NE(s.message.find("paper-trajectory"), std::string::npos) << s.message;
   EXPECT_TRUE(s.bounds.lower.size() == 0);  // refused before the bound search
 }

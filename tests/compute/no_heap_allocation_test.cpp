@@ -2,6 +2,7 @@
 // The tension distribution's hot paths allocate nothing: this executable replaces the global
 // operator new and counts the calls made while a path runs. One executable of its own, so the
 // replacement touches no other test.
+#include "allocation_counter.hpp"
 #include "cablecell/compute/cable_models.hpp"
 #include "cablecell/compute/cell_geometry.hpp"
 #include "cablecell/compute/dynamics.hpp"
@@ -19,45 +20,11 @@
 #include <new>
 
 namespace {
-thread_local bool counting = false;
-thread_local long allocations = 0;
-
-void* allocate(std::size_t size) {
-  if (counting) ++allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-}  // namespace
-
-void* operator new(std::size_t size) { return allocate(size); }
-void* operator new[](std::size_t size) { return allocate(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  if (counting) ++allocations;
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  if (counting) ++allocations;
-  return std::malloc(size == 0 ? 1 : size);
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-
-namespace {
 
 using namespace cablecell;
 using namespace cablecell::compute;
 
-// Counts the allocations made by `body`.
-template <typename Body>
-long allocations_in(Body&& body) {
-  allocations = 0;
-  counting = true;
-  body();
-  counting = false;
-  return allocations;
-}
+using cablecell::testing::allocations_in;
 
 TEST(NoHeapAllocation, CountingSeesAnAllocation) {
   // The counter works: a vector that grows allocates.

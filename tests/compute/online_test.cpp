@@ -5,6 +5,7 @@
 #include "cablecell/compute/feasibility.hpp"
 #include "cablecell/compute/interference.hpp"
 #include "paper_cell.hpp"
+#include "turning_move.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,17 +19,7 @@ class Online : public ::testing::Test {
  protected:
   Online() : cell_(testing::paper_cell()), geometry_(cell_) {}
 
-  // A 3 m move with a turn, inside the paper's performance set, on the smoothed trapezoid.
-  SampledTrajectory move() const {
-    model::Trajectory t = cell_.trajectories.front();
-    model::ViaPoint a, b;
-    a << -2.0, 0.0, 0.5, 0.0, 0.0, 0.0;
-    b << 1.0, -2.0, 1.5, 0.0, testing::deg(-5), testing::deg(30);
-    t.via_points = {a, b};
-    auto sampled = sample_trajectory(t);
-    EXPECT_TRUE(sampled.ok());
-    return *sampled.value;
-  }
+  SampledTrajectory move() const { return testing::turning_move(cell_); }
 
   OnlineOptions options() const {
     OnlineOptions o;

@@ -6,9 +6,8 @@
 // change compared with -K δx (central differences). Also a cell where K has closed-form entries,
 // the symmetry of K at static equilibrium, the indices against the loaded equilibrium, and no
 // heap allocation on the hot path.
-// This executable replaces the global operator new to count allocations (as
-// no_heap_allocation_test.cpp does), so the replacement touches no other test.
 #include "cablecell/compute/stiffness.hpp"
+#include "allocation_counter.hpp"
 #include "cablecell/compute/feasibility.hpp"
 #include "cablecell/compute/rotation.hpp"
 #include "cablecell/model/names.hpp"
@@ -26,32 +25,6 @@
 #include <new>
 #include <stdexcept>
 #include <vector>
-
-namespace {
-thread_local bool counting = false;
-thread_local long allocations = 0;
-
-void* allocate(std::size_t size) {
-  if (counting) ++allocations;
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-}  // namespace
-
-void* operator new(std::size_t size) { return allocate(size); }
-void* operator new[](std::size_t size) { return allocate(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  if (counting) ++allocations;
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  if (counting) ++allocations;
-  return std::malloc(size == 0 ? 1 : size);
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -495,12 +468,11 @@ TEST(Stiffness, HotPathAllocatesNothing) {
   for (const CableModel model : {CableModel::Straight, CableModel::Hefty, CableModel::Catenary}) {
     PlatformStiffness k;
     StiffnessIndices s;
-    allocations = 0;
-    counting = true;
-    k = platform_stiffness(g, chords, kPose, t, model);
-    s = stiffness_indices(k.matrix, lc);
-    counting = false;
-    EXPECT_EQ(allocations, 0) << to_string(model);
+    const long made = cablecell::testing::allocations_in([&] {
+      k = platform_stiffness(g, chords, kPose, t, model);
+      s = stiffness_indices(k.matrix, lc);
+    });
+    EXPECT_EQ(made, 0) << to_string(model);
     EXPECT_TRUE(s.stable);
     EXPECT_GT(s.min_eigenvalue, 0.0);
   }
