@@ -21,8 +21,6 @@ option(CABLECELL_TSAN "Build with ThreadSanitizer" OFF)
 option(CABLECELL_FUZZ "Build the libFuzzer targets (clang)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
-# The package's name, lower case, as Debian and the man page spell it (not PROJECT_NAME).
-set(CMAKE_INSTALL_DOCDIR "share/doc/cablecell" CACHE PATH "Documentation root")
 include(GNUInstallDirs)
 include(CablecellWarnings)
 include(CablecellHardening)

@@ -1,5 +1,8 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Install layout (GNUInstallDirs) and the Debian package (CPack, dependencies from shlibdeps).
+# The docs go under the package's name, lower case as Debian and the man page spell it (GNUInstallDirs
+# would use PROJECT_NAME).
+set(CABLECELL_INSTALL_DOCDIR ${CMAKE_INSTALL_DATAROOTDIR}/doc/cablecell)
 install(FILES ${PROJECT_SOURCE_DIR}/packaging/linux/cablecell.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
 install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/cablecell.svg
         DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
@@ -8,11 +11,11 @@ install(FILES ${PROJECT_SOURCE_DIR}/packaging/linux/cablecell-mime.xml DESTINATI
 file(GLOB CABLECELL_INSTALLED_CELLS ${PROJECT_SOURCE_DIR}/resources/cells/*.json)
 install(FILES ${CABLECELL_INSTALLED_CELLS} DESTINATION ${CMAKE_INSTALL_DATADIR}/cablecell/cells)
 file(GLOB CABLECELL_INSTALLED_DOCS ${PROJECT_SOURCE_DIR}/docs/*.md)
-install(FILES ${PROJECT_SOURCE_DIR}/README.md ${CABLECELL_INSTALLED_DOCS} DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/README.md ${CABLECELL_INSTALLED_DOCS} DESTINATION ${CABLECELL_INSTALL_DOCDIR})
 # The guide's pictures beside it, so that its links work where it is installed.
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/images DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/images DESTINATION ${CABLECELL_INSTALL_DOCDIR})
 # GPL-3.0-or-later (LICENSE), in the machine-readable form Debian packages carry.
-install(FILES ${PROJECT_SOURCE_DIR}/packaging/linux/copyright DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES ${PROJECT_SOURCE_DIR}/packaging/linux/copyright DESTINATION ${CABLECELL_INSTALL_DOCDIR})
 
 # The man page is generated from the program's --help, after the program is built.
 set(CABLECELL_MANPAGE ${PROJECT_BINARY_DIR}/cablecell.1)
@@ -25,20 +28,20 @@ add_custom_command(OUTPUT ${CABLECELL_MANPAGE}
 add_custom_command(OUTPUT ${CABLECELL_MANPAGE}.gz
   COMMAND gzip -9nc ${CABLECELL_MANPAGE} > ${CABLECELL_MANPAGE}.gz
   DEPENDS ${CABLECELL_MANPAGE} VERBATIM)
-set(CABLECELL_CHANGELOG ${PROJECT_BINARY_DIR}/changelog.Debian.gz)
+# A native package (no Debian revision in its version): changelog.gz.
+set(CABLECELL_CHANGELOG ${PROJECT_BINARY_DIR}/changelog.gz)
 add_custom_command(OUTPUT ${CABLECELL_CHANGELOG}
   COMMAND gzip -9nc ${PROJECT_SOURCE_DIR}/packaging/linux/changelog > ${CABLECELL_CHANGELOG}
   DEPENDS ${PROJECT_SOURCE_DIR}/packaging/linux/changelog VERBATIM)
 add_custom_target(manpage ALL DEPENDS ${CABLECELL_MANPAGE}.gz ${CABLECELL_CHANGELOG})
 install(FILES ${CABLECELL_MANPAGE}.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
-install(FILES ${CABLECELL_CHANGELOG} DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES ${CABLECELL_CHANGELOG} DESTINATION ${CABLECELL_INSTALL_DOCDIR})
 
 set(CPACK_PACKAGE_NAME "cablecell")
 set(CPACK_PACKAGE_VENDOR "Cablecell developers")
 set(CPACK_PACKAGE_CONTACT "Cablecell developers <cablecell@example.invalid>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
-set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "${PROJECT_DESCRIPTION}
-Cablecell designs workcells for large suspended cable-driven parallel robots
+set(CPACK_DEBIAN_PACKAGE_DESCRIPTION "Cablecell designs workcells for large suspended cable-driven parallel robots
 whose cable exit points ride in pairs on mobile bases along two overhead
 bridge cranes. It computes the bounds on the reconfiguration parameters over a
 discretised performance set (wrench feasibility and cable interference), the
