@@ -186,6 +186,13 @@ ParseOutcome parse_arguments(const Command& command, const std::vector<std::stri
       }
       const OptionSpec* spec = find_option(command, option);
       if (spec == nullptr) {
+        for (const auto& [old_name, new_name] : command.renamed_options) {
+          if (option == old_name) {
+            outcome.error = "option '" + option + "' is now '" + new_name + "' (one name per meaning: " +
+                            "--energy counts energy, --mode picks what `export` plays)";
+            return outcome;
+          }
+        }
         outcome.error = "unknown option '" + option + "'; see `cablecell " + command.name + " --help`";
         return outcome;
       }

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace cablecell::cli {
@@ -47,6 +48,8 @@ struct Command {
   int positional_min = 0;
   int positional_max = 0;
   std::function<int(const Arguments&, Context&)> run;
+  // Options this command knew by another name (old, new): refused with a hint to the new one.
+  std::vector<std::pair<std::string, std::string>> renamed_options;
 };
 
 // Every subcommand, in the order `--help` lists them.

@@ -194,8 +194,8 @@ int run_trajectory_optimum(const Arguments& args, Context& ctx, Run& run) {
     ctx.err << "cablecell offline: --criterion: '" << *text << "' is not energy or tensions\n";
     return kBadInput;
   }
-  // The energy mode as `report` reads it (--mode, default the cell's).
-  const auto read = analysis_options_from_arguments(args, cell, ctx, "offline", "--mode");
+  // The energy count as `report` reads it (--energy, default the cell's).
+  const auto read = analysis_options_from_arguments(args, cell, ctx, "offline", "--energy");
   if (!read) return kBadInput;
   analysis::AnalysisOptions options = options_of(*run.workcell, run.cable_model, args);
   options.mode = read->mode;
@@ -241,7 +241,7 @@ int run_offline(const Arguments& args, Context& ctx) {
   auto run = prepare(args, ctx, "offline");
   if (!run) return kBadInput;
   if (args.has("--trajectory")) return run_trajectory_optimum(args, ctx, *run);
-  for (const char* option : {"--criterion", "--mode"}) {
+  for (const char* option : {"--criterion", "--energy"}) {
     if (args.has(option)) {
       ctx.err << "cablecell offline: " << option
               << ": applies to the optimum along a trajectory; give --trajectory ID too\n";
@@ -345,13 +345,14 @@ Command make_offline_command() {
         options.push_back(
             {"--criterion", "energy|tensions",
              "with --trajectory: minimise the energy (default) or the sum of tensions over the samples"});
-        options.push_back({"--mode", "absolute|motoring|regenerative",
+        options.push_back({"--energy", "absolute|motoring|regenerative",
                            "with --trajectory: how energy is counted; default: the cell's"});
         return options;
       }(),
       0,
       1,
-      run_offline};
+      run_offline,
+      {{"--mode", "--energy"}}};
 }
 
 }  // namespace cablecell::cli

@@ -140,7 +140,7 @@ int run_report(const Arguments& args, Context& ctx) {
   const auto loaded = cell_from_arguments(args, ctx);
   if (!loaded || !has_parameters(*loaded, ctx, "report")) return kBadInput;
   const auto& cell = loaded->cell;
-  const auto options = analysis_options_from_arguments(args, cell, ctx, "report", "--mode");
+  const auto options = analysis_options_from_arguments(args, cell, ctx, "report", "--energy");
   if (!options) return kBadInput;
   const auto trajectory = trajectory_from_arguments(args, cell, ctx, "report");
   if (!trajectory) return kBadInput;
@@ -221,7 +221,7 @@ Command make_report_command() {
       "and as PNG in builds with the designer.",
       [] {
         std::vector<OptionSpec> options{example_option()};
-        for (auto& o : report_option_specs("--mode")) options.push_back(std::move(o));
+        for (auto& o : report_option_specs("--energy")) options.push_back(std::move(o));
         options.push_back(
             {"--out", "DIR",
              "write report.json, samples.csv and the plots (SVG; PNG too with the designer) into DIR"});
@@ -231,7 +231,8 @@ Command make_report_command() {
       }(),
       0,
       1,
-      run_report};
+      run_report,
+      {{"--mode", "--energy"}}};
 }
 
 }  // namespace cablecell::cli

@@ -252,7 +252,7 @@ TEST(BoundsAndOfflineCommands, PaperCellBoxIsCertifiedAndROptIsRMax) {
 TEST(OfflineCommand, TheTrajectoryOptimumIsAtMostRMinAndROpt) {
   for (const char* criterion : {"energy", "tensions"}) {
     const auto r = run_cablecell({"offline", "--example", "paper-2014", "--trajectory", "paper-trajectory",
-                                  "--criterion", criterion, "--mode", "motoring", "--json"});
+                                  "--criterion", criterion, "--energy", "motoring", "--json"});
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto j = parsed(r);
     EXPECT_TRUE(j["bounds"]["certified"].get<bool>());
@@ -287,9 +287,9 @@ TEST(OfflineCommand, BadTrajectoryOptionsAreNamed) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--criterion: 'sum' is not energy or tensions"), std::string::npos) << r.err;
   r = run_cablecell(
-      {"offline", "--example", "paper-2014", "--trajectory", "paper-trajectory", "--mode", "fast"});
+      {"offline", "--example", "paper-2014", "--trajectory", "paper-trajectory", "--energy", "fast"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--mode: 'fast'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--energy: 'fast'"), std::string::npos) << r.err;
   r = run_cablecell({"offline", "--example", "paper-2014", "--criterion", "energy"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--criterion: applies to the optimum along a trajectory"), std::string::npos) << r.err;

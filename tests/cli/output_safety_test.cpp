@@ -164,7 +164,7 @@ TEST_F(OutputSafety, AReportThatFailsPartWayLeavesThePreviousRunWhole) {
   small.rlim_cur = 200'000;  // energy.svg fits, parameters.svg does not
   ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
   const auto r =
-      run_cablecell({"report", cell_file().string(), "--mode", "motoring", "--out", folder.string()});
+      run_cablecell({"report", cell_file().string(), "--energy", "motoring", "--out", folder.string()});
   ::setrlimit(RLIMIT_FSIZE, &saved);
   std::signal(SIGXFSZ, old_handler);
   EXPECT_EQ(r.exit_code, 2) << r.err;
@@ -182,7 +182,7 @@ TEST_F(OutputSafety, AReportFolderIsReplacedAsAWhole) {
   const auto first = json::parse(read_text_file(folder / "report.json"));
   EXPECT_EQ(first["format"], "cablecell-report");
   EXPECT_EQ(first["energy_mode"], "absolute");
-  ASSERT_EQ(run_cablecell({"report", cell_file().string(), "--mode", "motoring", "--out", folder.string()})
+  ASSERT_EQ(run_cablecell({"report", cell_file().string(), "--energy", "motoring", "--out", folder.string()})
                 .exit_code,
             0);
   EXPECT_EQ(json::parse(read_text_file(folder / "report.json"))["energy_mode"], "motoring");

@@ -164,9 +164,13 @@ TEST_F(Report, BadInputExitsTwo) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("'nowhere'"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("paper-trajectory"), std::string::npos) << r.err;
-  r = run_cablecell({"report", "--example", "paper-2014", "--mode", "sideways"});
+  r = run_cablecell({"report", "--example", "paper-2014", "--energy", "sideways"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--mode: 'sideways'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--energy: 'sideways'"), std::string::npos) << r.err;
+  // The energy count was --mode in report; --mode now means only what export plays.
+  r = run_cablecell({"report", "--example", "paper-2014", "--mode", "motoring"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("option '--mode' is now '--energy'"), std::string::npos) << r.err;
   r = run_cablecell({"report", "--example", "paper-2014", "--iterations", "0"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--iterations: '0'"), std::string::npos) << r.err;
