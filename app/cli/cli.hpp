@@ -49,7 +49,7 @@ struct Command {
   int positional_max = 0;
   std::function<int(const Arguments&, Context&)> run;
   // Options this command knew by another name (old, new): refused with a hint to the new one.
-  std::vector<std::pair<std::string, std::string>> renamed_options;
+  std::vector<std::pair<std::string, std::string>> renamed_options = {};
 };
 
 // Every subcommand, in the order `--help` lists them.
