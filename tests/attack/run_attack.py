@@ -113,28 +113,23 @@ def leaves(value, pointer=""):
         yield pointer
 
 
-def set_at(doc, pointer, value):
+def parent_of(doc, pointer):
+    """The container that holds the value at `pointer`, and that value's key or index in it."""
     parts = pointer.split("/")[1:]
     node = doc
     for p in parts[:-1]:
         node = node[int(p)] if isinstance(node, list) else node[p]
-    last = parts[-1]
-    if isinstance(node, list):
-        node[int(last)] = value
-    else:
-        node[last] = value
+    return node, int(parts[-1]) if isinstance(node, list) else parts[-1]
+
+
+def set_at(doc, pointer, value):
+    node, key = parent_of(doc, pointer)
+    node[key] = value
 
 
 def delete_at(doc, pointer):
-    parts = pointer.split("/")[1:]
-    node = doc
-    for p in parts[:-1]:
-        node = node[int(p)] if isinstance(node, list) else node[p]
-    last = parts[-1]
-    if isinstance(node, list):
-        del node[int(last)]
-    else:
-        del node[last]
+    node, key = parent_of(doc, pointer)
+    del node[key]
 
 
 def digest(folder):
