@@ -149,10 +149,13 @@ TEST(TensionsCommand, StiffnessIndicesFollowFromTheMatrix) {
     v[static_cast<Eigen::Index>(i)] = s["softest_direction_scaled"][i].get<double>();
   EXPECT_NEAR(v.norm(), 1.0, 1e-12);
   EXPECT_NEAR(v.dot(symmetric * v), smallest, 1e-9 * std::abs(smallest));
-  for (const auto& cable : parsed(r)["cables"]) {
-    // E A0 / L0 of an 11-13 m cable, a little softer for its sag.
-    EXPECT_GT(cable["axial_stiffness_N_per_m"].get<double>(), 4.5e5);
-    EXPECT_LT(cable["axial_stiffness_N_per_m"].get<double>(), 6.6e6 / 11.0);
+  const auto whole = parsed(r);  // kept: a range-for over a temporary's member would dangle
+  ASSERT_EQ(whole["cables"].size(), 8u);
+  for (const auto& cable : whole["cables"]) {
+    // E A0 / L0 (the paper cell's steel: 150 GPa x 43.937 mm²), a little softer for its sag.
+    const double elastic = 150e9 * 4.3937e-5 / cable["unstrained_length"].get<double>();
+    EXPECT_LE(cable["axial_stiffness_N_per_m"].get<double>(), elastic * (1 + 1e-12)) << cable;
+    EXPECT_GT(cable["axial_stiffness_N_per_m"].get<double>(), 0.95 * elastic) << cable;
   }
 
   // An infeasible pose has no tensions, so no stiffness; an external wrench is the reference.
