@@ -147,13 +147,15 @@ TrajectoryStudy study_trajectory(const Workcell& workcell, const std::string& tr
 
   // The trajectory's own offline optimum in B_r, never worse than r_opt (a seed) when r_opt is
   // feasible along it.
-  start = Clock::now();
-  study.trajectory_optimum =
-      trajectory_optimum_in_box(workcell, study.trajectory, study.bounds.lower, study.bounds.upper, options,
-                                TrajectoryCriterion::Energy, {study.offline.r_opt}, progress, stop);
-  study.seconds.trajectory_optimum = since(start);
-  if (study.trajectory_optimum.cancelled)
-    return finish(StudyStatus::Cancelled, "cancelled during the trajectory's offline optimum");
+  if (options.trajectory_optimum) {
+    start = Clock::now();
+    study.trajectory_optimum =
+        trajectory_optimum_in_box(workcell, study.trajectory, study.bounds.lower, study.bounds.upper, options,
+                                  TrajectoryCriterion::Energy, {study.offline.r_opt}, progress, stop);
+    study.seconds.trajectory_optimum = since(start);
+    if (study.trajectory_optimum.cancelled)
+      return finish(StudyStatus::Cancelled, "cancelled during the trajectory's offline optimum");
+  }
 
   // Online reconfiguration from r_opt (paper V.B).
   const OnlineOptions online = options.online(study.bounds.lower, study.bounds.upper, &interference);
@@ -176,7 +178,7 @@ TrajectoryStudy study_trajectory(const Workcell& workcell, const std::string& tr
   for (const auto* e : {&study.at_r_min, &study.at_r_opt, &study.online.energy}) {
     if (!e->feasible) infeasible += (infeasible.empty() ? "" : "; ") + e->label + ": " + e->message;
   }
-  if (!study.trajectory_optimum.ok) {
+  if (options.trajectory_optimum && !study.trajectory_optimum.ok) {
     infeasible += (infeasible.empty() ? "" : "; ") + std::string("trajectory optimum: ") +
                   study.trajectory_optimum.message;
   }

@@ -33,8 +33,9 @@ int run_export(const Arguments& args, Context& ctx) {
     ctx.err << "cablecell export: --mode: '" << mode_text << "' is not online, offline or rmin\n";
     return kBadInput;
   }
-  const auto options = analysis_options_from_arguments(args, cell, ctx, "export", "--energy");
+  auto options = analysis_options_from_arguments(args, cell, ctx, "export", "--energy");
   if (!options) return kBadInput;
+  options->trajectory_optimum = false;  // the package plays r_min, r_opt or online only
   const auto trajectory = trajectory_from_arguments(args, cell, ctx, "export");
   if (!trajectory) return kBadInput;
 

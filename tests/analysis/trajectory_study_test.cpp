@@ -87,6 +87,25 @@ TEST(TrajectoryStudy, TheWorkcellAndTheCellGiveTheSameStudy) {
   EXPECT_GT(f.case_count, 1000u);
 }
 
+// A controller export plays r_min, r_opt or online: without the trajectory's own optimum the
+// study's other numbers are the same and the search is not run.
+TEST(TrajectoryStudy, WithoutTheTrajectoryOptimumTheRestIsUnchanged) {
+  const Workcell workcell(testing::paper_cell());
+  AnalysisOptions options = workcell.options();
+  options.trajectory_optimum = false;
+  compute::NullProgress progress;
+  const TrajectoryStudy s = study_trajectory(workcell, "", options, progress);
+  ASSERT_TRUE(s.complete()) << s.message;
+  EXPECT_EQ(s.trajectory_optimum.evaluations, 0);
+  EXPECT_FALSE(s.trajectory_optimum.ok);
+  EXPECT_EQ(s.seconds.trajectory_optimum, 0.0);
+  ASSERT_TRUE(paper().study.trajectory_optimum.ok);
+  EXPECT_GT(paper().study.trajectory_optimum.evaluations, 100);
+  EXPECT_EQ(s.at_r_min.total, paper().study.at_r_min.total);
+  EXPECT_EQ(s.at_r_opt.total, paper().study.at_r_opt.total);
+  EXPECT_EQ(s.online.energy.total, paper().study.online.energy.total);
+}
+
 TEST(TrajectoryStudy, AnUnknownTrajectoryIsBadInputThatNamesIt) {
   const model::Cell cell = testing::paper_cell();
   compute::NullProgress progress;

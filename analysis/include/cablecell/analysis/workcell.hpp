@@ -31,6 +31,9 @@ struct AnalysisOptions {
   double online_step = 0.005;  // Δr (m)
   int online_iterations = 3;
   bool check_interference = true;  // bounds and online keep every pose interference-free
+  // The trajectory's own offline optimum in a study (a search of about 400 whole-trajectory
+  // evaluations); a controller export, which plays r_min, r_opt or online, goes without it.
+  bool trajectory_optimum = true;
 
   // The same cable model in every step.
   void set_cable_model(model::CableModel model);
