@@ -342,58 +342,12 @@ std::size_t TrajectoryPlan::sample_count() const {
 model::Loaded<TrajectoryPlan> plan_trajectory(const model::Trajectory& trajectory) {
   model::Loaded<TrajectoryPlan> result;
   auto& problems = result.problems;
+  // The loader's rules, magnitudes included: within them every planned rate and ω² stays finite.
+  problems = model::trajectory_problems(trajectory, "");
   const auto& via = trajectory.via_points;
-  if (via.size() < 2) {
-    problems.push_back({"/via_points", std::to_string(via.size()) + " via points",
-                        "a trajectory needs at least 2 via points"});
-  }
-  for (std::size_t k = 0; k < via.size(); ++k) {
-    for (int j = 0; j < 6; ++j) {
-      if (!std::isfinite(via[k][j])) {
-        problems.push_back({"/via_points/" + std::to_string(k) + "/" + std::to_string(j), number(via[k][j]),
-                            "must be a finite coordinate"});
-      }
-    }
-  }
-  // The loader's rule (model/validation.hpp): below it, a / d leaves the doubles and the move
-  // would take no time.
-  for (std::size_t k = 1; k < via.size(); ++k) {
-    for (int j = 0; j < 6; ++j) {
-      const double d = std::abs(via[k][j] - via[k - 1][j]);
-      const double least = model::least_trajectory_move(j);
-      if (d > 0 && d < least) {
-        problems.push_back({"/via_points/" + std::to_string(k) + "/" + std::to_string(j), number(via[k][j]),
-                            "moves " + number(d) + (j < 3 ? " m" : " rad") + " from via point " +
-                                std::to_string(k - 1) + ": a move must be 0 or at least " + number(least) +
-                                (j < 3 ? " m" : " rad")});
-      }
-    }
-  }
-  for (int j = 0; j < 6; ++j) {
-    const double a = trajectory.max_acceleration[j];
-    if (!(std::isfinite(a) && a > 0)) {
-      problems.push_back({"/max_acceleration/" + std::to_string(j), number(a),
-                          j < 3 ? "must be a finite acceleration > 0 (m/s²)"
-                                : "must be a finite angular acceleration > 0 (rad/s²)"});
-    }
-  }
   const double t_vmax = trajectory.time_to_max_velocity;
-  const bool t_vmax_ok = std::isfinite(t_vmax) && t_vmax > 0;
-  if (!t_vmax_ok) {
-    problems.push_back({"/time_to_max_velocity", number(t_vmax), "must be a finite time > 0 (s)"});
-  }
   const double tau = trajectory.smoothing_time;
-  if (!(std::isfinite(tau) && tau >= 0)) {
-    problems.push_back({"/smoothing_time", number(tau), "must be a finite time >= 0 (s)"});
-  } else if (t_vmax_ok && tau > t_vmax) {
-    problems.push_back({"/smoothing_time", number(tau),
-                        "must not exceed the time to maximum velocity (" + number(t_vmax) +
-                            " s), or the smoothed profile no longer keeps the trapezoid's phases"});
-  }
   const double dt = trajectory.sample_time;
-  if (!(std::isfinite(dt) && dt > 0)) {
-    problems.push_back({"/sample_time", number(dt), "must be a finite time > 0 (s)"});
-  }
   if (!problems.empty()) {
     return result;
   }
@@ -424,8 +378,9 @@ model::Loaded<TrajectoryPlan> plan_trajectory(const model::Trajectory& trajector
 
   const double duration = plan.duration();
   if (!std::isfinite(duration)) {
-    problems.push_back({"/via_points", number(duration) + " s",
-                        "the via points are too far apart for the limits: the duration is not finite"});
+    problems.push_back(
+        {"/via_points", number(duration) + " s",
+         "the accelerations are too small for the moves between the via points: the duration is not finite"});
     return result;
   }
   const double estimate = duration / dt;

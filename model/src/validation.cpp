@@ -760,59 +760,62 @@ void check_exit_point_heights(Checker& check, const Cell& cell) {
   }
 }
 
-void check_trajectories(Checker& check, const Cell& cell) {
-  for (std::size_t k = 0; k < cell.trajectories.size(); ++k) {
-    const auto& t = cell.trajectories[k];
-    const std::string pointer = "/trajectories" + index(k);
-    check.id(pointer + "/id", t.id);
-    if (t.via_points.size() < 2) {
-      check.add(pointer + "/via_points", std::to_string(t.via_points.size()) + " via points",
-                "must hold at least 2 via points");
-    }
-    for (std::size_t v = 0; v < t.via_points.size(); ++v) {
-      const std::string vp = pointer + "/via_points" + index(v);
-      for (int i = 0; i < 3; ++i)
-        check.coordinate(vp + index(static_cast<std::size_t>(i)), t.via_points[v][i]);
-      for (int i = 3; i < 6; ++i) check.angle(vp + index(static_cast<std::size_t>(i)), t.via_points[v][i]);
-    }
+// Everything but the id: what planning needs, so compute::plan_trajectory refuses with it too.
+void check_trajectory_motion(Checker& check, const Trajectory& t, const std::string& pointer) {
+  if (t.via_points.size() < 2) {
+    check.add(pointer + "/via_points", std::to_string(t.via_points.size()) + " via points",
+              "must hold at least 2 via points");
+  }
+  for (std::size_t v = 0; v < t.via_points.size(); ++v) {
+    const std::string vp = pointer + "/via_points" + index(v);
+    for (int i = 0; i < 3; ++i) check.coordinate(vp + index(static_cast<std::size_t>(i)), t.via_points[v][i]);
+    for (int i = 3; i < 6; ++i) check.angle(vp + index(static_cast<std::size_t>(i)), t.via_points[v][i]);
+  }
+  for (int i = 0; i < 6; ++i) {
+    const std::string at = pointer + "/max_acceleration" + index(static_cast<std::size_t>(i));
+    const char* what = i < 3 ? "an acceleration in m/s²" : "an angular acceleration in rad/s²";
+    if (check.positive(at, t.max_acceleration[i], what))
+      check.bounded(at, t.max_acceleration[i], kMaxAcceleration, what);
+  }
+  // A move shorter than a drive's resolution would be planned in no time (a / d beyond the
+  // largest double): equal coordinates are meant, and the file should say so.
+  for (std::size_t v = 1; v < t.via_points.size(); ++v) {
     for (int i = 0; i < 6; ++i) {
-      const std::string at = pointer + "/max_acceleration" + index(static_cast<std::size_t>(i));
-      const char* what = i < 3 ? "an acceleration in m/s²" : "an angular acceleration in rad/s²";
-      if (check.positive(at, t.max_acceleration[i], what))
-        check.bounded(at, t.max_acceleration[i], kMaxAcceleration, what);
-    }
-    // A move shorter than a drive's resolution would be planned in no time (a / d beyond the
-    // largest double): equal coordinates are meant, and the file should say so.
-    for (std::size_t v = 1; v < t.via_points.size(); ++v) {
-      for (int i = 0; i < 6; ++i) {
-        const double d = std::abs(t.via_points[v][i] - t.via_points[v - 1][i]);
-        const double least = least_trajectory_move(i);
-        if (d > 0 && d < least) {
-          const double to_display = i < 3 ? 1.0 : 180.0 / std::numbers::pi;
-          const char* unit = i < 3 ? " m" : " degrees";
-          std::array<char, 64> move{}, minimum{};
-          std::snprintf(move.data(), move.size(), "%.3g", d * to_display);
-          std::snprintf(minimum.data(), minimum.size(), "%.3g", least * to_display);
-          check.add(pointer + "/via_points" + index(v) + index(static_cast<std::size_t>(i)),
-                    number_text(t.via_points[v][i] * to_display),
-                    std::string("moves ") + move.data() + unit + " from via point " + std::to_string(v - 1) +
-                        ": a move must be 0 or at least " + minimum.data() + unit +
-                        " (make the two coordinates equal)");
-        }
+      const double d = std::abs(t.via_points[v][i] - t.via_points[v - 1][i]);
+      const double least = least_trajectory_move(i);
+      if (d > 0 && d < least) {
+        const double to_display = i < 3 ? 1.0 : 180.0 / std::numbers::pi;
+        const char* unit = i < 3 ? " m" : " degrees";
+        std::array<char, 64> move{}, minimum{};
+        std::snprintf(move.data(), move.size(), "%.3g", d * to_display);
+        std::snprintf(minimum.data(), minimum.size(), "%.3g", least * to_display);
+        check.add(pointer + "/via_points" + index(v) + index(static_cast<std::size_t>(i)),
+                  number_text(t.via_points[v][i] * to_display),
+                  std::string("moves ") + move.data() + unit + " from via point " + std::to_string(v - 1) +
+                      ": a move must be 0 or at least " + minimum.data() + unit +
+                      " (make the two coordinates equal)");
       }
     }
-    const bool t_vmax_ok =
-        check.positive(pointer + "/time_to_max_velocity", t.time_to_max_velocity, "a time in s") &&
-        check.within(pointer + "/time_to_max_velocity", t.time_to_max_velocity, kMinTrajectoryTime,
-                     kMaxTrajectoryTime, "s");
-    if (check.non_negative(pointer + "/smoothing_time", t.smoothing_time, "a time in s") && t_vmax_ok &&
-        t.smoothing_time > t.time_to_max_velocity) {
-      check.add(pointer + "/smoothing_time", number_text(t.smoothing_time),
-                "must not exceed the time to maximum velocity (" + number_text(t.time_to_max_velocity) +
-                    " s), or the smoothed profile no longer keeps the trapezoid's phases");
-    }
-    if (check.positive(pointer + "/sample_time", t.sample_time, "a time in s"))
-      check.within(pointer + "/sample_time", t.sample_time, kMinTrajectoryTime, kMaxTrajectoryTime, "s");
+  }
+  const bool t_vmax_ok =
+      check.positive(pointer + "/time_to_max_velocity", t.time_to_max_velocity, "a time in s") &&
+      check.within(pointer + "/time_to_max_velocity", t.time_to_max_velocity, kMinTrajectoryTime,
+                   kMaxTrajectoryTime, "s");
+  if (check.non_negative(pointer + "/smoothing_time", t.smoothing_time, "a time in s") && t_vmax_ok &&
+      t.smoothing_time > t.time_to_max_velocity) {
+    check.add(pointer + "/smoothing_time", number_text(t.smoothing_time),
+              "must not exceed the time to maximum velocity (" + number_text(t.time_to_max_velocity) +
+                  " s), or the smoothed profile no longer keeps the trapezoid's phases");
+  }
+  if (check.positive(pointer + "/sample_time", t.sample_time, "a time in s"))
+    check.within(pointer + "/sample_time", t.sample_time, kMinTrajectoryTime, kMaxTrajectoryTime, "s");
+}
+
+void check_trajectories(Checker& check, const Cell& cell) {
+  for (std::size_t k = 0; k < cell.trajectories.size(); ++k) {
+    const std::string pointer = "/trajectories" + index(k);
+    check.id(pointer + "/id", cell.trajectories[k].id);
+    check_trajectory_motion(check, cell.trajectories[k], pointer);
   }
 }
 
@@ -863,6 +866,13 @@ void check_analysis(Checker& check, const Cell& cell) {
 
 std::optional<std::string> mesh_problem(const std::string& path, const std::filesystem::path& base_dir) {
   return inspect_mesh(path, base_dir).problem;
+}
+
+Problems trajectory_problems(const Trajectory& trajectory, const std::string& pointer) {
+  Problems problems;
+  Checker check(problems);
+  check_trajectory_motion(check, trajectory, pointer);
+  return problems;
 }
 
 Problems validate(const Cell& cell, const std::filesystem::path& base_dir) {

@@ -470,8 +470,8 @@ TEST(TrajectoryProblems, NameTheFieldAndValue) {
   r = sample_trajectory(t);
   EXPECT_FALSE(r.ok());
   EXPECT_EQ(r.problems.size(), 5u);
-  EXPECT_TRUE(has_problem(r.problems, "/via_points/2/4", "nan"));
-  EXPECT_TRUE(has_problem(r.problems, "/max_acceleration/1", "0 — must be a finite acceleration > 0 (m/s²)"));
+  EXPECT_TRUE(has_problem(r.problems, "/via_points/2/4", "NaN"));
+  EXPECT_TRUE(has_problem(r.problems, "/max_acceleration/1", "0 — must be > 0 (an acceleration in m/s²)"));
   EXPECT_TRUE(has_problem(r.problems, "/max_acceleration/4", "-inf"));
   EXPECT_TRUE(has_problem(r.problems, "/smoothing_time", "-0.1"));
   EXPECT_TRUE(has_problem(r.problems, "/sample_time", "0 —"));
@@ -487,15 +487,42 @@ TEST(TrajectoryProblems, NameTheFieldAndValue) {
   r = sample_trajectory(t);
   EXPECT_TRUE(has_problem(r.problems, "/time_to_max_velocity", "0 —"));
 
-  // Via points so far apart that the duration overflows.
+  // The loader's magnitude limits: beyond them a rate or ω² could overflow.
   t = line(vec(-1e308, 0, 0, 0, 0, 0), vec(1e308, 0, 0, 0, 0, 0), 0.1);
   r = sample_trajectory(t);
   EXPECT_FALSE(r.ok());
-  EXPECT_TRUE(has_problem(r.problems, "/via_points", "inf s — the via points are too far apart"));
-  // Far apart but finite: refused for the sample count, not allocated.
-  t = line(vec(-1e300, 0, 0, 0, 0, 0), vec(1e300, 0, 0, 0, 0, 0), 0.1);
+  EXPECT_TRUE(has_problem(r.problems, "/via_points/0/0", "-1e+308 — must be at most 10000 m in size"));
+  t = line(vec(0, 0, 0, 0, 0, 0), vec(0, 0, 0, 0, 1e200, 0), 0.0);
+  t.max_acceleration = Vec6::Constant(1e200);
   r = sample_trajectory(t);
-  EXPECT_TRUE(has_problem(r.problems, "/sample_time", "samples over 5.71428571429e+300 s"));
+  EXPECT_FALSE(r.ok());
+  EXPECT_TRUE(has_problem(r.problems, "/via_points/1/4", "must be at most 1e+05 degrees in size"));
+  EXPECT_TRUE(has_problem(r.problems, "/max_acceleration/4", "1e+200 — must be at most 1000 in size"));
+  // At the limits every rate stays finite: 1e5 degrees turned at 1e3 rad/s² over 1e6 s.
+  t = line(vec(0, 0, 0, 0, 0, 0), vec(0, 0, 0, 0, -1745.3292519943295, 0), 0.0);
+  t.max_acceleration = Vec6::Constant(1e3);
+  t.time_to_max_velocity = 1e6;
+  t.sample_time = 1e-4;
+  const auto fastest = sample_trajectory(t);
+  ASSERT_TRUE(fastest.ok());
+  double peak = 0;
+  for (const auto& s : fastest.value->samples) {
+    ASSERT_TRUE(s.angular_acceleration.allFinite()) << s.time;
+    peak = std::max(peak, std::abs(s.velocity[4]));
+  }
+  // Triangular profile: the peak rate is sqrt(a d) = sqrt(1e3 * 1745.33) = 1321.1 rad/s, reached
+  // within half a sample (a dt / 2 = 0.05 rad/s).
+  EXPECT_NEAR(peak, std::sqrt(1e3 * 1745.3292519943295), 0.05);
+  // Accelerations so small that a / d leaves the doubles: the move would never end.
+  t = line(vec(0, 0, 0, 0, 0, 0), vec(1e4, 0, 0, 0, 0, 0), 0.1);
+  t.max_acceleration = Vec6::Constant(std::numeric_limits<double>::denorm_min());
+  r = sample_trajectory(t);
+  EXPECT_FALSE(r.ok());
+  EXPECT_TRUE(has_problem(r.problems, "/via_points", "inf s — the accelerations are too small"));
+  // Small but finite: refused for the sample count, not allocated.
+  t.max_acceleration = Vec6::Constant(1e-300);
+  r = sample_trajectory(t);
+  EXPECT_TRUE(has_problem(r.problems, "/sample_time", "samples over 2e+304 s"));
 
   t = paper_trajectory();
   t.sample_time = 1e-6;  // 41.8 s at 1 µs
@@ -519,7 +546,7 @@ TEST(TrajectoryProblems, NameTheFieldAndValue) {
   EXPECT_TRUE(has_problem(r.problems, "/via_points/1/0",
                           "moves 2.2e-308 m from via point 0: a move must be 0 or at least 1e-09 m"));
   t = line(vec(1, 0, 0, 0, 0, 0), vec(1, 0, 0, 0, 0, 1e-10), 0.0);
-  EXPECT_TRUE(has_problem(plan_trajectory(t).problems, "/via_points/1/5", "rad"));
+  EXPECT_TRUE(has_problem(plan_trajectory(t).problems, "/via_points/1/5", "degrees"));
   t = line(vec(1, 0, 0, 0, 0, 0), vec(1 + 2e-9, 0, 0, 0, 0, 0), 0.0);  // beyond the rule: planned
   EXPECT_TRUE(plan_trajectory(t).ok());
 }

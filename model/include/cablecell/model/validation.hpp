@@ -22,6 +22,11 @@ namespace cablecell::model {
 // names one thing in results and exports.
 Problems validate(const Cell& cell, const std::filesystem::path& base_dir = {});
 
+// The problems of one trajectory's via points, limits and times (its id aside), with pointers
+// below `pointer` ("" for pointers relative to the trajectory). The magnitude limits
+// (limits.hpp) keep every planned velocity and acceleration, and ω², finite.
+Problems trajectory_problems(const Trajectory& trajectory, const std::string& pointer);
+
 // Whether a mesh file can be read as a triangle mesh (STL or OBJ); the reason when it cannot.
 // `path` is resolved against base_dir when relative.
 std::optional<std::string> mesh_problem(const std::string& path, const std::filesystem::path& base_dir);
