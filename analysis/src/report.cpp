@@ -72,6 +72,7 @@ nlohmann::json report_json(const TrajectoryStudy& r) {
   if (r.offline.ok) {
     j["offline"] = {{"r_opt", vector_json(r.offline.r_opt)},
                     {"criterion", r.offline.criterion},
+                    {"pose_criterion", model::to_string(r.offline.pose_criterion)},
                     {"on_upper_bounds", r.offline.on_upper_bounds},
                     {"distance_to_upper_m", r.offline.distance_to_upper},
                     {"poses", r.offline.poses.size()}};

@@ -57,6 +57,7 @@ AnalysisOptions analysis_options(const model::Cell& cell) {
   o.bounds.tolerance = a.bound_tolerance;
   o.bounds.certification_samples = a.certification_samples;
   o.offline.max_evaluations = a.offline_max_evaluations;
+  o.offline.criterion = a.offline_criterion;
   o.online_step = a.online_step;
   o.online_iterations = a.online_iterations;
   return o;

@@ -2,6 +2,7 @@
 // `cablecell bounds` and `cablecell offline`: the box B_r and the offline optimum in it, and with
 // --trajectory the fixed configuration in it that is best along that trajectory.
 #include "cablecell/analysis/jobs.hpp"
+#include "cablecell/model/names.hpp"
 #include "cli/analysis_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/terminal_progress.hpp"
@@ -241,18 +242,26 @@ int run_offline(const Arguments& args, Context& ctx) {
   auto run = prepare(args, ctx, "offline");
   if (!run) return kBadInput;
   if (args.has("--trajectory")) return run_trajectory_optimum(args, ctx, *run);
-  for (const char* option : {"--criterion", "--energy"}) {
-    if (args.has(option)) {
-      ctx.err << "cablecell offline: " << option
-              << ": applies to the optimum along a trajectory; give --trajectory ID too\n";
+  if (args.has("--energy")) {
+    ctx.err << "cablecell offline: --energy: applies to the optimum along a trajectory; give --trajectory ID "
+               "too\n";
+    return kBadInput;
+  }
+  analysis::AnalysisOptions options = options_of(*run->workcell, run->cable_model, args);
+  if (const auto text = args.value("--criterion")) {
+    const auto criterion = model::value_of<model::OfflineCriterion>(*text);
+    if (!criterion) {
+      ctx.err << "cablecell offline: --criterion: '" << *text
+              << "' is not tensions or compliance (energy needs --trajectory ID)\n";
       return kBadInput;
     }
+    options.offline.criterion = *criterion;
   }
+  const bool compliance = options.offline.criterion == model::OfflineCriterion::Compliance;
   const auto& cell = run->loaded->cell;
   TerminalProgress progress(ctx.progress_stream(),
                             args.has("--progress") || (ctx.terminal && !args.has("--json")));
-  const auto [bounds, offline] = analysis::find_offline_optimum(
-      *run->workcell, options_of(*run->workcell, run->cable_model, args), progress);
+  const auto [bounds, offline] = analysis::find_offline_optimum(*run->workcell, options, progress);
   progress.finish();
 
   if (args.has("--json")) {
@@ -265,9 +274,10 @@ int run_offline(const Arguments& args, Context& ctx) {
     if (offline.ok) {
       j["r_opt"] = parameters_to_json(cell, offline.r_opt);
       j["criterion"] = offline.criterion;
+      j["pose_criterion"] = model::to_string(offline.pose_criterion);
       j["on_upper_bounds"] = offline.on_upper_bounds;
       j["distance_to_upper"] = offline.distance_to_upper;
-      j["sum_of_tensions_total"] = offline.f_sum_opt;
+      j[compliance ? "compliance_total" : "sum_of_tensions_total"] = offline.f_sum_opt;
       j["optimiser_status"] = offline.optimiser_status;
       j["cross_check"] = {{"method", "LN_BOBYQA"},
                           {"r", parameters_to_json(cell, offline.cross_check_r)},
@@ -293,8 +303,8 @@ int run_offline(const Arguments& args, Context& ctx) {
     o << "offline: " << offline.message << '\n';
     return kInfeasible;
   }
-  o << std::fixed << "offline optimum (global criterion over " << offline.poses.size()
-    << " boundary poses):\n";
+  o << std::fixed << "offline optimum (global criterion over " << offline.poses.size() << " boundary poses, "
+    << (compliance ? "compliance in the softest direction" : "sum of tensions") << " per pose):\n";
   o << "  r_opt = " << format_vector(offline.r_opt, 4) << "  F(r_opt) = " << std::scientific
     << std::setprecision(4) << offline.criterion << std::fixed << "  (" << offline.optimiser_status << ")\n";
   o << "  BOBYQA cross-check: r = " << format_vector(offline.cross_check_r, 4) << "  F = " << std::scientific
@@ -302,8 +312,13 @@ int run_offline(const Arguments& args, Context& ctx) {
   o << "  r_opt " << (offline.on_upper_bounds ? "lies on" : "does not lie on")
     << " the upper bounds (max distance " << std::setprecision(4) << offline.distance_to_upper
     << " m; the paper: r_opt = r_max)\n";
-  o << "  sum of tensions over the poses at r_opt: " << std::setprecision(0) << offline.f_sum_opt << " N; "
-    << offline.evaluations << " tension distributions in " << std::setprecision(3) << offline.seconds
+  if (compliance) {
+    o << "  compliance summed over the poses at r_opt: " << std::scientific << std::setprecision(4)
+      << offline.f_sum_opt << std::fixed << " m/N; ";
+  } else {
+    o << "  sum of tensions over the poses at r_opt: " << std::setprecision(0) << offline.f_sum_opt << " N; ";
+  }
+  o << offline.evaluations << " tension distributions in " << std::setprecision(3) << offline.seconds
     << " s\n";
   return kOk;
 }
@@ -334,7 +349,8 @@ Command make_offline_command() {
   return Command{
       "offline",
       "CELL.json [options]",
-      "Finds the bounds, then the offline optimum r_opt that minimises the sum of cable tensions over the "
+      "Finds the bounds, then the offline optimum r_opt that minimises the sum of cable tensions (or, with "
+      "--criterion compliance, the platform's compliance in its softest direction) over the "
       "boundary poses by the global criterion (paper, equations 11 and 12). With --trajectory, then the "
       "configuration in B_r, fixed along that trajectory, of least energy (or sum of tensions) over its "
       "samples, every sample feasible.",
@@ -343,8 +359,10 @@ Command make_offline_command() {
         options.push_back(
             {"--trajectory", "ID", "also the optimum fixed configuration along this trajectory"});
         options.push_back(
-            {"--criterion", "energy|tensions",
-             "with --trajectory: minimise the energy (default) or the sum of tensions over the samples"});
+            {"--criterion", "tensions|compliance|energy",
+             "per boundary pose: the sum of tensions or the compliance 1/λ_min; default: the cell's "
+             "offline_criterion. With --trajectory: the energy (default) or the sum of tensions over "
+             "the samples"});
         options.push_back({"--energy", "absolute|motoring|regenerative",
                            "with --trajectory: how energy is counted; default: the cell's"});
         return options;

@@ -80,6 +80,10 @@ void print_report(std::ostream& o, const analysis::TrajectoryStudy& r, const std
     if (r.offline.ok) {
       o << "  r_opt " << (r.offline.on_upper_bounds ? "lies on" : "does not lie on")
         << " the upper bounds (paper eq. 20: r_opt = r_max)\n";
+      if (r.offline.pose_criterion != model::OfflineCriterion::Tensions) {
+        o << "  r_opt minimises the " << model::to_string(r.offline.pose_criterion)
+          << " at the boundary poses (/analysis/offline_criterion), not the paper's sum of tensions\n";
+      }
     }
     if (r.trajectory_optimum.ok) {
       o << "  the trajectory's own optimum, fixed in B_r: r = " << format_vector(r.trajectory_optimum.r, 4)

@@ -2,6 +2,7 @@
 #include "cablecell/compute/offline.hpp"
 
 #include "cablecell/compute/feasibility.hpp"
+#include "cablecell/compute/stiffness.hpp"
 #include "nlopt_result.hpp"
 #include "parallel_for.hpp"
 
@@ -19,6 +20,23 @@ double sum_of_tensions(const CellGeometry& geometry, const ParameterVector& r, c
   const PoseTensions t = solve_pose(geometry, r, pose, Motion{}, cable_model);
   if (!t.distribution.feasible()) return std::numeric_limits<double>::infinity();
   return t.distribution.tension.sum();
+}
+
+double softest_compliance(const CellGeometry& geometry, const ParameterVector& r, const Pose& pose,
+                          model::CableModel cable_model) {
+  const PoseTensions t = solve_pose(geometry, r, pose, Motion{}, cable_model);
+  if (!t.distribution.feasible()) return std::numeric_limits<double>::infinity();
+  const PlatformStiffness k =
+      platform_stiffness(geometry, t.chords, pose, t.distribution.tension, cable_model);
+  const StiffnessIndices s = stiffness_indices(k.matrix, characteristic_length(geometry.anchors()));
+  return s.stable ? 1.0 / s.min_eigenvalue : std::numeric_limits<double>::infinity();
+}
+
+double offline_index(const CellGeometry& geometry, const ParameterVector& r, const Pose& pose,
+                     const OfflineOptions& options) {
+  return options.criterion == model::OfflineCriterion::Compliance
+             ? softest_compliance(geometry, r, pose, options.cable_model)
+             : sum_of_tensions(geometry, r, pose, options.cable_model);
 }
 
 namespace {
@@ -130,6 +148,7 @@ OfflineResult optimise_offline(const CellGeometry& geometry, const std::vector<P
   const auto t0 = std::chrono::steady_clock::now();
   OfflineResult result;
   result.poses = poses;
+  result.pose_criterion = options.criterion;
   const std::size_t n = poses.size();
   if (n == 0) {
     result.message = "no boundary poses: the performance set is empty";
@@ -156,11 +175,24 @@ OfflineResult optimise_offline(const CellGeometry& geometry, const std::vector<P
   detail::parallel_for_index(n, [&](std::size_t k) {
     if (stop.stop_requested()) return;
     BoxMinimiser minimiser(
-        [&](const ParameterVector& r) { return sum_of_tensions(geometry, r, poses[k], options.cable_model); },
-        lower, upper, stop);
+        [&](const ParameterVector& r) { return offline_index(geometry, r, poses[k], options); }, lower, upper,
+        stop);
     auto best = minimiser.run(nlopt::LD_LBFGS, middle, options.max_evaluations);
+    if (options.criterion == model::OfflineCriterion::Compliance) {
+      // 1/λ_min has a kink where the two softest directions swap, often right at the optimum,
+      // where finite-difference gradients stall LBFGS: polish without derivatives.
+      BoxMinimiser polish(
+          [&](const ParameterVector& r) { return offline_index(geometry, r, poses[k], options); }, lower,
+          upper, stop);
+      const auto polished = polish.run(nlopt::LN_BOBYQA, best.x, options.max_evaluations);
+      best.evaluations += polished.evaluations;
+      if (polished.value < best.value) {
+        best.value = polished.value;
+        best.x = polished.x;
+      }
+    }
     // For suspended cells the optimum usually sits on r_max (paper eq. 20): try it too.
-    const double at_upper = sum_of_tensions(geometry, upper, poses[k], options.cable_model);
+    const double at_upper = offline_index(geometry, upper, poses[k], options);
     if (at_upper < best.value) {
       best.value = at_upper;
       best.x = upper;
@@ -178,7 +210,8 @@ OfflineResult optimise_offline(const CellGeometry& geometry, const std::vector<P
   for (std::size_t k = 0; k < n; ++k) {
     if (!(result.f_star[k] < kInfeasiblePenalty)) {
       result.message =
-          "boundary pose " + std::to_string(k) + " is not wrench-feasible anywhere in [r_min, r_max]";
+          "boundary pose " + std::to_string(k) + " is not wrench-feasible anywhere in [r_min, r_max]" +
+          (options.criterion == model::OfflineCriterion::Compliance ? " with a stable platform" : "");
       return result;
     }
   }
@@ -188,7 +221,7 @@ OfflineResult optimise_offline(const CellGeometry& geometry, const std::vector<P
   auto criterion = [&](const ParameterVector& r) {
     double sum = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      const double f = sum_of_tensions(geometry, r, poses[k], options.cable_model);
+      const double f = offline_index(geometry, r, poses[k], options);
       if (!std::isfinite(f)) return std::numeric_limits<double>::infinity();
       const double e = (result.f_star[k] - f) / result.f_star[k];
       sum += e * e;
@@ -228,7 +261,7 @@ OfflineResult optimise_offline(const CellGeometry& geometry, const std::vector<P
   result.criterion = best.value;
   result.f_opt.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    result.f_opt[k] = sum_of_tensions(geometry, result.r_opt, poses[k], options.cable_model);
+    result.f_opt[k] = offline_index(geometry, result.r_opt, poses[k], options);
     result.f_sum_opt += result.f_opt[k];
   }
   result.distance_to_upper = (result.r_opt - upper).cwiseAbs().maxCoeff();

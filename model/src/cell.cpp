@@ -40,6 +40,11 @@ const char* to_string(EnergyMode mode) {
   return name.empty() ? name_of(AnalysisSettings{}.energy_mode).data() : name.data();
 }
 
+const char* to_string(OfflineCriterion criterion) {
+  const std::string_view name = name_of(criterion);
+  return name.empty() ? name_of(AnalysisSettings{}.offline_criterion).data() : name.data();
+}
+
 std::size_t Cell::performance_case_count() const {
   const auto& p = performance;
   std::size_t n = 1;

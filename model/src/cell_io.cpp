@@ -592,6 +592,7 @@ void read_cell(Object& root, Cell& c) {
     o.number("obstacle_clearance", a.obstacle_clearance, Need::Optional);
     o.integer("certification_samples", a.certification_samples, Need::Optional);
     o.enumeration("energy_mode", a.energy_mode, enum_names<EnergyMode>(), Need::Optional);
+    o.enumeration("offline_criterion", a.offline_criterion, enum_names<OfflineCriterion>(), Need::Optional);
   });
 }
 
@@ -894,7 +895,8 @@ ordered_json to_ordered_json(const Cell& c) {
                                {"cable_clearance", a.cable_clearance},
                                {"obstacle_clearance", a.obstacle_clearance},
                                {"certification_samples", a.certification_samples},
-                               {"energy_mode", to_string(a.energy_mode)}};
+                               {"energy_mode", to_string(a.energy_mode)},
+                               {"offline_criterion", to_string(a.offline_criterion)}};
   return j;
 }
 

@@ -251,6 +251,7 @@ std::vector<FieldSpec> make_table() {
   b.number("obstacle_clearance", "Obstacle clearance", "m", "/obstacle_clearance", kClearanceLimits);
   b.integer("certification_samples", "Certification samples", "/certification_samples", kCertificationLimits);
   b.enumeration<EnergyMode>("energy_mode", "Energy mode", "/energy_mode");
+  b.enumeration<OfflineCriterion>("offline_criterion", "Offline criterion", "/offline_criterion");
   return table;
 }
 

@@ -295,7 +295,65 @@ TEST(OfflineCommand, BadTrajectoryOptionsAreNamed) {
   EXPECT_NE(r.err.find("--energy: 'fast'"), std::string::npos) << r.err;
   r = run_cablecell({"offline", "--example", "paper-2014", "--criterion", "energy"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("--criterion: applies to the optimum along a trajectory"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--criterion: 'energy' is not tensions or compliance (energy needs --trajectory ID)"),
+            std::string::npos)
+      << r.err;
+  r = run_cablecell({"offline", "--example", "paper-2014", "--energy", "motoring"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--energy: applies to the optimum along a trajectory"), std::string::npos) << r.err;
+  r = run_cablecell({"offline", "--example", "paper-2014", "--trajectory", "paper-trajectory", "--criterion",
+                     "compliance"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--criterion: 'compliance' is not energy or tensions"), std::string::npos) << r.err;
+}
+
+// The stiffness as the offline criterion: inside the box, not on r_max as the tensions' optimum,
+// the same from the option and from the cell's analysis.offline_criterion.
+TEST(OfflineCommand, ComplianceCriterionLeavesTheUpperBounds) {
+  const auto r = run_cablecell({"offline", "--example", "paper-2014", "--criterion", "compliance", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = parsed(r);
+  ASSERT_TRUE(j["ok"].get<bool>()) << r.out;
+  EXPECT_EQ(j["pose_criterion"], "compliance");
+  EXPECT_FALSE(j["on_upper_bounds"].get<bool>());
+  EXPECT_GT(j["distance_to_upper"].get<double>(), 0.1);
+  EXPECT_FALSE(j.contains("sum_of_tensions_total"));
+  // 144 poses at a few 1e-6 m/N each (λ_min of some 1e5 N/m).
+  const double total = j["compliance_total"];
+  EXPECT_GT(total, 144 * 1e-7);
+  EXPECT_LT(total, 144 * 1e-4);
+  double sum = 0;
+  for (const auto& pose : j["poses"]) {
+    EXPECT_LE(pose["f_star"].get<double>(), pose["f_opt"].get<double>() * (1 + 1e-9));
+    sum += pose["f_opt"].get<double>();
+  }
+  EXPECT_NEAR(sum, total, 1e-12 * total);
+  for (const char* id : {"r1", "r2", "r3", "r4"}) {
+    EXPECT_GE(j["r_opt"][id].get<double>(), j["bounds"]["r_min"][id].get<double>()) << id;
+    EXPECT_LE(j["r_opt"][id].get<double>(), j["bounds"]["r_max"][id].get<double>()) << id;
+  }
+
+  cablecell::testing::TestFolder folder("offline-compliance");
+  const auto example = run_cablecell({"example", "paper-2014"});
+  ASSERT_EQ(example.exit_code, 0);
+  auto cell = nlohmann::json::parse(example.out);
+  EXPECT_EQ(cell["analysis"]["offline_criterion"], "tensions");
+  cell["analysis"]["offline_criterion"] = "compliance";
+  const auto path = folder.path() / "cell.json";
+  std::ofstream(path) << cell.dump(2);
+  const auto from_cell = run_cablecell({"offline", path.string(), "--json"});
+  ASSERT_EQ(from_cell.exit_code, 0) << from_cell.err;
+  EXPECT_EQ(parsed(from_cell)["r_opt"], j["r_opt"]);
+  const auto text = run_cablecell({"offline", path.string()});
+  EXPECT_NE(text.out.find("compliance in the softest direction per pose"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("compliance summed over the poses at r_opt"), std::string::npos) << text.out;
+
+  cell["analysis"]["offline_criterion"] = "stiffest";
+  std::ofstream(path) << cell.dump(2);
+  const auto bad = run_cablecell({"offline", path.string()});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("/analysis/offline_criterion"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("compliance"), std::string::npos) << bad.err;
 }
 
 }  // namespace

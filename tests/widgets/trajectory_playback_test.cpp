@@ -183,6 +183,7 @@ TEST_F(TrajectoryWindow, JobFeedsResultsTimelineAndViewUntilAnEdit) {
   EXPECT_EQ(results->value("r1 min (m)"), QString::number(analysis->study.bounds.lower[0], 'f', 3));
   EXPECT_EQ(results->value("r1 max (m)"), QString::number(analysis->study.bounds.upper[0], 'f', 3));
   EXPECT_EQ(results->value("r1 opt (m)"), QString::number(analysis->study.offline.r_opt[0], 'f', 3));
+  EXPECT_EQ(results->value("r_opt minimises"), "sum of tensions at the boundary poses");
   EXPECT_EQ(results->value("Saving r_min → r_opt"),
             QString::number(analysis->study.saving_offline * 100, 'f', 2) + " %");
   EXPECT_EQ(results->value("Samples"), "4181");

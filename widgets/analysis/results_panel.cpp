@@ -134,6 +134,11 @@ void ResultsPanel::updateResults() {
     if (report.trajectory_optimum.ok && K < report.trajectory_optimum.r.size())
       addRow(tr("%1 trajectory opt (m)").arg(id), QString::number(report.trajectory_optimum.r[K], 'f', 3));
   }
+  // The paper's r_opt minimises the sum of tensions; the cell may ask for the compliance instead.
+  if (report.offline.ok)
+    addRow(tr("r_opt minimises"), report.offline.pose_criterion == model::OfflineCriterion::Compliance
+                                      ? tr("compliance at the boundary poses")
+                                      : tr("sum of tensions at the boundary poses"));
   if (!report.at_r_min.samples.empty())
     addRow(tr("E at r_min (kJ)"), kilojoules(report.at_r_min.total),
            paper ? kilojoules(P::energy_r_min) : QString());

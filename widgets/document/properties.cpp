@@ -368,6 +368,9 @@ Fields fields_of(const Cell& cell, const ElementRef& ref) {
               [a](Cell& c) -> int& { return a(c).certification_samples; });
       enum_choice<model::EnergyMode>(f, info_of(g, "energy_mode"),
                                      [a](Cell& c) -> model::EnergyMode& { return a(c).energy_mode; });
+      enum_choice<model::OfflineCriterion>(
+          f, info_of(g, "offline_criterion"),
+          [a](Cell& c) -> model::OfflineCriterion& { return a(c).offline_criterion; });
       break;
     }
   }

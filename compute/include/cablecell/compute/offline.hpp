@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Offline reconfiguration (paper IV.D.1, eq. 11-12, 17): the configuration in B_r that is best
-// for the sum of cable tensions over the boundary poses, by the global criterion method.
+// for the sum of cable tensions over the boundary poses, by the global criterion method. The
+// same method takes the platform's compliance as the per-pose index instead (the paper's "other
+// criteria such as the stiffness at the mobile platform").
 #pragma once
 
 #include "cablecell/compute/cell_geometry.hpp"
@@ -16,17 +18,19 @@ namespace cablecell::compute {
 
 struct OfflineOptions {
   model::CableModel cable_model = model::CableModel::Hefty;
-  int max_evaluations = 2000;  // per NLopt run
-  bool cross_check = true;     // also solve step 2 with derivative-free BOBYQA
+  model::OfflineCriterion criterion = model::OfflineCriterion::Tensions;  // f of each pose
+  int max_evaluations = 2000;                                             // per NLopt run
+  bool cross_check = true;  // also solve step 2 with derivative-free BOBYQA
 };
 
 struct OfflineResult {
   bool ok = false;
-  std::string message;                  // why not, when !ok
-  ParameterVector r_opt;                // minimiser of F over B_r
-  double criterion = 0;                 // F(r_opt), eq. 12
-  std::vector<Pose> poses;              // the boundary (equilibrium) poses
-  std::vector<double> f_opt;            // f(r_opt) at each pose (sum of tensions, N)
+  std::string message;      // why not, when !ok
+  ParameterVector r_opt;    // minimiser of F over B_r
+  double criterion = 0;     // F(r_opt), eq. 12
+  std::vector<Pose> poses;  // the boundary (equilibrium) poses
+  model::OfflineCriterion pose_criterion = model::OfflineCriterion::Tensions;  // what f is
+  std::vector<double> f_opt;            // f(r_opt) at each pose (N, or m/N for compliance)
   std::vector<double> f_star;           // f(r_k*) at each pose
   std::vector<ParameterVector> r_star;  // per-pose optimum r_k*
   double f_sum_opt = 0;                 // Σ_k f(r_opt)
@@ -48,5 +52,15 @@ OfflineResult optimise_offline(const CellGeometry& geometry, const std::vector<P
 // +infinity when the pose is not wrench-feasible at r.
 double sum_of_tensions(const CellGeometry& geometry, const ParameterVector& r, const Pose& pose,
                        model::CableModel cable_model);
+
+// f(r) for the compliance criterion: 1 / λ_min (m/N) of the platform's stiffness at the static
+// tension distribution, rotations scaled by the characteristic length (stiffness_indices());
+// +infinity when the pose is not wrench-feasible at r or the platform is not stable there.
+double softest_compliance(const CellGeometry& geometry, const ParameterVector& r, const Pose& pose,
+                          model::CableModel cable_model);
+
+// The per-pose index `criterion` names.
+double offline_index(const CellGeometry& geometry, const ParameterVector& r, const Pose& pose,
+                     const OfflineOptions& options);
 
 }  // namespace cablecell::compute

@@ -211,6 +211,10 @@ struct Trajectory {
 
 enum class CableModel { Straight, Hefty, Catenary };
 enum class EnergyMode { Absolute, Motoring, Regenerative };
+// What the offline optimum minimises at each boundary pose before the global criterion combines
+// the poses (paper eq. 11-12): the sum of the cable tensions (the paper's index), or the
+// compliance in the platform's softest direction, 1 / λ_min of the scaled stiffness.
+enum class OfflineCriterion { Tensions, Compliance };
 
 struct AnalysisSettings {
   CableModel cable_model = CableModel::Hefty;
@@ -223,6 +227,7 @@ struct AnalysisSettings {
   double obstacle_clearance = 0.0;  // extra distance to obstacles and the platform (m)
   int certification_samples = 64;   // random interior points checked when certifying B_r
   EnergyMode energy_mode = EnergyMode::Absolute;
+  OfflineCriterion offline_criterion = OfflineCriterion::Tensions;
   bool operator==(const AnalysisSettings&) const = default;
 };
 

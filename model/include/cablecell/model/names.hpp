@@ -29,6 +29,8 @@ inline constexpr std::array<EnumName<EnergyMode>, 3> kEnergyModeNames{
     {{"absolute", EnergyMode::Absolute},
      {"motoring", EnergyMode::Motoring},
      {"regenerative", EnergyMode::Regenerative}}};
+inline constexpr std::array<EnumName<OfflineCriterion>, 2> kOfflineCriterionNames{
+    {{"tensions", OfflineCriterion::Tensions}, {"compliance", OfflineCriterion::Compliance}}};
 inline constexpr std::array<EnumName<Drive::Target>, 2> kDriveTargetNames{
     {{"base", Drive::Target::Base}, {"crane", Drive::Target::Crane}}};
 inline constexpr std::array<EnumName<ShapeType>, 3> kShapeTypeNames{
@@ -43,6 +45,10 @@ constexpr std::span<const EnumName<CableModel>> enum_names<CableModel>() {
 template <>
 constexpr std::span<const EnumName<EnergyMode>> enum_names<EnergyMode>() {
   return kEnergyModeNames;
+}
+template <>
+constexpr std::span<const EnumName<OfflineCriterion>> enum_names<OfflineCriterion>() {
+  return kOfflineCriterionNames;
 }
 template <>
 constexpr std::span<const EnumName<Drive::Target>> enum_names<Drive::Target>() {
@@ -79,7 +85,8 @@ std::vector<std::string_view> names_of() {
   return out;
 }
 
-const char* to_string(CableModel model);  // "straight", "hefty", "catenary"
-const char* to_string(EnergyMode mode);   // "absolute", "motoring", "regenerative"
+const char* to_string(CableModel model);            // "straight", "hefty", "catenary"
+const char* to_string(EnergyMode mode);             // "absolute", "motoring", "regenerative"
+const char* to_string(OfflineCriterion criterion);  // "tensions", "compliance"
 
 }  // namespace cablecell::model
