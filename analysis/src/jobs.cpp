@@ -89,6 +89,7 @@ compute::TrajectoryOptimum trajectory_optimum_in_box(
   o.cable_model = options.cable_model;
   o.mode = options.mode;
   o.criterion = criterion;
+  o.interference = &workcell.interference();
   for (auto& seed : seeds) {
     if (seed.size() == lower.size()) o.seeds.push_back(std::move(seed));
   }

@@ -87,6 +87,9 @@ nlohmann::json report_json(const TrajectoryStudy& r) {
       o["energy_J"] = t.energy.total;
       o["sum_of_tensions_N"] = t.sum_of_tensions;
       o["tension_margin_N"] = t.tension_margin;
+      o["interference_checked"] = t.interference_checked;
+      if (t.interference_checked) o["interference_margin_m"] = t.interference_margin;
+      o["interference_rejected"] = t.interference_rejected;
       o["grid_points_per_parameter"] = t.grid_points;
       o["grid_size"] = t.grid_size;
       o["grid_feasible"] = t.grid_feasible;

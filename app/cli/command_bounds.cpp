@@ -129,6 +129,9 @@ nlohmann::json trajectory_optimum_json(const model::Cell& cell, const analysis::
   j["energy_J"] = o.energy.total;
   j["sum_of_tensions_N"] = o.sum_of_tensions;
   j["tension_margin_N"] = o.tension_margin;
+  j["interference_checked"] = o.interference_checked;
+  if (o.interference_checked) j["interference_margin_m"] = o.interference_margin;
+  j["interference_rejected"] = o.interference_rejected;
   j["at_r_min"] = {{"value", s.at_r_min.value}, {"feasible", s.at_r_min.feasible()}};
   if (s.offline.ok) j["at_r_opt"] = {{"value", s.at_r_opt.value}, {"feasible", s.at_r_opt.feasible()}};
   j["grid"] = {{"points_per_parameter", o.grid_points},
@@ -183,6 +186,13 @@ void print_trajectory_optimum(std::ostream& o, const analysis::TrajectoryOptimum
   o << "  every sample feasible, least tension margin " << std::fixed << std::setprecision(1)
     << t.tension_margin << " N; " << t.evaluations << " trajectory evaluations in " << std::setprecision(2)
     << t.seconds << " s\n";
+  if (t.interference_checked) {
+    o << "  every sample interference-free, least clearance " << std::setprecision(3) << t.interference_margin
+      << " m";
+    if (t.interference_rejected > 0)
+      o << " (" << t.interference_rejected << " better configurations interfere)";
+    o << '\n';
+  }
 }
 
 int run_trajectory_optimum(const Arguments& args, Context& ctx, Run& run) {

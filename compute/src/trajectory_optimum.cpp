@@ -13,8 +13,11 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace cablecell::compute {
 
@@ -100,6 +103,65 @@ struct Point {
   ParameterVector r;
   TrajectoryCriterionValue value;
 };
+
+// The first sample at which r interferes (-1 when none), with its contact, and the least
+// clearance over the samples. In parallel over samples; the first in time order is reported.
+struct SampleInterference {
+  int sample = -1;
+  Contact contact;
+  double margin = std::numeric_limits<double>::infinity();
+};
+SampleInterference interference_along(const CellGeometry& geometry, const SampledTrajectory& trajectory,
+                                      const ParameterVector& r, const InterferenceChecker& checker,
+                                      std::stop_token stop) {
+  const std::size_t n = trajectory.samples.size();
+  std::vector<double> margins(n, std::numeric_limits<double>::infinity());
+  std::vector<std::optional<Contact>> contacts(n);
+  detail::parallel_for_index(n, [&](std::size_t s) {
+    if (stop.stop_requested()) return;
+    const Pose pose = trajectory.samples[s].platform_pose();
+    const InterferenceResult result = checker.check(cable_chords(geometry, r, pose), pose);
+    margins[s] = result.margin;
+    if (!result.free()) contacts[s] = result.contacts.front();
+  });
+  SampleInterference out;
+  for (std::size_t s = 0; s < n; ++s) {
+    out.margin = std::min(out.margin, margins[s]);
+    if (out.sample < 0 && contacts[s]) {
+      out.sample = static_cast<int>(s);
+      out.contact = *contacts[s];
+    }
+  }
+  return out;
+}
+
+std::string contact_text(const CellGeometry& geometry, const Contact& c) {
+  const auto cable = [&](int i) {
+    const auto& ids = geometry.cable_ids();
+    return i >= 0 && static_cast<std::size_t>(i) < ids.size() ? "cable " + ids[static_cast<std::size_t>(i)]
+                                                              : std::string("cable ?");
+  };
+  std::ostringstream text;
+  switch (c.kind) {
+    case ContactKind::CableCable:
+      text << cable(c.first) << " and " << cable(c.second);
+      break;
+    case ContactKind::CablePlatform:
+      text << cable(c.first) << " and the platform";
+      break;
+    case ContactKind::CableObstacle:
+      text << cable(c.first) << " and obstacle " << c.second;
+      break;
+    case ContactKind::PlatformObstacle:
+      text << "the platform and obstacle " << c.second;
+      break;
+    case ContactKind::PlatformOutside:
+      text << "the platform and the building's walls";
+      break;
+  }
+  text << " (clearance " << c.clearance << " m)";
+  return text.str();
+}
 
 // Every sample feasible with at least the required margin.
 bool acceptable(const TrajectoryCriterionValue& v, double margin) {
@@ -469,6 +531,54 @@ TrajectoryOptimum optimise_for_trajectory(const CellGeometry& geometry, const Sa
         " keeps every sample feasible; the nearest, r = " + format_r(best.r) + ": " +
         infeasible_sample_message(trajectory.samples[s], best.value.first_infeasible, solved.distribution);
     return finish(result);
+  }
+
+  if (options.interference != nullptr) {
+    progress.stage("trajectory optimum: interference at every sample");
+    // Every acceptable configuration evaluated, best first (ties keep the fixed order).
+    std::vector<Point> candidates{best};
+    for (const auto& p : points) candidates.push_back(p);
+    for (const auto& o : outcomes) candidates.push_back(o.best);
+    std::stable_sort(candidates.begin(), candidates.end(), [&](const Point& a, const Point& b) {
+      return better(a.value, b.value, options.tension_margin);
+    });
+    int tried = 0;
+    std::vector<ParameterVector> seen;
+    std::optional<std::pair<Point, SampleInterference>> first_rejected;
+    bool found = false;
+    for (const Point& c : candidates) {
+      if (!acceptable(c.value, options.tension_margin) || tried >= kMaxInterferenceCandidates) break;
+      if (std::any_of(seen.begin(), seen.end(), [&](const ParameterVector& r) { return r == c.r; })) continue;
+      seen.push_back(c.r);
+      ++tried;
+      const SampleInterference along =
+          interference_along(geometry, trajectory, c.r, *options.interference, stop);
+      if (stop.stop_requested()) return cancelled();
+      progress.progress(static_cast<double>(tried) / kMaxInterferenceCandidates);
+      if (along.sample < 0) {
+        best = c;
+        result.interference_checked = true;
+        result.interference_margin = along.margin;
+        found = true;
+        break;
+      }
+      ++result.interference_rejected;
+      if (!first_rejected) first_rejected.emplace(c, along);
+    }
+    if (!found) {
+      std::ostringstream text;
+      text << "no configuration evaluated in the box r_min = " << format_r(lower)
+           << ", r_max = " << format_r(upper) << " is interference-free at every sample (" << tried
+           << " tried, best first)";
+      if (first_rejected) {
+        const auto& [point, along] = *first_rejected;
+        const auto s = static_cast<std::size_t>(along.sample);
+        text << "; the best, r = " << format_r(point.r) << ", at sample " << along.sample
+             << " (t = " << trajectory.samples[s].time << " s): " << contact_text(geometry, along.contact);
+      }
+      result.message = text.str();
+      return finish(result);
+    }
   }
 
   result.r = best.r;

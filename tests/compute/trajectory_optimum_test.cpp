@@ -4,6 +4,7 @@
 // answer, infeasible corners of the box handled as a constraint, and bad inputs named.
 #include "cablecell/compute/trajectory_optimum.hpp"
 #include "cablecell/compute/feasibility.hpp"
+#include "cablecell/compute/interference.hpp"
 #include "paper_cell.hpp"
 #include "turning_move.hpp"
 
@@ -313,6 +314,64 @@ TEST_F(TrajectoryOptimumTest, ACancelledSearchSaysSo) {
   EXPECT_FALSE(opt.ok);
   EXPECT_TRUE(opt.cancelled);
   EXPECT_EQ(opt.message, "cancelled");
+}
+
+// The certified box is interference-free at the performance set's grid poses only; the answer
+// must be at every sample. A small obstacle placed on one cable of the unconstrained optimum, half
+// way along the move, makes that optimum interfere: the answer is then another configuration,
+// clear of the obstacle at every sample by the closed-form segment-box distance.
+TEST_F(TrajectoryOptimumTest, TheAnswerIsInterferenceFreeAtEverySample) {
+  const auto t = move();
+  const ParameterVector lower = (ParameterVector(4) << 3.0, 3.0, 4.0, 4.0).finished();
+  const ParameterVector upper = (ParameterVector(4) << 5.0, 5.0, 4.0, 4.0).finished();
+  NullProgress progress;
+  TrajectoryOptimumOptions o;
+  const TrajectoryOptimum free_run = optimise_for_trajectory(geometry_, t, lower, upper, o, progress);
+  ASSERT_TRUE(free_run.ok) << free_run.message;
+  EXPECT_FALSE(free_run.interference_checked);
+
+  // Without obstacles the paper cell's answer stays where it was, now checked.
+  {
+    const InterferenceChecker checker(cell_, geometry_);
+    o.interference = &checker;
+    const TrajectoryOptimum checked = optimise_for_trajectory(geometry_, t, lower, upper, o, progress);
+    ASSERT_TRUE(checked.ok) << checked.message;
+    EXPECT_TRUE(checked.interference_checked);
+    EXPECT_EQ(checked.interference_rejected, 0);
+    EXPECT_EQ(checked.r, free_run.r);
+    EXPECT_GT(checked.interference_margin, 0.0);
+  }
+
+  // A 4 cm cube on cable 0, three quarters of the way up from its anchor, at the middle sample.
+  const auto& middle = t.samples[t.samples.size() / 2];
+  const CableChords at_optimum = cable_chords(geometry_, free_run.r, middle.platform_pose());
+  const Vec3 centre =
+      at_optimum.anchors.col(0) + 0.75 * (at_optimum.exit_points.col(0) - at_optimum.anchors.col(0));
+  const Vec3 half(0.02, 0.02, 0.02);
+  model::Cell blocked = cell_;
+  blocked.building.obstacles.push_back({"block", "Block", model::BoxShape{centre, 2 * half, Vec3::Zero()}});
+  const CellGeometry geometry(blocked);
+  const InterferenceChecker checker(blocked, geometry);
+  o.interference = &checker;
+  const TrajectoryOptimum opt = optimise_for_trajectory(geometry, t, lower, upper, o, progress);
+  ASSERT_TRUE(opt.ok) << opt.message;
+  EXPECT_TRUE(opt.interference_checked);
+  EXPECT_GE(opt.interference_rejected, 1);
+  EXPECT_NE(opt.r, free_run.r);
+  EXPECT_GE(opt.value, free_run.value * (1 - 1e-12));
+  expect_every_sample_feasible(opt, t.samples.size());
+  const double radius = 0.5 * blocked.cable_types.front().diameter;
+  double least = std::numeric_limits<double>::infinity();
+  for (const auto& sample : t.samples) {
+    const CableChords c = cable_chords(geometry, opt.r, sample.platform_pose());
+    for (Eigen::Index i = 0; i < c.anchors.cols(); ++i)
+      least = std::min(least, segment_box_distance(c.anchors.col(i), c.exit_points.col(i), centre, half,
+                                                   Mat3::Identity()) -
+                                  radius);
+  }
+  EXPECT_GT(least, 0.0);
+  EXPECT_GE(opt.interference_margin, 0.0);
+  EXPECT_LE(opt.interference_margin, least + 1e-9);
 }
 
 TEST(TrajectoryCriterionNames, BothWays) {

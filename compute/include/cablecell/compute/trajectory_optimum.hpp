@@ -7,6 +7,7 @@
 
 #include "cablecell/compute/cell_geometry.hpp"
 #include "cablecell/compute/energy.hpp"
+#include "cablecell/compute/interference.hpp"
 #include "cablecell/compute/progress.hpp"
 #include "cablecell/compute/trajectory.hpp"
 #include "cablecell/model/cell.hpp"
@@ -50,7 +51,14 @@ struct TrajectoryOptimumOptions {
   // Configurations tried beside the grid and as starts (the offline optimum r_opt): the answer is
   // never worse than any feasible seed. Seeds outside the box are clamped into it.
   std::vector<ParameterVector> seeds;
+  // When set, the answer is also interference-free at every sample (the certified box promises
+  // that only at the performance set's grid poses). Checking every candidate would cost a full
+  // interference pass per criterion evaluation, so only the best is checked; when it interferes,
+  // the next best evaluated configurations are, in order of value, at most
+  // kMaxInterferenceCandidates of them.
+  const InterferenceChecker* interference = nullptr;
 };
+inline constexpr int kMaxInterferenceCandidates = 64;
 
 struct TrajectoryOptimum {
   bool ok = false;
@@ -58,16 +66,19 @@ struct TrajectoryOptimum {
   std::string message;  // why not, when !ok
   TrajectoryCriterion criterion = TrajectoryCriterion::Energy;
   EnergyMode mode = EnergyMode::Absolute;
-  ParameterVector lower, upper;  // the box searched
-  ParameterVector r;             // the optimum (when ok)
-  double value = 0;              // the criterion at r: J for energy, N for tensions
-  TrajectoryEnergy energy;       // energy_at_fixed_configuration at r (label "trajectory optimum")
-  double sum_of_tensions = 0;    // Σ_s Σ_i τ_i at r (N)
-  double tension_margin = 0;     // min_s margin_s at r (N), >= options.tension_margin
-  int grid_points = 0;           // per parameter, as used
-  int grid_size = 0;             // grid points evaluated
-  int grid_feasible = 0;         // of which every sample is feasible
-  ParameterVector grid_best_r;   // the grid's best feasible point (empty when none)
+  ParameterVector lower, upper;       // the box searched
+  ParameterVector r;                  // the optimum (when ok)
+  double value = 0;                   // the criterion at r: J for energy, N for tensions
+  TrajectoryEnergy energy;            // energy_at_fixed_configuration at r (label "trajectory optimum")
+  double sum_of_tensions = 0;         // Σ_s Σ_i τ_i at r (N)
+  double tension_margin = 0;          // min_s margin_s at r (N), >= options.tension_margin
+  bool interference_checked = false;  // every sample interference-free at r (options.interference)
+  int interference_rejected = 0;      // better configurations rejected for interfering on the way
+  double interference_margin = 0;     // min_s clearance at r (m), when checked
+  int grid_points = 0;                // per parameter, as used
+  int grid_size = 0;                  // grid points evaluated
+  int grid_feasible = 0;              // of which every sample is feasible
+  ParameterVector grid_best_r;        // the grid's best feasible point (empty when none)
   double grid_best_value = 0;
   ParameterVector local_r;  // the best local solve's answer (LD_SLSQP)
   double local_value = 0;
