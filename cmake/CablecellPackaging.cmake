@@ -14,6 +14,8 @@ file(GLOB CABLECELL_INSTALLED_DOCS ${PROJECT_SOURCE_DIR}/docs/*.md)
 install(FILES ${PROJECT_SOURCE_DIR}/README.md ${CABLECELL_INSTALLED_DOCS} DESTINATION ${CABLECELL_INSTALL_DOCDIR})
 # The guide's pictures beside it, so that its links work where it is installed.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/images DESTINATION ${CABLECELL_INSTALL_DOCDIR})
+# The JSON Schemas of the cell file and of config.json (docs/schema/).
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/schema DESTINATION ${CABLECELL_INSTALL_DOCDIR} FILES_MATCHING PATTERN "*.schema.json")
 # GPL-3.0-or-later (LICENSE), in the machine-readable form Debian packages carry.
 install(FILES ${PROJECT_SOURCE_DIR}/packaging/linux/copyright DESTINATION ${CABLECELL_INSTALL_DOCDIR})
 

@@ -1,6 +1,12 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# valijson (libvalijson-dev, header only) checks files against the JSON Schemas in docs/schema/.
+find_path(VALIJSON_INCLUDE_DIR valijson/validator.hpp)
+if(NOT VALIJSON_INCLUDE_DIR)
+  message(FATAL_ERROR "valijson not found: the schema tests need it (apt-get install libvalijson-dev, "
+                      "packaging/debian-packages.txt); CABLECELL_TESTS=OFF builds without the tests")
+endif()
 
 # One executable per test file: a newcomer finds a failing test by its file name, and a broken
 # file does not stop the others from building.
@@ -31,6 +37,17 @@ cablecell_add_tests(compute LABEL compute LIBRARIES cablecell_compute TBB::tbb f
   INCLUDES ${PROJECT_SOURCE_DIR}/compute/src)
 cablecell_add_tests(analysis LABEL analysis LIBRARIES cablecell_analysis TBB::tbb fcl NLopt::nlopt)
 cablecell_add_tests(cli LABEL cli LIBRARIES cablecell_cli)
+# The JSON Schemas of the cell file and of config.json against the loader, the reader and the export.
+cablecell_add_tests(schema LABEL schema LIBRARIES cablecell_analysis TBB::tbb fcl NLopt::nlopt)
+foreach(target schema_cell_schema_test schema_config_schema_test)
+  target_include_directories(${target} SYSTEM PRIVATE ${VALIJSON_INCLUDE_DIR})
+  # Errors in a schema throw instead of aborting the test program.
+  target_compile_definitions(${target} PRIVATE VALIJSON_USE_EXCEPTIONS=1)
+endforeach()
+# The export test runs `cablecell export`.
+if(TARGET cablecell)
+  add_dependencies(schema_config_schema_test cablecell)
+endif()
 if(CABLECELL_GUI)
   cablecell_add_tests(widgets LABEL widgets LIBRARIES cablecell_widgets Qt6::Test
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
