@@ -16,7 +16,7 @@ bin="$root/usr/bin/cablecell"
 test -x "$bin"
 for f in usr/share/applications/cablecell.desktop usr/share/icons/hicolor/scalable/apps/cablecell.svg \
          usr/share/mime/packages/cablecell.xml usr/share/man/man1/cablecell.1.gz \
-         usr/share/cablecell/cells/paper-2014.json usr/share/doc/cablecell/copyright \
+         usr/share/cablecell/cells/paper-2014.cablecell.json usr/share/doc/cablecell/copyright \
          usr/share/doc/cablecell/user-guide.md; do
   test -s "$root/$f" || { echo "test-package: $f missing from the package" >&2; exit 1; }
 done
@@ -28,7 +28,7 @@ grep -q "GPL-3.0-or-later" "$root/usr/share/doc/cablecell/copyright"
 # Debian's policy checks: no error and no warning.
 lintian --fail-on error,warning "$deb"
 "$bin" --version
-"$bin" validate "$root/usr/share/cablecell/cells/paper-2014.json"
-"$bin" report "$root/usr/share/cablecell/cells/paper-2014.json" --out "$root/report" > "$root/report.txt"
+"$bin" validate "$root/usr/share/cablecell/cells/paper-2014.cablecell.json"
+"$bin" report "$root/usr/share/cablecell/cells/paper-2014.cablecell.json" --out "$root/report" > "$root/report.txt"
 grep -q "OffM" "$root/report.txt" || { echo "test-package: the installed report printed no energies" >&2; cat "$root/report.txt"; exit 1; }
 echo "test-package: the installed cablecell works"

@@ -1122,4 +1122,19 @@ bool save_cell(const Cell& cell, const std::filesystem::path& file, std::string*
   return write_file_atomically(file, cell_to_json_text(cell), error);
 }
 
+std::filesystem::path with_cell_file_extension(const std::filesystem::path& path) {
+  std::string name = path.filename().string();
+  if (name.empty()) return path;
+  const auto ends_with = [&](std::string_view end) {
+    return name.size() > end.size() && name.compare(name.size() - end.size(), end.size(), end) == 0;
+  };
+  if (ends_with(kCellFileExtension)) return path;
+  if (ends_with(".json")) {
+    name.erase(name.size() - 5);
+  } else if (ends_with(".cablecell")) {
+    name.erase(name.size() - 10);
+  }
+  return path.parent_path() / (name + std::string(kCellFileExtension));
+}
+
 }  // namespace cablecell::model

@@ -63,8 +63,8 @@ TEST(TensionsCommand, TheCellsAngularVelocityAndExternalWrenchAreTheDefaults) {
   // As the designer's tension chart: the performance set's ω and external wrench unless the
   // options say otherwise.
   const cablecell::testing::TestFolder folder("cablecell-tensions");
-  auto cell = nlohmann::json::parse(cablecell::testing::read_text_file(std::string(CABLECELL_SOURCE_DIR) +
-                                                                       "/resources/cells/paper-2014.json"));
+  auto cell = nlohmann::json::parse(cablecell::testing::read_text_file(
+      std::string(CABLECELL_SOURCE_DIR) + "/resources/cells/paper-2014.cablecell.json"));
   cell["performance"]["angular_velocity"] = {0.0, 0.0, 0.2};
   cell["performance"]["external_wrench"] = {0.0, 0.0, -1500.0, 0.0, 0.0, 0.0};
   const std::string file = (folder.path() / "loaded.json").string();

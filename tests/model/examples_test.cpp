@@ -52,7 +52,7 @@ TEST(Examples, FixtureCellsHaveNoValidationProblems) {
 
 TEST(Examples, EmbeddedTextIsTheResourceFile) {
   for (const auto& name : example_names()) {
-    std::ifstream in(std::string(CABLECELL_SOURCE_DIR) + "/resources/cells/" + name + ".json");
+    std::ifstream in(std::string(CABLECELL_SOURCE_DIR) + "/resources/cells/" + name + ".cablecell.json");
     ASSERT_TRUE(in) << name;
     std::ostringstream text;
     text << in.rdbuf();

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The paper's example cell (docs/paper-cell.md) built in C++, so compute tests do
-// not depend on the file loader. resources/cells/paper-2014.json must describe the same cell
-// (tests/model checks that they are equal).
+// not depend on the file loader. resources/cells/paper-2014.cablecell.json must describe the
+// same cell (tests/model checks that they are equal).
 #pragma once
 
 #include "cablecell/model/cell.hpp"

@@ -46,10 +46,30 @@ namespace {
 
 constexpr int kMaxRecent = 8;
 constexpr int kAutosaveMilliseconds = 60 * 1000;
-const char* const kFileFilter = "Cablecell cells (*.json);;All files (*)";
+// Cells saved before the extension existed are plain .json files: Open still lists them.
+const char* const kOpenFilter = "Cablecell cells (*.cablecell.json *.json);;All files (*)";
+const char* const kSaveFilter = "Cablecell cells (*.cablecell.json);;All files (*)";
 
 // Test programs run without anyone to answer a dialog: they must not block on one.
 bool can_ask_user() { return !QStandardPaths::isTestModeEnabled(); }
+
+// `name` (a file name or path) with the cell file extension, as the save dialog offers it.
+QString with_cell_extension(const QString& name) {
+  return QString::fromStdString(model::with_cell_file_extension(name.toStdString()).string());
+}
+
+// A save dialog proposing `proposed`: a name typed without an extension gets the cell file's
+// (Qt adds the default suffix after a dot, and before it asks whether to overwrite).
+QString ask_cell_save_path(QWidget* parent, const QString& title, const QString& proposed) {
+  QFileDialog dialog(parent, title, QString(), MainWindow::tr(kSaveFilter));
+  dialog.setAcceptMode(QFileDialog::AcceptSave);
+  dialog.setFileMode(QFileDialog::AnyFile);
+  dialog.setDefaultSuffix(QString::fromUtf8(model::kCellFileExtension.substr(1).data(),
+                                            static_cast<qsizetype>(model::kCellFileExtension.size() - 1)));
+  dialog.selectFile(proposed);
+  if (dialog.exec() != QDialog::Accepted || dialog.selectedFiles().isEmpty()) return {};
+  return dialog.selectedFiles().constFirst();
+}
 
 QDockWidget* make_dock(QMainWindow* window, const QString& title, const QString& name, QWidget* content,
                        Qt::DockWidgetArea area) {
@@ -213,7 +233,7 @@ void MainWindow::createActions() {
   });
   file->addAction(tr("&Open..."), QKeySequence::Open, this, [this] {
     if (!maybeSave()) return;
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open cell"), QString(), tr(kFileFilter));
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open cell"), QString(), tr(kOpenFilter));
     if (!path.isEmpty()) openFile(path);
   });
   recent_menu_ = file->addMenu(tr("Open &Recent"));
@@ -227,16 +247,18 @@ void MainWindow::createActions() {
   file->addSeparator();
   file->addAction(tr("&Save"), QKeySequence::Save, this, [this] {
     if (document_->filePath().isEmpty()) {
-      const QString path = QFileDialog::getSaveFileName(this, tr("Save cell"),
-                                                        document_->displayName() + ".json", tr(kFileFilter));
+      const QString path =
+          ask_cell_save_path(this, tr("Save cell"), with_cell_extension(document_->displayName()));
       if (!path.isEmpty()) saveTo(path);
     } else {
       saveTo(document_->filePath());
     }
   });
   file->addAction(tr("Save &As..."), QKeySequence::SaveAs, this, [this] {
+    const QString& current = document_->filePath();
     const QString path =
-        QFileDialog::getSaveFileName(this, tr("Save cell as"), document_->filePath(), tr(kFileFilter));
+        ask_cell_save_path(this, tr("Save cell as"),
+                           with_cell_extension(current.isEmpty() ? document_->displayName() : current));
     if (!path.isEmpty()) saveTo(path);
   });
   file->addSeparator();
@@ -416,7 +438,7 @@ bool MainWindow::maybeSave() {
   if (answer == QMessageBox::Save) {
     QString path = document_->filePath();
     if (path.isEmpty())
-      path = QFileDialog::getSaveFileName(this, tr("Save cell"), QString(), tr(kFileFilter));
+      path = ask_cell_save_path(this, tr("Save cell"), with_cell_extension(document_->displayName()));
     return !path.isEmpty() && saveTo(path);
   }
   return true;

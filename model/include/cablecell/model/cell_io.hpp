@@ -42,4 +42,12 @@ std::string cell_to_json_text(const Cell& cell);  // pretty, two-space indent, t
 // says why.
 bool save_cell(const Cell& cell, const std::filesystem::path& file, std::string* error = nullptr);
 
+// The extension of cell files (docs/file-format.md). Two parts, so that editors still see JSON
+// and the desktop's MIME glob (longer than *.json, so it wins) names the file a Cablecell cell.
+inline constexpr std::string_view kCellFileExtension = ".cablecell.json";
+
+// The name to offer when a cell is saved under a new name: `path` with kCellFileExtension in
+// place of a ".json" or ".cablecell" it ends with, or added. "" stays "".
+std::filesystem::path with_cell_file_extension(const std::filesystem::path& path);
+
 }  // namespace cablecell::model
