@@ -8,6 +8,9 @@ install(FILES ${PROJECT_SOURCE_DIR}/resources/icons/cablecell.svg
         DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
 install(FILES ${PROJECT_SOURCE_DIR}/packaging/linux/cablecell-mime.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/mime/packages
         RENAME cablecell.xml)
+# AppStream names the file after the component's id.
+install(FILES ${PROJECT_SOURCE_DIR}/packaging/linux/cablecell.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo
+        RENAME invalid.example.cablecell.metainfo.xml)
 file(GLOB CABLECELL_INSTALLED_CELLS ${PROJECT_SOURCE_DIR}/resources/cells/*.json)
 install(FILES ${CABLECELL_INSTALLED_CELLS} DESTINATION ${CMAKE_INSTALL_DATADIR}/cablecell/cells)
 file(GLOB CABLECELL_INSTALLED_DOCS ${PROJECT_SOURCE_DIR}/docs/*.md)

@@ -84,6 +84,17 @@ elseif(CABLECELL_TSAN)
   endif()
 endif()
 
+# The desktop entry, the AppStream metainfo and the MIME type, installed into a temporary
+# XDG_DATA_HOME: a cell that `cablecell example -o` writes resolves to the cell type.
+if(TARGET cablecell)
+  add_test(NAME packaging.DesktopFilesAndMimeType
+    COMMAND bash ${PROJECT_SOURCE_DIR}/packaging/test-desktop-files.sh
+            ${PROJECT_SOURCE_DIR}/packaging/linux/cablecell-mime.xml
+            ${PROJECT_SOURCE_DIR}/packaging/linux/cablecell.desktop
+            ${PROJECT_SOURCE_DIR}/packaging/linux/cablecell.metainfo.xml $<TARGET_FILE:cablecell>)
+  set_tests_properties(packaging.DesktopFilesAndMimeType PROPERTIES LABELS packaging)
+endif()
+
 if(CABLECELL_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
