@@ -95,9 +95,11 @@ if(TARGET cablecell)
   set_tests_properties(packaging.DesktopFilesAndMimeType PROPERTIES LABELS packaging)
 endif()
 
-if(CABLECELL_BENCHMARKS)
-  add_subdirectory(benchmarks)
-endif()
+# The packager's options: without tests and benchmarks the build needs neither GoogleTest nor
+# Google Benchmark (configures twice, headless, in temporary folders).
+add_test(NAME packaging.BuildOptionsForPackagers
+  COMMAND bash ${PROJECT_SOURCE_DIR}/packaging/test-build-options.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(packaging.BuildOptionsForPackagers PROPERTIES LABELS packaging)
 
 # Every source file names its licence (packaging/licence-headers.py lists the ones that do not).
 find_package(Python3 COMPONENTS Interpreter QUIET)
