@@ -25,7 +25,10 @@ appstreamcli validate --no-net --pedantic "$metainfo" || fail "$metainfo does no
 
 grep -q "<mime-type type=\"$type\">" "$mime_xml" || fail "$mime_xml does not define $type"
 mime_types=$(sed -n 's/^MimeType=//p' "$desktop")
-tr ';' '\n' <<<"$mime_types" | grep -qx "$type" || fail "$desktop: MimeType=$mime_types does not list $type"
+# Whole outputs into variables before grep -q: with pipefail, a writer cut off by grep's early
+# exit would fail the pipe.
+listed=$(tr ';' '\n' <<<"$mime_types")
+grep -qx "$type" <<<"$listed" || fail "$desktop: MimeType=$mime_types does not list $type"
 grep -q "<mediatype>$type</mediatype>" "$metainfo" || fail "$metainfo does not provide $type"
 grep -q "<launchable type=\"desktop-id\">$(basename "$desktop")</launchable>" "$metainfo" ||
   fail "$metainfo does not launch $(basename "$desktop")"
@@ -64,5 +67,6 @@ printf '{\n  "format": "cablecell-controller-config",\n  "version": 1\n}\n' >"$h
 printf '{\n  "format": "cablecell-report",\n  "generator": "cablecell 0.1.0"\n}\n' >"$home/cells/report"
 [ "$(content_type "$home/cells/report")" != "$type" ] || fail "a report resolves to $type"
 
-gio mime "$type" | grep -q "$(basename "$desktop")" || fail "$(basename "$desktop") is not registered for $type"
+handlers=$(gio mime "$type")
+grep -q "$(basename "$desktop")" <<<"$handlers" || fail "$(basename "$desktop") is not registered for $type"
 echo "test-desktop-files: $type: the glob, the magic and $(basename "$desktop") work"
