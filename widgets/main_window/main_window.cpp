@@ -46,7 +46,7 @@ namespace {
 
 constexpr int kMaxRecent = 8;
 constexpr int kAutosaveMilliseconds = 60 * 1000;
-// Cells saved before the extension existed are plain .json files: Open still lists them.
+// Cablecell reads a cell from any name, and many are plain .json files: Open lists those too.
 const char* const kOpenFilter = "Cablecell cells (*.cablecell.json *.json);;All files (*)";
 const char* const kSaveFilter = "Cablecell cells (*.cablecell.json);;All files (*)";
 
