@@ -5,6 +5,7 @@
 #include "cablecell/compute/cable_models.hpp"
 #include "cablecell/compute/cell_geometry.hpp"
 #include "cablecell/model/cell_io.hpp"
+#include "cablecell/model/json_document.hpp"
 #include "cablecell/model/names.hpp"
 
 #include <array>
@@ -289,8 +290,9 @@ bool check_controller_package_folder(const fs::path& directory, std::string* err
 
 bool write_controller_package(const ControllerPackage& package, const fs::path& directory,
                               std::string* error) {
-  std::vector<std::pair<std::string, std::string>> files = {{"config.json", package.config.dump(2) + "\n"},
-                                                            {"setpoints.csv", package.setpoints_csv}};
+  std::vector<std::pair<std::string, std::string>> files = {
+      {"config.json", model::json_document_text(package.config) + "\n"},
+      {"setpoints.csv", package.setpoints_csv}};
   if (!package.ros2_yaml.empty()) files.emplace_back("trajectory.yaml", package.ros2_yaml);
   return model::write_folder_atomically(directory, files, controller_package_kind(), error);
 }

@@ -193,7 +193,7 @@ nlohmann::json matrix_json(const Eigen::Ref<const Eigen::MatrixXd>& m) {
 
 nlohmann::json pose_to_json(const compute::Pose& pose) {
   const double deg = 180.0 / std::numbers::pi;
-  return {{"position", {pose.position.x(), pose.position.y(), pose.position.z()}},
+  return {{"position_m", {pose.position.x(), pose.position.y(), pose.position.z()}},
           {"angles_deg", {pose.angles.x() * deg, pose.angles.y() * deg, pose.angles.z() * deg}}};
 }
 

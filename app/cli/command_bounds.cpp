@@ -93,6 +93,7 @@ int run_bounds(const Arguments& args, Context& ctx) {
   progress.finish();
   if (args.has("--json")) {
     nlohmann::json j = bounds_json(cell, result);
+    j.update(json_document("bounds", 1));
     j["cell"] = run->loaded->source;
     j["model"] = to_string(run->cable_model);
     ctx.out << json_text(j) << '\n';
@@ -117,6 +118,8 @@ nlohmann::json trajectory_optimum_json(const model::Cell& cell, const analysis::
   const compute::TrajectoryOptimum& o = s.optimum;
   nlohmann::json j;
   j["trajectory"] = s.trajectory_id;
+  // The criterion's values are energies (J) or sums of tensions (N).
+  j["unit"] = o.criterion == compute::TrajectoryCriterion::Energy ? "J" : "N";
   j["samples"] = s.trajectory.samples.size();
   j["criterion"] = compute::to_string(o.criterion);
   j["energy_mode"] = compute::to_string(o.mode);
@@ -210,7 +213,7 @@ int run_trajectory_optimum(const Arguments& args, Context& ctx, Run& run) {
     return kBadInput;
   }
   if (args.has("--json")) {
-    nlohmann::json j;
+    nlohmann::json j = json_document("offline", 1);
     j["cell"] = run.loaded->source;
     j["model"] = to_string(run.cable_model);
     j["bounds"] = bounds_json(cell, s.bounds);
@@ -256,7 +259,7 @@ int run_offline(const Arguments& args, Context& ctx) {
   progress.finish();
 
   if (args.has("--json")) {
-    nlohmann::json j;
+    nlohmann::json j = json_document("offline", 1);
     j["cell"] = run->loaded->source;
     j["model"] = to_string(run->cable_model);
     j["bounds"] = bounds_json(cell, bounds);
@@ -266,8 +269,8 @@ int run_offline(const Arguments& args, Context& ctx) {
       j["r_opt"] = parameters_to_json(cell, offline.r_opt);
       j["criterion"] = offline.criterion;
       j["on_upper_bounds"] = offline.on_upper_bounds;
-      j["distance_to_upper"] = offline.distance_to_upper;
-      j["sum_of_tensions_total"] = offline.f_sum_opt;
+      j["distance_to_upper_m"] = offline.distance_to_upper;
+      j["sum_of_tensions_N"] = offline.f_sum_opt;
       j["optimiser_status"] = offline.optimiser_status;
       j["cross_check"] = {{"method", "LN_BOBYQA"},
                           {"r", parameters_to_json(cell, offline.cross_check_r)},
@@ -275,8 +278,8 @@ int run_offline(const Arguments& args, Context& ctx) {
       auto poses = nlohmann::json::array();
       for (std::size_t k = 0; k < offline.poses.size(); ++k) {
         poses.push_back({{"pose", pose_to_json(offline.poses[k])},
-                         {"f_opt", offline.f_opt[k]},
-                         {"f_star", offline.f_star[k]},
+                         {"f_opt_N", offline.f_opt[k]},
+                         {"f_star_N", offline.f_star[k]},
                          {"r_star", vector_json(offline.r_star[k])}});
       }
       j["poses"] = poses;

@@ -25,7 +25,9 @@ int run_example(const Arguments& args, Context& ctx) {
       return kBadInput;
     }
     if (args.has("--json")) {
-      ctx.out << json_text(nlohmann::json(model::example_names())) << '\n';
+      nlohmann::json j = json_document("examples", 1);
+      j["examples"] = model::example_names();
+      ctx.out << json_text(j) << '\n';
     } else {
       ctx.out << "Example cells (`cablecell example NAME [-o FILE]` writes one):\n";
       list_examples(ctx.out);
@@ -53,8 +55,11 @@ int run_example(const Arguments& args, Context& ctx) {
     return kBadInput;
   }
   if (args.has("--json")) {
-    ctx.out << json_text(nlohmann::json{{"example", name}, {"file", *output}, {"bytes", text.size()}})
-            << '\n';
+    nlohmann::json j = json_document("example-written", 1);
+    j["example"] = name;
+    j["file"] = *output;
+    j["bytes"] = text.size();
+    ctx.out << json_text(j) << '\n';
   } else {
     ctx.out << "wrote example '" << name << "' to " << *output << '\n';
   }

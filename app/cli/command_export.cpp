@@ -62,7 +62,7 @@ int run_export(const Arguments& args, Context& ctx) {
     return kBadInput;
   }
   if (args.has("--json")) {
-    nlohmann::json j;
+    nlohmann::json j = json_document("export", 1);
     j["status"] = "exported";
     j["directory"] = *out;
     j["files"] = written.files;

@@ -77,7 +77,7 @@ std::string shape_text(const std::variant<model::BoxShape, model::MeshShape>& sh
 
 nlohmann::json info_json(const Cell& c, const std::string& source) {
   const auto by_target = drivers(c);
-  nlohmann::json j;
+  nlohmann::json j = json_document("info", 1);
   j["cell"] = source;
   j["id"] = c.id;
   j["name"] = c.name;
@@ -122,7 +122,7 @@ nlohmann::json info_json(const Cell& c, const std::string& source) {
                    {"name", pl.name},
                    {"mass", pl.mass},
                    {"center_of_mass", {pl.center_of_mass.x(), pl.center_of_mass.y(), pl.center_of_mass.z()}},
-                   {"inertia_diagonal", {pl.inertia(0, 0), pl.inertia(1, 1), pl.inertia(2, 2)}},
+                   {"inertia_diagonal_kg_m2", {pl.inertia(0, 0), pl.inertia(1, 1), pl.inertia(2, 2)}},
                    {"anchors", pl.anchors.size()},
                    {"shape", shape_text(pl.shape)}};
   nlohmann::json performance;

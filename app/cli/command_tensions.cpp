@@ -136,33 +136,33 @@ int run_tensions(const Arguments& args, Context& ctx) {
   const compute::CableState& state = e.state;
 
   if (args.has("--json")) {
-    nlohmann::json j;
+    nlohmann::json j = json_document("tensions", 1);
     j["cell"] = loaded->source;
     j["model"] = to_string(*cable_model);
     j["configuration"] = parameters_to_json(cell, *r);
     j["pose"] = pose_to_json(pose);
     j["feasible"] = d.feasible();
     j["status"] = compute::to_string(d.status);
-    j["margin"] = d.margin;
-    j["polygon_area"] = d.area;
-    j["required_wrench"] = vector_json(f);
-    j["cable_weight_wrench"] = vector_json(loading.weight_wrench);
-    j["wrench_matrix"] = matrix_json(w);
+    j["margin_N"] = d.margin;  // null (minus infinity) when rank deficient
+    j["polygon_area_N2"] = d.area;
+    j["required_wrench_SI"] = vector_json(f);
+    j["cable_weight_wrench_SI"] = vector_json(loading.weight_wrench);
+    j["wrench_matrix_SI"] = matrix_json(w);
     auto cables = nlohmann::json::array();
     for (int i = 0; i < m; ++i) {
       nlohmann::json c;
       c["id"] = geometry.cable_ids()[static_cast<std::size_t>(i)];
-      c["exit_point"] = {chords.exit_points(0, i), chords.exit_points(1, i), chords.exit_points(2, i)};
-      c["anchor"] = {chords.anchors(0, i), chords.anchors(1, i), chords.anchors(2, i)};
-      c["chord_length"] = chords.lengths[i];
+      c["exit_point_m"] = {chords.exit_points(0, i), chords.exit_points(1, i), chords.exit_points(2, i)};
+      c["anchor_m"] = {chords.anchors(0, i), chords.anchors(1, i), chords.anchors(2, i)};
+      c["chord_length_m"] = chords.lengths[i];
       c["binding"] = ((d.binding_mask >> i) & 1U) != 0;
       c["in_conflict"] = ((d.conflict_mask >> i) & 1U) != 0;
       if (d.feasible()) {
-        c["tension"] = d.tension[i];
-        c["tension_platform"] = state.tension_platform[i];
-        c["tension_exit"] = state.tension_exit[i];
-        c["unstrained_length"] = state.unstrained_length[i];
-        c["sag"] = state.sag[i];
+        c["tension_N"] = d.tension[i];
+        c["tension_platform_N"] = state.tension_platform[i];
+        c["tension_exit_N"] = state.tension_exit[i];
+        c["unstrained_length_m"] = state.unstrained_length[i];
+        c["sag_m"] = state.sag[i];
         c["axial_stiffness_N_per_m"] = e.stiffness->axial_stiffness[i];
       }
       cables.push_back(c);

@@ -32,7 +32,7 @@ int run_validate(const Arguments& args, Context& ctx) {
   const std::string& path = args.positional.front();
   const auto loaded = load_and_plan(path, ctx);
   if (args.has("--json")) {
-    nlohmann::json j;
+    nlohmann::json j = json_document("validation", 1);
     j["file"] = path;
     j["valid"] = loaded.ok();
     auto problems = nlohmann::json::array();
@@ -73,7 +73,8 @@ Command make_validate_command() {
   c.description =
       "Checks a cell file and lists every problem, one a line, each with the JSON pointer of the field, "
       "the value found and what was expected. Exit status 0 when the cell is valid, 2 when it is not.";
-  c.options = {{"--json", "", "print {file, valid, problems: [{pointer, value, message}]} as JSON"}};
+  c.options = {
+      {"--json", "", "print {format, version, file, valid, problems: [{pointer, value, message}]} as JSON"}};
   c.positional_min = 1;
   c.positional_max = 1;
   c.run = run_validate;

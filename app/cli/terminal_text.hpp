@@ -10,6 +10,7 @@
 #include <ostream>
 #include <streambuf>
 #include <string>
+#include <string_view>
 
 namespace cablecell::cli {
 
@@ -55,8 +56,12 @@ class ControlEscapingBuffer final : public std::streambuf {
 // version every JSON output carries, the command, the exit code and what it wrote to stderr.
 nlohmann::json error_json(const std::string& command, int exit_code, const std::string& errors);
 
-// JSON as the commands print it: two-space indent; invalid UTF-8 in a string becomes U+FFFD
-// instead of an exception.
+// The head of every JSON document a command prints: {"format": "cablecell-<kind>", "version":
+// N}; json_text() writes those two keys first (docs/cli.md, "JSON output").
+nlohmann::json json_document(std::string_view kind, int version);
+
+// JSON as the commands print it: two-space indent, "format" and "version" first; invalid UTF-8 in
+// a string becomes U+FFFD instead of an exception.
 std::string json_text(const nlohmann::json& j);
 
 }  // namespace cablecell::cli

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cablecell/model/file_access.hpp"
+#include "cablecell/model/json_document.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -165,7 +166,7 @@ constexpr const char* kWrittenFilesFormat = "cablecell-files";
 std::string written_files_text(const std::vector<std::pair<std::string, std::string>>& files) {
   nlohmann::json names = nlohmann::json::array();
   for (const auto& file : files) names.push_back(file.first);
-  return nlohmann::json{{"format", kWrittenFilesFormat}, {"version", 1}, {"files", names}}.dump() + "\n";
+  return json_document_text({{"format", kWrittenFilesFormat}, {"version", 1}, {"files", names}}, -1) + "\n";
 }
 
 // The names the folder's list holds (only names of `kind`), or nullopt without a readable list.

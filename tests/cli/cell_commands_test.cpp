@@ -179,7 +179,8 @@ TEST_F(CellCommands, ExampleWithoutNameListsTheExamples) {
   const auto listed = run_cablecell({"example", "--json"});
   EXPECT_EQ(listed.exit_code, 0);
   const json names = json::parse(listed.out);
-  EXPECT_EQ(names.size(), 2U);
+  EXPECT_EQ(names["format"], "cablecell-examples");
+  EXPECT_EQ(names["examples"], json({"paper-2014", "paper-2014-movable-cranes"}));
 }
 
 TEST_F(CellCommands, ExampleToStandardOutputIsTheBundledCell) {

@@ -3,6 +3,7 @@
 // with their names, an infeasible case refused with exit code 1, and a user folder left alone.
 #include "cablecell/model/examples.hpp"
 #include "run_process.hpp"
+#include "text_file.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -13,6 +14,7 @@
 
 namespace {
 
+using cablecell::testing::read_text_file;
 using cablecell::testing::run_cablecell;
 
 namespace fs = std::filesystem;
@@ -43,6 +45,14 @@ TEST_F(Export, PaperCellPackageWithRos2) {
   const auto r = run_cablecell(
       {"export", "--example", "paper-2014", "--mode", "online", "--ros2", "--json", "--out", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
+  // Every JSON document names its kind and version first (docs/cli.md, "JSON output").
+  EXPECT_EQ(r.out.rfind("{\n  \"format\": \"cablecell-export\",\n  \"version\": 1,\n", 0), 0U) << r.out;
+  EXPECT_EQ(read_text_file(out / "config.json")
+                .rfind("{\n  \"format\": \"cablecell-controller-config\",\n  \"version\": 1,\n", 0),
+            0U);
+  EXPECT_EQ(
+      read_text_file(out / ".cablecell-files").rfind("{\"format\":\"cablecell-files\",\"version\":1,", 0),
+      0U);
   const json j = json::parse(r.out);
   EXPECT_EQ(j["status"], "exported");
   EXPECT_EQ(j["mode"], "online");
