@@ -5,6 +5,7 @@
 #include "cablecell/analysis/svg_plot.hpp"
 
 #include "cablecell/model/cell_io.hpp"
+#include "cablecell/model/json_document.hpp"
 
 #include <array>
 #include <cmath>
@@ -27,11 +28,22 @@ nlohmann::json vector_json(const ParameterVector& v) {
   return j;
 }
 
+// A case's total, or null when it was not computed (the study stopped before it) or stopped at
+// an infeasible sample (the sum so far is no energy of the trajectory).
+nlohmann::json total_or_null(const TrajectoryEnergy& e) {
+  return computed(e) ? nlohmann::json(e.total) : nlohmann::json(nullptr);
+}
+
+nlohmann::json value_or_null(bool known, double v) {
+  return known ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
 nlohmann::json energy_json(const TrajectoryEnergy& e) {
+  if (e.samples.empty()) return nullptr;
   nlohmann::json j;
   j["label"] = e.label;
   j["mode"] = to_string(e.mode);
-  j["total_J"] = e.total;
+  j["total_J"] = total_or_null(e);
   j["feasible"] = e.feasible;
   j["first_infeasible"] = e.first_infeasible;
   j["samples"] = e.samples.size();
@@ -46,6 +58,22 @@ std::string csv_number(double v) {
 }
 
 }  // namespace
+
+bool computed(const TrajectoryEnergy& e) { return !e.samples.empty() && e.feasible; }
+
+ReportSteps report_steps(const TrajectoryStudy& r) {
+  ReportSteps s;
+  s.bounds = r.bounds.evaluations > 0 || r.bounds.lower.size() > 0;
+  s.offline = r.offline.ok || !r.offline.message.empty();
+  s.fixed_energies = !r.at_r_min.samples.empty();
+  s.trajectory_optimum = r.trajectory_optimum.ok || !r.trajectory_optimum.message.empty();
+  s.online = !r.online.energy.samples.empty();
+  s.saving_offline = computed(r.at_r_min) && computed(r.at_r_opt);
+  s.saving_online = computed(r.at_r_opt) && computed(r.online.energy);
+  s.saving_trajectory_optimum = computed(r.at_r_opt) && r.trajectory_optimum.ok;
+  s.ordering = s.saving_offline && s.saving_online;
+  return s;
+}
 
 nlohmann::json report_json(const TrajectoryStudy& r) {
   nlohmann::json j;
@@ -99,8 +127,9 @@ nlohmann::json report_json(const TrajectoryStudy& r) {
     }
     j["trajectory_optimum"] = o;
   }
+  const bool sampled = !r.trajectory.samples.empty();
   j["trajectory_samples"] = r.trajectory.samples.size();
-  j["trajectory_duration_s"] = r.trajectory.duration();
+  j["trajectory_duration_s"] = value_or_null(sampled, r.trajectory.duration());
   nlohmann::json energies;
   energies["r_min"] = energy_json(r.at_r_min);
   energies["r_opt"] = energy_json(r.at_r_opt);
@@ -108,23 +137,26 @@ nlohmann::json report_json(const TrajectoryStudy& r) {
   if (r.trajectory_optimum.ok) energies["trajectory_optimum"] = energy_json(r.trajectory_optimum.energy);
   if (!r.at_search_r_min.samples.empty()) energies["search_r_min"] = energy_json(r.at_search_r_min);
   j["energy"] = energies;
-  j["E_OffM_J"] = r.at_r_min.total;
-  j["E_Offline_J"] = r.at_r_opt.total;
-  j["E_Online_J"] = r.online.energy.total;
+  const ReportSteps ran = report_steps(r);
+  j["E_OffM_J"] = total_or_null(r.at_r_min);
+  j["E_Offline_J"] = total_or_null(r.at_r_opt);
+  j["E_Online_J"] = total_or_null(r.online.energy);
   if (r.trajectory_optimum.ok) j["E_TrajectoryOptimum_J"] = r.trajectory_optimum.energy.total;
-  j["saving_offline"] = r.saving_offline;
-  j["saving_online"] = r.saving_online;
-  if (r.trajectory_optimum.ok) j["saving_trajectory_optimum"] = r.saving_trajectory_optimum;
-  j["ordering_holds"] = r.ordering_holds;
-  j["seconds"] = {{"upper_bounds", r.seconds.upper_bounds},
-                  {"bounds", r.seconds.bounds},
-                  {"offline", r.seconds.offline},
-                  {"trajectory", r.seconds.trajectory},
-                  {"fixed_energies", r.seconds.fixed_energies},
-                  {"trajectory_optimum", r.seconds.trajectory_optimum},
-                  {"online", r.seconds.online},
-                  {"online_sample_median", r.seconds.online_sample_median},
-                  {"online_sample_max", r.seconds.online_sample_max},
+  j["saving_offline"] = value_or_null(ran.saving_offline, r.saving_offline);
+  j["saving_online"] = value_or_null(ran.saving_online, r.saving_online);
+  if (r.trajectory_optimum.ok)
+    j["saving_trajectory_optimum"] =
+        value_or_null(ran.saving_trajectory_optimum, r.saving_trajectory_optimum);
+  j["ordering_holds"] = ran.ordering ? nlohmann::json(r.ordering_holds) : nlohmann::json(nullptr);
+  j["seconds"] = {{"upper_bounds", value_or_null(ran.bounds, r.seconds.upper_bounds)},
+                  {"bounds", value_or_null(ran.bounds, r.seconds.bounds)},
+                  {"offline", value_or_null(ran.offline, r.seconds.offline)},
+                  {"trajectory", value_or_null(sampled, r.seconds.trajectory)},
+                  {"fixed_energies", value_or_null(ran.fixed_energies, r.seconds.fixed_energies)},
+                  {"trajectory_optimum", value_or_null(ran.trajectory_optimum, r.seconds.trajectory_optimum)},
+                  {"online", value_or_null(ran.online, r.seconds.online)},
+                  {"online_sample_median", value_or_null(ran.online, r.seconds.online_sample_median)},
+                  {"online_sample_max", value_or_null(ran.online, r.seconds.online_sample_max)},
                   {"total", r.seconds.total}};
   j["paper"] = {
       {"E_OffM_J", PaperNumbers::energy_r_min},
@@ -281,7 +313,7 @@ std::map<std::string, std::string> report_files(const TrajectoryStudy& report,
                                                 std::map<std::string, std::string> plots) {
   std::map<std::string, std::string> files = std::move(plots);
   files["samples.csv"] = report_csv(report);
-  files["report.json"] = report_json(report).dump(2) + "\n";
+  files["report.json"] = model::json_document_text(report_json(report)) + "\n";
   return files;
 }
 

@@ -48,6 +48,19 @@ std::string seconds_text(double s) {
   return o.str();
 }
 
+// A case's energy, or "n/a" when the study did not reach it or it stopped at an infeasible
+// sample (report.json writes null).
+std::string energy_text(const compute::TrajectoryEnergy& e) {
+  return analysis::computed(e) ? scientific(e.total) + " J" : std::string("n/a");
+}
+
+std::string known_percent(bool known, double fraction, int precision = 2) {
+  return known ? percent(fraction, precision) : std::string("n/a");
+}
+
+std::string known_seconds(bool known, double s) { return known ? seconds_text(s) : std::string("n/a"); }
+
+// A row of the table: columns padded by display width (Σ, µ and Δ take one column each).
 std::string row(const std::string& what, const std::string& ours, const std::string& paper) {
   std::string line = "  " + what;
   if (line.size() < 40) line.resize(40, ' ');
@@ -87,11 +100,12 @@ void print_report(std::ostream& o, const analysis::TrajectoryStudy& r, const std
     }
     o << '\n';
   }
+  const analysis::ReportSteps ran = analysis::report_steps(r);
 
   o << row("", "ours", "paper (section V.B)");
-  o << row("E_ΣOffM    (fixed at r_min)", scientific(r.at_r_min.total) + " J",
+  o << row("E_ΣOffM    (fixed at r_min)", energy_text(r.at_r_min),
            scientific(PaperNumbers::energy_r_min) + " J");
-  o << row("E_ΣOffline (fixed at r_opt)", scientific(r.at_r_opt.total) + " J",
+  o << row("E_ΣOffline (fixed at r_opt)", energy_text(r.at_r_opt),
            scientific(PaperNumbers::energy_r_opt) + " J");
   if (r.trajectory_optimum.ok || !r.trajectory_optimum.message.empty()) {
     o << row("E_Σ at the trajectory's own optimum",
@@ -99,33 +113,42 @@ void print_report(std::ostream& o, const analysis::TrajectoryStudy& r, const std
                                      : std::string("not found"),
              "- (the paper's conclusion)");
   }
-  o << row("E_ΣOnline  (online from r_opt)", scientific(r.online.energy.total) + " J",
+  o << row("E_ΣOnline  (online from r_opt)", energy_text(r.online.energy),
            scientific(PaperNumbers::energy_online) + " J");
-  o << row("saving r_min -> r_opt", percent(r.saving_offline), percent(PaperNumbers::saving_offline));
+  o << row("saving r_min -> r_opt", known_percent(ran.saving_offline, r.saving_offline),
+           percent(PaperNumbers::saving_offline));
   if (r.trajectory_optimum.ok) {
-    o << row("saving r_opt -> trajectory optimum", percent(r.saving_trajectory_optimum, 4), "");
+    o << row("saving r_opt -> trajectory optimum",
+             known_percent(ran.saving_trajectory_optimum, r.saving_trajectory_optimum, 4), "");
   }
   if (!r.at_search_r_min.samples.empty()) {
     const double e = r.at_search_r_min.total;
     o << row("E_Σ at the search's r_min (not in B_r)",
              r.at_search_r_min.feasible ? scientific(e) + " J" : std::string("infeasible"), "");
     if (r.at_search_r_min.feasible && e > 0) {
-      o << row("saving search r_min -> r_opt", percent((e - r.at_r_opt.total) / e), "");
+      o << row("saving search r_min -> r_opt",
+               known_percent(analysis::computed(r.at_r_opt), (e - r.at_r_opt.total) / e), "");
     }
   }
-  o << row("saving offline -> online", percent(r.saving_online, 4), percent(PaperNumbers::saving_online, 4));
-  o << "  E_OffM > E_Offline > E_Online: " << (r.ordering_holds ? "holds" : "DOES NOT HOLD") << "\n\n";
+  o << row("saving offline -> online", known_percent(ran.saving_online, r.saving_online, 4),
+           percent(PaperNumbers::saving_online, 4));
+  o << "  E_OffM > E_Offline > E_Online: "
+    << (!ran.ordering      ? "n/a"
+        : r.ordering_holds ? "holds"
+                           : "DOES NOT HOLD")
+    << "\n\n";
 
   o << row("time", "ours", "paper (section VI, MATLAB, i7 2.7 GHz)");
-  o << row("upper bounds r_max", seconds_text(r.seconds.upper_bounds), "~2 min");
-  o << row("bounds with every check", seconds_text(r.seconds.bounds), "40-50 min");
-  o << row("offline optimum", seconds_text(r.seconds.offline), "-");
-  o << row("energies at r_min and r_opt", seconds_text(r.seconds.fixed_energies), "-");
-  o << row("the trajectory's own optimum", seconds_text(r.seconds.trajectory_optimum), "-");
-  o << row("online, per sample (median)", seconds_text(r.seconds.online_sample_median),
+  o << row("upper bounds r_max", known_seconds(ran.bounds, r.seconds.upper_bounds), "~2 min");
+  o << row("bounds with every check", known_seconds(ran.bounds, r.seconds.bounds), "40-50 min");
+  o << row("offline optimum", known_seconds(ran.offline, r.seconds.offline), "-");
+  o << row("energies at r_min and r_opt", known_seconds(ran.fixed_energies, r.seconds.fixed_energies), "-");
+  o << row("the trajectory's own optimum",
+           known_seconds(ran.trajectory_optimum, r.seconds.trajectory_optimum), "-");
+  o << row("online, per sample (median)", known_seconds(ran.online, r.seconds.online_sample_median),
            "30-40 ms per iteration");
-  o << row("online, per sample (max)", seconds_text(r.seconds.online_sample_max), "-");
-  o << row("online, whole trajectory", seconds_text(r.seconds.online), "-");
+  o << row("online, per sample (max)", known_seconds(ran.online, r.seconds.online_sample_max), "-");
+  o << row("online, whole trajectory", known_seconds(ran.online, r.seconds.online), "-");
   o << row("whole report", seconds_text(r.seconds.total), "-");
 
   if (!r.complete()) o << "\nreport " << analysis::to_string(r.status) << ": " << r.message << '\n';

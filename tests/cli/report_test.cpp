@@ -38,6 +38,10 @@ TEST_F(Report, PaperExampleJsonFilesAndOrdering) {
   const auto r = run_cablecell({"report", "--example", "paper-2014", "--json", "--out", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err << r.out;
   EXPECT_EQ(r.err, "");  // standard error holds problems only
+  EXPECT_EQ(r.out.rfind("{\n  \"format\": \"cablecell-report\",\n  \"version\": 2,\n", 0), 0U) << r.out;
+  EXPECT_EQ(read_text_file(out / "report.json")
+                .rfind("{\n  \"format\": \"cablecell-report\",\n  \"version\": 2,\n", 0),
+            0U);
   const json j = json::parse(r.out);
   EXPECT_EQ(j["status"], "complete");
   EXPECT_EQ(j["trajectory"], "paper-trajectory");
@@ -195,6 +199,47 @@ TEST_F(Report, InfeasibleTrajectoryExitsOne) {
   EXPECT_NE(j["message"].get<std::string>().find("sample"), std::string::npos) << j["message"];
   EXPECT_FALSE(j["energy"]["r_min"]["feasible"].get<bool>());
   EXPECT_GT(j["energy"]["r_min"]["first_infeasible"].get<int>(), 0);
+  // What could not be computed is null, never a sum up to the bad sample or a 0.
+  EXPECT_TRUE(j["E_OffM_J"].is_null()) << j["E_OffM_J"];
+  EXPECT_TRUE(j["energy"]["r_min"]["total_J"].is_null());
+  EXPECT_TRUE(j["saving_offline"].is_null());
+  EXPECT_TRUE(j["ordering_holds"].is_null());
+  EXPECT_GT(j["seconds"]["bounds"].get<double>(), 0.0);  // the bounds did run
+  for (const char* e : {"E_OffM_J", "E_Offline_J", "E_Online_J"}) {
+    if (!j[e].is_null()) {
+      EXPECT_GT(j[e].get<double>(), 0.0) << e;
+    }
+  }
+  // The table says n/a where the JSON says null.
+  const auto text = run_cablecell({"report", file.string()});
+  EXPECT_EQ(text.exit_code, 1);
+  const auto row = text.out.find("E_ΣOffM");
+  ASSERT_NE(row, std::string::npos) << text.out;
+  const std::string line = text.out.substr(row, text.out.find('\n', row) - row);
+  EXPECT_NE(line.find(" n/a "), std::string::npos) << line;
+  EXPECT_EQ(line.find("0.0000e+00"), std::string::npos) << line;
+  EXPECT_NE(text.out.find("E_OffM > E_Offline > E_Online: n/a"), std::string::npos) << text.out;
+}
+
+// Bad input stops the study before any step: every number but the inputs is null.
+TEST_F(Report, BadInputReportsNullNotZero) {
+  json cell = json::parse(cablecell::model::example_json("paper-2014"));
+  cell["trajectories"][0]["via_points"][1] = json::array({9.0, -5.0, 2.0, 0, 0, 0});
+  const fs::path file = dir_ / "far.json";
+  std::ofstream(file) << cell.dump(2);
+  const auto r = run_cablecell({"report", file.string(), "--json"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  const json j = json::parse(r.out);
+  for (const char* key :
+       {"E_OffM_J", "E_Offline_J", "E_Online_J", "saving_offline", "saving_online", "ordering_holds"})
+    EXPECT_TRUE(j[key].is_null()) << key << " = " << j[key];
+  for (const char* step : {"upper_bounds", "bounds", "offline", "fixed_energies", "trajectory_optimum",
+                           "online", "online_sample_median", "online_sample_max"})
+    EXPECT_TRUE(j["seconds"][step].is_null()) << step << " = " << j["seconds"][step];
+  EXPECT_GT(j["seconds"]["total"].get<double>(), 0.0);
+  EXPECT_TRUE(j["energy"]["r_min"].is_null());
+  EXPECT_FALSE(j.contains("bounds"));
+  EXPECT_EQ(j["online_step_m"], 0.005);  // an input: known whatever happened
 }
 
 TEST_F(Report, TrajectoryOutsideThePerformanceSetIsRefusedWithItsFirstSample) {

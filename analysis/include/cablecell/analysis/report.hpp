@@ -31,7 +31,27 @@ struct PaperNumbers {
   static constexpr double sample_time = 0.01;  // dt (s)
 };
 
+// Whether a case's energy is known: computed, and every sample feasible.
+bool computed(const compute::TrajectoryEnergy& energy);
+
+// Which steps of a study ran and which of its derived numbers can be given: a study that stopped
+// early (bad input, no bounds, an infeasible sample) leaves the others unknown, which report.json
+// writes as null and `cablecell report` as "n/a", never as 0.
+struct ReportSteps {
+  bool bounds = false;
+  bool offline = false;
+  bool fixed_energies = false;
+  bool trajectory_optimum = false;
+  bool online = false;
+  bool saving_offline = false;             // E_OffM and E_Offline both known
+  bool saving_online = false;              // E_Offline and E_Online both known
+  bool saving_trajectory_optimum = false;  // E_Offline and the trajectory's own optimum known
+  bool ordering = false;                   // all three energies known
+};
+ReportSteps report_steps(const TrajectoryStudy& study);
+
 // Everything in the study except the per-sample table: numbers, the paper's, times, files.
+// Numbers the study did not reach are null.
 nlohmann::json report_json(const TrajectoryStudy& study);
 
 // One row per trajectory sample: t, the pose (m, degrees), then for each case (r_min, r_opt,
@@ -46,7 +66,7 @@ std::map<std::string, std::string> report_plots(const TrajectoryStudy& study);
 
 // What a report folder may hold (report.json marks it with "format": kReportFormat).
 inline constexpr const char* kReportFormat = "cablecell-report";
-inline constexpr int kReportVersion = 1;
+inline constexpr int kReportVersion = 2;
 const model::OutputFolderKind& report_folder_kind();
 
 // File name -> contents of a report folder: report.json, samples.csv and `plots` (the SVG of
