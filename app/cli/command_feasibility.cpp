@@ -5,12 +5,17 @@
 #include "cli/commands.hpp"
 #include "cli/terminal_text.hpp"
 
+#include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <iomanip>
+#include <limits>
 #include <ostream>
 
 namespace cablecell::cli {
 namespace {
+
+constexpr std::size_t kDefaultMaxFailures = 20;
 
 std::string cables_of(const compute::CellGeometry& g, std::uint32_t mask) {
   std::string s;
@@ -44,6 +49,29 @@ nlohmann::json stiffness_json(const analysis::PerformanceStiffness& s,
   j["max_rotation_rad"] = any ? nlohmann::json(s.max_rotation) : nlohmann::json(nullptr);
   j["max_rotation_pose"] = pose_or_null(cases, s.max_rotation_pose);
   return j;
+}
+
+// The failures to list: the `max_failures` worst of each kind (0: all), tension failures (rank
+// deficient ones first, then by margin) before interferences (by clearance); ties in pose order.
+std::vector<compute::FailingCase> worst_failures(std::vector<compute::FailingCase> all,
+                                                 std::size_t max_failures, std::size_t& tension_listed,
+                                                 std::size_t& interference_listed) {
+  const auto is_interference = [](const compute::FailingCase& f) {
+    return f.kind == compute::FailureKind::Interference;
+  };
+  std::stable_sort(all.begin(), all.end(), [&](const compute::FailingCase& a, const compute::FailingCase& b) {
+    if (is_interference(a) != is_interference(b)) return !is_interference(a);
+    return a.margin < b.margin;
+  });
+  std::vector<compute::FailingCase> listed;
+  tension_listed = interference_listed = 0;
+  for (const auto& f : all) {
+    std::size_t& count = is_interference(f) ? interference_listed : tension_listed;
+    if (max_failures != 0 && count >= max_failures) continue;
+    ++count;
+    listed.push_back(f);
+  }
+  return listed;
 }
 
 void print_pose(const compute::Pose& pose, std::ostream& o) {
@@ -84,6 +112,17 @@ int run_feasibility(const Arguments& args, Context& ctx) {
   compute::FeasibilityOptions options = workcell->options().feasibility;
   options.cable_model = *cable_model;
   options.check_interference = !args.has("--no-interference");
+  std::size_t max_failures = kDefaultMaxFailures;
+  if (const auto text = args.value("--max-failures")) {
+    const auto [ptr, ec] = std::from_chars(text->data(), text->data() + text->size(), max_failures);
+    if (text->empty() || ec != std::errc() || ptr != text->data() + text->size()) {
+      ctx.err << "cablecell feasibility: --max-failures: '" << *text
+              << "' is not a whole number (0 lists every failure)\n";
+      return kBadInput;
+    }
+  }
+  // Every failure is kept so that the worst can be chosen; the counts cover them all anyway.
+  options.max_listed = std::numeric_limits<std::size_t>::max();
   compute::NullProgress progress;
   const auto t0 = std::chrono::steady_clock::now();
   const compute::FeasibilityReport report = analysis::check_performance_set(*workcell, *r, options, progress);
@@ -92,9 +131,16 @@ int run_feasibility(const Arguments& args, Context& ctx) {
       analysis::check_performance_stiffness(*workcell, *r, *cable_model, progress);
   const auto& cases = workcell->evaluator().cases();
   const auto& g = workcell->geometry();
+  std::size_t tension_listed = 0, interference_listed = 0;
+  const std::vector<compute::FailingCase> listed =
+      worst_failures(report.failures, max_failures, tension_listed, interference_listed);
+  const std::size_t interference_entries = static_cast<std::size_t>(std::count_if(
+      report.failures.begin(), report.failures.end(),
+      [](const compute::FailingCase& f) { return f.kind == compute::FailureKind::Interference; }));
+  const std::size_t tension_entries = report.failures.size() - interference_entries;
 
   if (args.has("--json")) {
-    nlohmann::json j;
+    nlohmann::json j = json_document("feasibility", 1);
     j["cell"] = loaded->source;
     j["model"] = to_string(*cable_model);
     j["configuration"] = parameters_to_json(loaded->cell, *r);
@@ -103,19 +149,23 @@ int run_feasibility(const Arguments& args, Context& ctx) {
     j["poses"] = report.pose_count;
     j["tension_failures"] = report.tension_failures;
     j["interference_failures"] = report.interference_failures;
-    j["tension_margin"] = report.tension_margin;
-    j["interference_margin"] = report.interference_margin;
+    j["tension_margin_N"] = report.tension_margin;
+    j["interference_margin_m"] =
+        options.check_interference ? nlohmann::json(report.interference_margin) : nlohmann::json(nullptr);
     j["seconds"] = seconds;
+    j["failures_total"] = report.failures.size();
+    j["failures_listed"] = listed.size();
+    j["max_failures"] = max_failures;
     auto failures = nlohmann::json::array();
-    for (const auto& f : report.failures) {
+    for (const auto& f : listed) {
       nlohmann::json e;
       e["kind"] = compute::to_string(f.kind);
       e["pose"] = pose_to_json(cases.poses[static_cast<std::size_t>(f.pose)]);
       if (f.motion >= 0) {
         const auto& m = cases.motions[static_cast<std::size_t>(f.motion)];
-        e["acceleration"] = {m.acceleration.x(), m.acceleration.y(), m.acceleration.z()};
-        e["angular_acceleration"] = {m.angular_acceleration.x(), m.angular_acceleration.y(),
-                                     m.angular_acceleration.z()};
+        e["acceleration_m_per_s2"] = {m.acceleration.x(), m.acceleration.y(), m.acceleration.z()};
+        e["angular_acceleration_rad_per_s2"] = {m.angular_acceleration.x(), m.angular_acceleration.y(),
+                                                m.angular_acceleration.z()};
       } else {
         e["contact"] = compute::to_string(f.contact);
         e["other"] = f.other;
@@ -125,7 +175,12 @@ int run_feasibility(const Arguments& args, Context& ctx) {
         if (((f.cables >> i) & 1U) != 0) ids.push_back(g.cable_ids()[static_cast<std::size_t>(i)]);
       }
       e["cables"] = ids;
-      e["margin"] = f.margin;
+      // A tension failure misses its limits by a force, an interference by a distance.
+      if (f.kind == compute::FailureKind::Interference) {
+        e["clearance_m"] = f.margin;
+      } else {
+        e["margin_N"] = f.margin;  // null (minus infinity) when rank deficient
+      }
       failures.push_back(e);
     }
     j["failures"] = failures;
@@ -141,12 +196,27 @@ int run_feasibility(const Arguments& args, Context& ctx) {
     << " motions) in " << std::fixed << std::setprecision(1) << seconds * 1e3 << " ms\n";
   o << (report.feasible() ? "FEASIBLE" : "INFEASIBLE") << ": " << report.tension_failures
     << " cases fail the tension limits, " << report.interference_failures << " poses interfere\n";
-  o << "tension margin " << std::setprecision(1) << report.tension_margin << " N, clearance margin "
-    << std::setprecision(4) << report.interference_margin << " m\n";
+  o << "tension margin " << std::setprecision(1) << report.tension_margin << " N, clearance margin ";
+  if (options.check_interference) {
+    o << std::setprecision(4) << report.interference_margin << " m\n";
+  } else {
+    o << "n/a (not checked)\n";
+  }
   print_stiffness(stiffness, cases, o);
-  if (!report.failures.empty()) {
-    o << "\nfailing cases (first " << report.failures.size() << "):\n";
-    for (const auto& f : report.failures) {
+  if (!listed.empty()) {
+    o << '\n';
+    if (tension_listed > 0)
+      o << (tension_listed == tension_entries ? "every one" : "the worst " + std::to_string(tension_listed))
+        << " of " << tension_entries << " failing case" << (tension_entries == 1 ? "" : "s")
+        << " (least margin first)";
+    if (tension_listed > 0 && interference_listed > 0) o << ", then ";
+    if (interference_listed > 0)
+      o << (interference_listed == interference_entries ? "every one"
+                                                        : "the worst " + std::to_string(interference_listed))
+        << " of " << interference_entries << " contact" << (interference_entries == 1 ? "" : "s")
+        << " (least clearance first)";
+    o << ":\n";
+    for (const auto& f : listed) {
       const auto& pose = cases.poses[static_cast<std::size_t>(f.pose)];
       o << "  " << std::left << std::setw(13) << compute::to_string(f.kind) << std::right << " pose ("
         << std::setprecision(2) << pose.position.x() << ", " << pose.position.y() << ", " << pose.position.z()
@@ -160,7 +230,10 @@ int run_feasibility(const Arguments& args, Context& ctx) {
       } else {
         o << ' ' << compute::to_string(f.contact);
       }
-      o << " cables " << cables_of(g, f.cables) << ", margin " << std::setprecision(3) << f.margin << '\n';
+      o << " cables " << cables_of(g, f.cables)
+        << (f.kind == compute::FailureKind::Interference ? ", clearance " : ", margin ")
+        << std::setprecision(3) << f.margin
+        << (f.kind == compute::FailureKind::Interference ? " m\n" : " N\n");
     }
   }
   return report.feasible() ? kOk : kInfeasible;
@@ -179,6 +252,9 @@ Command make_feasibility_command() {
        configuration_option(),
        {"--model", "straight|hefty|catenary", "cable model; default: the cell's"},
        {"--no-interference", "", "check the tension limits only"},
+       {"--max-failures", "N",
+        "list the N worst failures of each kind (tension, interference); 0 lists all; default " +
+            std::to_string(kDefaultMaxFailures)},
        {"--json", "", "print JSON (fields in docs/cli.md)"}},
       0,
       1,

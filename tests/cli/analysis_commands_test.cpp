@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <string>
@@ -33,18 +34,18 @@ TEST(TensionsCommand, FeasiblePoseGivesEveryCableAndTheWrenchMatrix) {
   EXPECT_EQ(j["status"], "feasible");
   EXPECT_EQ(j["model"], "hefty");
   ASSERT_EQ(j["cables"].size(), 8u);
-  ASSERT_EQ(j["wrench_matrix"].size(), 6u);
-  EXPECT_EQ(j["wrench_matrix"][0].size(), 8u);
+  ASSERT_EQ(j["wrench_matrix_SI"].size(), 6u);
+  EXPECT_EQ(j["wrench_matrix_SI"][0].size(), 8u);
   // Vertical balance: F_z = m (g + a_z) = 2000 (9.81 + 0.5).
-  EXPECT_NEAR(j["required_wrench"][2].get<double>(), 2000.0 * 10.31, 1e-6);
+  EXPECT_NEAR(j["required_wrench_SI"][2].get<double>(), 2000.0 * 10.31, 1e-6);
   double tension_sum = 0;
   for (const auto& c : j["cables"]) {
-    const double t = c["tension"].get<double>();
+    const double t = c["tension_N"].get<double>();
     EXPECT_GE(t, 100.0);
     EXPECT_LE(t, 31000.0);
     // The winch end carries the cable's weight too: more tension there than at the platform.
-    EXPECT_GT(c["tension_exit"].get<double>(), c["tension_platform"].get<double>());
-    EXPECT_GT(c["chord_length"].get<double>(), 3.0);
+    EXPECT_GT(c["tension_exit_N"].get<double>(), c["tension_platform_N"].get<double>());
+    EXPECT_GT(c["chord_length_m"].get<double>(), 3.0);
     tension_sum += t;
   }
   EXPECT_GT(tension_sum, 2000.0 * 9.81);  // cables are not vertical: more than the weight in total
@@ -79,18 +80,18 @@ TEST(TensionsCommand, TheCellsAngularVelocityAndExternalWrenchAreTheDefaults) {
   };
   const auto loaded = with({});
   // F_z = m g - (external F_z) = 2000 · 9.81 + 1500.
-  EXPECT_NEAR(loaded["required_wrench"][2].get<double>(), 2000.0 * 9.81 + 1500.0, 1e-6);
+  EXPECT_NEAR(loaded["required_wrench_SI"][2].get<double>(), 2000.0 * 9.81 + 1500.0, 1e-6);
   const auto same = with({"--omega", "0,0,0.2", "--wrench", "0,0,-1500,0,0,0"});
   EXPECT_EQ(same["cables"], loaded["cables"]);
   const auto still = with({"--omega", "0,0,0", "--wrench", "0,0,0,0,0,0"});
-  EXPECT_NEAR(still["required_wrench"][2].get<double>(), 2000.0 * 9.81, 1e-6);
+  EXPECT_NEAR(still["required_wrench_SI"][2].get<double>(), 2000.0 * 9.81, 1e-6);
   const auto example =
       run_cablecell({"tensions", "--example", "paper-2014", "--pose", "0,-1,1,0,0,0", "--json"});
   ASSERT_EQ(example.exit_code, 0) << example.err;
   EXPECT_EQ(still["cables"], parsed(example)["cables"]);
   double sum_loaded = 0, sum_still = 0;
-  for (const auto& c : loaded["cables"]) sum_loaded += c["tension"].get<double>();
-  for (const auto& c : still["cables"]) sum_still += c["tension"].get<double>();
+  for (const auto& c : loaded["cables"]) sum_loaded += c["tension_N"].get<double>();
+  for (const auto& c : still["cables"]) sum_still += c["tension_N"].get<double>();
   EXPECT_GT(sum_loaded - sum_still, 1000.0);  // the cables carry the 1.5 kN pushing down
 }
 
@@ -153,7 +154,7 @@ TEST(TensionsCommand, StiffnessIndicesFollowFromTheMatrix) {
   ASSERT_EQ(whole["cables"].size(), 8u);
   for (const auto& cable : whole["cables"]) {
     // E A0 / L0 (the paper cell's steel: 150 GPa x 43.937 mm²), a little softer for its sag.
-    const double elastic = 150e9 * 4.3937e-5 / cable["unstrained_length"].get<double>();
+    const double elastic = 150e9 * 4.3937e-5 / cable["unstrained_length_m"].get<double>();
     EXPECT_LE(cable["axial_stiffness_N_per_m"].get<double>(), elastic * (1 + 1e-12)) << cable;
     EXPECT_GT(cable["axial_stiffness_N_per_m"].get<double>(), 0.95 * elastic) << cable;
   }
@@ -185,7 +186,7 @@ TEST(FeasibilityCommand, StiffnessIsTheWorstOverThePoses) {
   EXPECT_EQ(s["poses_evaluated"], 144);
   EXPECT_EQ(s["unstable_poses"], 0);
   auto at = [](const nlohmann::json& pose) {
-    const auto& p = pose["position"];
+    const auto& p = pose["position_m"];
     const auto& a = pose["angles_deg"];
     auto number = [](const nlohmann::json& v) { return std::to_string(v.get<double>()); };
     const auto one = run_cablecell({"tensions", "--example", "paper-2014", "--r", "3,3,3,3",
@@ -204,7 +205,8 @@ TEST(FeasibilityCommand, StiffnessIsTheWorstOverThePoses) {
   const double rotation = s["max_rotation_rad"].get<double>();
   EXPECT_NEAR(at(s["max_rotation_pose"])["rotation_rad"].get<double>(), rotation, 1e-6 * rotation);
   // No pose is softer than the worst: the example pose of the tensions test is stiffer.
-  const auto example = at(nlohmann::json{{"position", {0.0, -1.0, 1.0}}, {"angles_deg", {0.0, -5.0, 30.0}}});
+  const auto example =
+      at(nlohmann::json{{"position_m", {0.0, -1.0, 1.0}}, {"angles_deg", {0.0, -5.0, 30.0}}});
   EXPECT_GT(example["min_eigenvalue_N_per_m"].get<double>(), smallest);
   EXPECT_LT(example["displacement_m"].get<double>(), displacement);
 
@@ -219,7 +221,7 @@ TEST(FeasibilityCommand, CountsCasesAndFailures) {
   EXPECT_TRUE(j["feasible"].get<bool>());
   EXPECT_EQ(j["cases"], 9216);
   EXPECT_EQ(j["poses"], 144);
-  EXPECT_GT(j["tension_margin"].get<double>(), 0.0);
+  EXPECT_GT(j["tension_margin_N"].get<double>(), 0.0);
 
   r = run_cablecell({"feasibility", "--example", "paper-2014", "--r", "7.5,7.5,7.5,7.5", "--json"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
@@ -227,13 +229,89 @@ TEST(FeasibilityCommand, CountsCasesAndFailures) {
   EXPECT_FALSE(j["feasible"].get<bool>());
   EXPECT_GT(j["tension_failures"].get<int>() + j["interference_failures"].get<int>(), 0);
   ASSERT_FALSE(j["failures"].empty());
-  EXPECT_LT(j["failures"][0]["margin"].get<double>(), 0.0);
+  const auto& worst = j["failures"][0];
+  EXPECT_LT(worst.contains("margin_N") ? worst["margin_N"].get<double>() : worst["clearance_m"].get<double>(),
+            0.0);
+}
+
+// The summary counts every failure; the list holds the N worst of each kind, worst first.
+TEST(FeasibilityCommand, ListsTheWorstFailuresOfEachKind) {
+  const std::vector<std::string> base{"feasibility", "--example", "paper-2014", "--r", "7.5,7.5,7.5,7.5"};
+  auto with = [&base](std::vector<std::string> extra) {
+    auto args = base;
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = run_cablecell(args);
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    return r;
+  };
+  const auto all = parsed(with({"--max-failures", "0", "--json"}));
+  const auto listed_default = parsed(with({"--json"}));
+  const auto three = parsed(with({"--max-failures=3", "--json"}));
+  const std::size_t total = all["failures_total"].get<std::size_t>();
+  ASSERT_EQ(all["failures"].size(), total);
+  EXPECT_EQ(all["failures_listed"], total);
+  EXPECT_EQ(all["max_failures"], 0);
+  EXPECT_EQ(listed_default["max_failures"], 20);
+  EXPECT_EQ(listed_default["failures_total"], total);
+  EXPECT_EQ(three["failures_total"], total);
+  // Count each kind in the full list; it holds one entry per failing case and per contact.
+  std::vector<double> tension, clearance;
+  for (const auto& f : all["failures"]) {
+    if (f["kind"] == "interference") {
+      clearance.push_back(f["clearance_m"].get<double>());
+    } else {
+      tension.push_back(f["margin_N"].is_null() ? -1e300 : f["margin_N"].get<double>());
+    }
+  }
+  EXPECT_EQ(tension.size(), all["tension_failures"].get<std::size_t>());
+  ASSERT_GT(tension.size(), 20U);
+  ASSERT_GT(clearance.size(), 3U);
+  EXPECT_GE(clearance.size(), all["interference_failures"].get<std::size_t>());  // a pose may have several
+  std::sort(tension.begin(), tension.end());
+  std::sort(clearance.begin(), clearance.end());
+  // Three of each kind: the three least margins, then the three least clearances, in that order.
+  ASSERT_EQ(three["failures"].size(), 6U);
+  EXPECT_EQ(three["failures_listed"], 6);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_NE(three["failures"][k]["kind"], "interference") << k;
+    EXPECT_EQ(three["failures"][k]["margin_N"].get<double>(), tension[k]) << k;
+    EXPECT_EQ(three["failures"][3 + k]["kind"], "interference") << k;
+    EXPECT_EQ(three["failures"][3 + k]["clearance_m"].get<double>(), clearance[k]) << k;
+  }
+  EXPECT_EQ(listed_default["failures"].size(), 20U + std::min<std::size_t>(20U, clearance.size()));
+
+  const auto text = with({"--max-failures", "3"});
+  EXPECT_NE(text.out.find("the worst 3 of " + std::to_string(tension.size()) +
+                          " failing cases (least margin first), then the worst 3 of " +
+                          std::to_string(clearance.size()) + " contacts (least clearance first):"),
+            std::string::npos)
+      << text.out;
+  std::size_t lines = 0;
+  for (std::size_t at = text.out.find("\n  tension"); at != std::string::npos;
+       at = text.out.find("\n  tension", at + 1))
+    ++lines;
+  EXPECT_EQ(lines, 3U) << text.out;
+
+  for (const char* bad : {"-1", "x", "", "2.5"}) {
+    const auto r = run_cablecell({"feasibility", "--example", "paper-2014", "--max-failures", bad});
+    EXPECT_EQ(r.exit_code, 2) << bad;
+    EXPECT_NE(r.err.find("--max-failures: '" + std::string(bad) + "' is not a whole number"),
+              std::string::npos)
+        << r.err;
+  }
 }
 
 TEST(BoundsAndOfflineCommands, PaperCellBoxIsCertifiedAndROptIsRMax) {
   const auto r = run_cablecell({"offline", "--example", "paper-2014", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("{\n  \"format\": \"cablecell-offline\",\n  \"version\": 1,\n", 0), 0U);
   const auto j = parsed(r);
+  EXPECT_GE(j["distance_to_upper_m"].get<double>(), 0.0);
+  EXPECT_LT(j["distance_to_upper_m"].get<double>(), 1e-3);
+  // The sum over the poses of each pose's sum of tensions.
+  double sum = 0;
+  for (const auto& pose : j["poses"]) sum += pose["f_opt_N"].get<double>();
+  EXPECT_NEAR(j["sum_of_tensions_N"].get<double>(), sum, 1e-9 * sum);
   EXPECT_TRUE(j["bounds"]["certified"].get<bool>());
   EXPECT_TRUE(j["ok"].get<bool>());
   EXPECT_TRUE(j["on_upper_bounds"].get<bool>());
@@ -246,6 +324,10 @@ TEST(BoundsAndOfflineCommands, PaperCellBoxIsCertifiedAndROptIsRMax) {
   EXPECT_EQ(j["poses"].size(), 144u);
   EXPECT_EQ(j["cross_check"]["method"], "LN_BOBYQA");
 
+  const auto bounds = run_cablecell({"bounds", "--example", "paper-2014", "--json"});
+  ASSERT_EQ(bounds.exit_code, 0) << bounds.err;
+  EXPECT_EQ(bounds.out.rfind("{\n  \"format\": \"cablecell-bounds\",\n  \"version\": 1,\n", 0), 0U);
+  EXPECT_EQ(parsed(bounds)["r_max"], j["bounds"]["r_max"]);
   const auto text = run_cablecell({"bounds", "--example", "paper-2014"});
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("certified"), std::string::npos);
