@@ -37,55 +37,78 @@ const std::vector<Command>& commands() {
   return all;
 }
 
-std::string help_text(const Command& command) {
-  std::ostringstream s;
-  s << "Usage: cablecell " << command.name;
-  if (!command.synopsis.empty()) s << ' ' << command.synopsis;
-  s << "\n\n" << command.description << "\n";
-  if (!command.options.empty()) {
-    s << "\nOptions:\n";
-    for (const auto& o : command.options) {
-      std::string left = "  " + o.name + (o.value_name.empty() ? "" : " " + o.value_name);
-      if (left.size() < 30) left.resize(30, ' ');
-      s << left << ' ' << o.help << '\n';
+std::vector<std::pair<int, std::string>> exit_statuses(const Command& command) {
+  if (!command.exit_statuses.empty()) return command.exit_statuses;
+  return {{kOk, "success"}, {kInfeasible, "the analysis says infeasible"}, {kBadInput, "bad input or usage"}};
+}
+
+namespace {
+
+// Rows of two columns: the left padded by display width, the right wrapped beside it; a left
+// wider than `max_left` puts its text on the next line.
+std::string two_columns(const std::vector<std::pair<std::string, std::string>>& rows, std::size_t max_left) {
+  std::size_t left_width = 0;
+  for (const auto& [left, right] : rows) {
+    if (const std::size_t w = display_width(left); w <= max_left) left_width = std::max(left_width, w);
+  }
+  const std::size_t column = left_width + 2;
+  std::string s;
+  for (const auto& [left, right] : rows) {
+    if (display_width(left) > left_width) {
+      s += left + '\n';
+      s += std::string(column, ' ') + wrap_text(right, kHelpWidth, column, column);
+    } else {
+      s += pad_to_width(left, column) + wrap_text(right, kHelpWidth, column, column);
     }
   }
-  s << "  --help                       this text\n";
-  s << "\nExit status: 0 success, 1 infeasible, 2 bad input or usage.\n";
-  return s.str();
+  return s;
+}
+
+}  // namespace
+
+std::string help_text(const Command& command) {
+  std::string s = "Usage: cablecell " + command.name;
+  const std::size_t usage_indent = display_width(s) + 1;
+  s += command.synopsis.empty() ? "\n"
+                                : " " + wrap_text(command.synopsis, kHelpWidth, usage_indent, usage_indent);
+  s += '\n' + wrap_text(command.description, kHelpWidth, 0, 0);
+  std::vector<std::pair<std::string, std::string>> rows;
+  for (const auto& o : command.options)
+    rows.emplace_back("  " + o.name + (o.value_name.empty() ? "" : " " + o.value_name), o.help);
+  rows.emplace_back("  --help", "this text");
+  s += "\nOptions:\n" + two_columns(rows, 30);
+  std::vector<std::pair<std::string, std::string>> statuses;
+  for (const auto& [code, meaning] : exit_statuses(command))
+    statuses.emplace_back("  " + std::to_string(code), meaning);
+  s += "\nExit status:\n" + two_columns(statuses, 6);
+  return s;
 }
 
 std::string program_help() {
-  std::ostringstream s;
-  s << "Usage: cablecell [COMMAND] [ARGS...]\n\n"
-       "Cablecell designs workcells for reconfigurable suspended cable-driven parallel robots.\n"
-       "Without a command it opens the designer on the bundled paper cell (GUI builds).\n\n"
-       "Commands:\n";
+  std::string s =
+      "Usage: cablecell [COMMAND] [ARGS...]\n\n" +
+      wrap_text(
+          "Cablecell designs workcells for reconfigurable suspended cable-driven parallel robots. "
+          "Without a command it opens the designer on the bundled paper cell (GUI builds).",
+          kHelpWidth, 0, 0) +
+      "\nCommands:\n";
+  std::vector<std::pair<std::string, std::string>> rows;
   for (const auto& c : commands()) {
-    std::string name = "  " + c.name;
-    if (name.size() < 16) name.resize(16, ' ');
-    // The first sentence, wrapped to fit a terminal.
+    // The first sentence.
     const auto end = c.description.find(". ");
-    const std::string sentence = end == std::string::npos ? c.description : c.description.substr(0, end + 1);
-    std::string line = name;
-    std::size_t start = 0;
-    while (start < sentence.size()) {
-      auto space = sentence.find(' ', start);
-      if (space == std::string::npos) space = sentence.size();
-      const std::string word = sentence.substr(start, space - start);
-      if (line.size() + word.size() + 1 > 96 && line.size() > 16) {
-        s << line << '\n';
-        line = std::string(16, ' ');
-      }
-      line += (line.size() > 16 && line.back() != ' ' ? " " : "") + word;
-      start = space + 1;
-    }
-    s << line << '\n';
+    rows.emplace_back("  " + c.name,
+                      end == std::string::npos ? c.description : c.description.substr(0, end + 1));
   }
-  s << "\nGeneral options:\n  --help       this text; `cablecell COMMAND --help` for one command\n"
-       "  --version    the program version\n\n"
-       "Exit status: 0 success, 1 infeasible, 2 bad input or usage.\n";
-  return s.str();
+  s += two_columns(rows, 16);
+  s += "\nGeneral options:\n" +
+       two_columns({{"  --help", "this text; `cablecell COMMAND --help` for one command"},
+                    {"  --version", "the program version"}},
+                   16);
+  s += "\nExit status:\n" +
+       two_columns(
+           {{"  0", "success"}, {"  1", "the analysis says infeasible"}, {"  2", "bad input or usage"}}, 6);
+  s += "\nEach command's --help says which of these it returns and when.\n";
+  return s;
 }
 
 std::optional<std::vector<double>> parse_numbers(std::string_view option, std::string_view text, int count,

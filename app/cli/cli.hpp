@@ -50,7 +50,15 @@ struct Command {
   std::function<int(const Arguments&, Context&)> run;
   // Options this command knew by another name (old, new): refused with a hint to the new one.
   std::vector<std::pair<std::string, std::string>> renamed_options = {};
+  // The exit statuses this command returns and when; empty: kOk, kInfeasible, kBadInput in general.
+  std::vector<std::pair<int, std::string>> exit_statuses = {};
 };
+
+// Help, man page and completion lay text out for a terminal of this many columns.
+inline constexpr std::size_t kHelpWidth = 80;
+
+// `command.exit_statuses`, or the general ones.
+std::vector<std::pair<int, std::string>> exit_statuses(const Command& command);
 
 // Every subcommand, in the order `--help` lists them.
 const std::vector<Command>& commands();

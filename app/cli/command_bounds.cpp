@@ -330,7 +330,11 @@ Command make_bounds_command() {
       common_options(),
       0,
       1,
-      run_bounds};
+      run_bounds,
+      {},
+      {{kOk, "the box B_r is certified"},
+       {kInfeasible, "no feasible configuration, or the search was cancelled"},
+       {kBadInput, "a bad cell (or one without parameters), option value or usage"}}};
 }
 
 Command make_offline_command() {
@@ -355,7 +359,11 @@ Command make_offline_command() {
       0,
       1,
       run_offline,
-      {{"--mode", "--energy"}}};
+      {{"--mode", "--energy"}},
+      {{kOk, "the optimum was found"},
+       {kInfeasible,
+        "no certified box, or no configuration in it keeps every sample of the trajectory feasible"},
+       {kBadInput, "a bad cell, trajectory id, option value or usage"}}};
 }
 
 }  // namespace cablecell::cli

@@ -82,6 +82,8 @@ Command make_example_command() {
   c.positional_min = 0;
   c.positional_max = 1;
   c.run = run_example;
+  c.exit_statuses = {{kOk, "listed, printed or written"},
+                     {kBadInput, "an unknown example, a file that cannot be written, or bad usage"}};
   return c;
 }
 

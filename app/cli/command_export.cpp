@@ -105,7 +105,11 @@ Command make_export_command() {
       }(),
       0,
       1,
-      run_export};
+      run_export,
+      {},
+      {{kOk, "the package was written"},
+       {kInfeasible, "the analysis is infeasible: nothing was written"},
+       {kBadInput, "a bad cell, trajectory or option value, a folder that cannot be written, or bad usage"}}};
 }
 
 }  // namespace cablecell::cli

@@ -258,7 +258,11 @@ Command make_feasibility_command() {
        {"--json", "", "print JSON (fields in docs/cli.md)"}},
       0,
       1,
-      run_feasibility};
+      run_feasibility,
+      {},
+      {{kOk, "every case is feasible and no pose interferes"},
+       {kInfeasible, "a case fails the tension limits or a pose interferes"},
+       {kBadInput, "a bad cell, option value or usage"}}};
 }
 
 }  // namespace cablecell::cli

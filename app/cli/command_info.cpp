@@ -243,6 +243,8 @@ Command make_info_command() {
   c.positional_min = 0;
   c.positional_max = 1;
   c.run = run_info;
+  c.exit_statuses = {{kOk, "summarised"},
+                     {kBadInput, "the cell has problems or cannot be read, or bad usage"}};
   return c;
 }
 

@@ -62,11 +62,10 @@ std::string known_seconds(bool known, double s) { return known ? seconds_text(s)
 
 // A row of the table: columns padded by display width (Σ, µ and Δ take one column each).
 std::string row(const std::string& what, const std::string& ours, const std::string& paper) {
-  std::string line = "  " + what;
-  if (line.size() < 40) line.resize(40, ' ');
-  std::string o = ours;
-  if (o.size() < 18) o.insert(0, 18 - o.size(), ' ');
-  return line + o + "    " + paper + "\n";
+  const std::string line = pad_to_width("  " + what, 40);
+  const std::size_t width = display_width(ours);
+  const std::string right = std::string(width < 18 ? 18 - width : 0, ' ') + ours;
+  return line + right + (paper.empty() ? "" : "    " + paper) + "\n";
 }
 
 void print_report(std::ostream& o, const analysis::TrajectoryStudy& r, const std::string& source,
@@ -255,7 +254,10 @@ Command make_report_command() {
       0,
       1,
       run_report,
-      {{"--mode", "--energy"}}};
+      {{"--mode", "--energy"}},
+      {{kOk, "every step ran and every sample is feasible in all three cases"},
+       {kInfeasible, "no certified bounds or optimum, or a trajectory sample is infeasible"},
+       {kBadInput, "a bad cell, trajectory or option value, a folder that cannot be written, or bad usage"}}};
 }
 
 }  // namespace cablecell::cli

@@ -232,7 +232,11 @@ Command make_tensions_command() {
        {"--json", "", "print JSON (fields in docs/cli.md)"}},
       0,
       1,
-      run_tensions};
+      run_tensions,
+      {},
+      {{kOk, "the tension distribution is feasible"},
+       {kInfeasible, "no tensions within the limits hold the platform (or W is rank deficient)"},
+       {kBadInput, "a bad cell, option value or usage"}}};
 }
 
 }  // namespace cablecell::cli

@@ -78,6 +78,8 @@ Command make_validate_command() {
   c.positional_min = 1;
   c.positional_max = 1;
   c.run = run_validate;
+  c.exit_statuses = {{kOk, "the cell is valid"},
+                     {kBadInput, "the cell has problems (each listed), cannot be read, or bad usage"}};
   return c;
 }
 

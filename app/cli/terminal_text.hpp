@@ -52,6 +52,19 @@ class ControlEscapingBuffer final : public std::streambuf {
   int sequence_length_ = 0;
 };
 
+// The columns UTF-8 text takes on a terminal: one per character (θ, Δ, ², — and the like),
+// none for combining marks and zero-width characters, two for wide East Asian characters and
+// emoji. Bytes that are not valid UTF-8 count one each (they are printed as one mark).
+std::size_t display_width(std::string_view text);
+
+// `text` followed by spaces up to `width` columns (nothing added when it is wider already).
+std::string pad_to_width(std::string_view text, std::size_t width);
+
+// `text` broken at spaces into lines of at most `width` columns (a single word that is wider
+// stays whole), the first line starting after `first_indent` columns already used, the others
+// indented by `indent` spaces. Each line ends in a newline.
+std::string wrap_text(std::string_view text, std::size_t width, std::size_t indent, std::size_t first_indent);
+
 // What `--json` prints when a command fails before it could print its own JSON: the format and
 // version every JSON output carries, the command, the exit code and what it wrote to stderr.
 nlohmann::json error_json(const std::string& command, int exit_code, const std::string& errors);
