@@ -19,3 +19,17 @@ else()
 endif()
 cablecell_warnings(cablecell)
 install(TARGETS cablecell RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The man page and the completions are kept under packaging/ and installed from there (a cross
+# build never runs what it builds); this tool writes them from the option tables, and
+# tests/cli/generated_files_test.cpp fails when the kept copies differ.
+add_executable(cablecell_docgen docgen.cpp)
+set_target_properties(cablecell_docgen PROPERTIES OUTPUT_NAME cablecell-docgen)
+target_link_libraries(cablecell_docgen PRIVATE cablecell_cli)
+cablecell_warnings(cablecell_docgen)
+add_custom_target(update-generated-files
+  COMMAND $<TARGET_FILE:cablecell_docgen> man > ${PROJECT_SOURCE_DIR}/packaging/cablecell.1
+  COMMAND $<TARGET_FILE:cablecell_docgen> bash > ${PROJECT_SOURCE_DIR}/packaging/completion/cablecell.bash
+  COMMAND $<TARGET_FILE:cablecell_docgen> zsh > ${PROJECT_SOURCE_DIR}/packaging/completion/_cablecell
+  DEPENDS cablecell_docgen
+  COMMENT "Writing packaging/cablecell.1 and packaging/completion/ from the option tables")

@@ -17,13 +17,11 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/images DESTINATION ${CABLECELL_INST
 # GPL-3.0-or-later (LICENSE), in the machine-readable form Debian packages carry.
 install(FILES ${PROJECT_SOURCE_DIR}/packaging/linux/copyright DESTINATION ${CABLECELL_INSTALL_DOCDIR})
 
-# The man page is generated from the program's --help, after the program is built.
+# The man page is kept in the repository, written from the option tables by cablecell-docgen
+# (app/CMakeLists.txt, target update-generated-files) and checked against them by a test: the
+# build never runs the program it builds, so a cross build packages it too.
 set(CABLECELL_MANPAGE ${PROJECT_BINARY_DIR}/cablecell.1)
-add_custom_command(OUTPUT ${CABLECELL_MANPAGE}
-  COMMAND ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=offscreen
-          bash ${PROJECT_SOURCE_DIR}/packaging/make-manpage.sh $<TARGET_FILE:cablecell> ${CABLECELL_MANPAGE}
-  DEPENDS cablecell ${PROJECT_SOURCE_DIR}/packaging/make-manpage.sh
-  COMMENT "Writing the cablecell(1) man page from --help" VERBATIM)
+configure_file(${PROJECT_SOURCE_DIR}/packaging/cablecell.1 ${CABLECELL_MANPAGE} COPYONLY)
 # Debian installs man pages and its changelog compressed, without timestamps (gzip -n).
 add_custom_command(OUTPUT ${CABLECELL_MANPAGE}.gz
   COMMAND gzip -9nc ${CABLECELL_MANPAGE} > ${CABLECELL_MANPAGE}.gz
@@ -36,6 +34,11 @@ add_custom_command(OUTPUT ${CABLECELL_CHANGELOG}
 add_custom_target(manpage ALL DEPENDS ${CABLECELL_MANPAGE}.gz ${CABLECELL_CHANGELOG})
 install(FILES ${CABLECELL_MANPAGE}.gz DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES ${CABLECELL_CHANGELOG} DESTINATION ${CABLECELL_INSTALL_DOCDIR})
+# Shell completion, where bash-completion and Debian's zsh look for it.
+install(FILES ${PROJECT_SOURCE_DIR}/packaging/completion/cablecell.bash
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME cablecell)
+install(FILES ${PROJECT_SOURCE_DIR}/packaging/completion/_cablecell
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/vendor-completions)
 
 set(CPACK_PACKAGE_NAME "cablecell")
 set(CPACK_PACKAGE_VENDOR "Cablecell developers")
