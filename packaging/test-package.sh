@@ -17,7 +17,8 @@ test -x "$bin"
 for f in usr/share/applications/cablecell.desktop usr/share/icons/hicolor/scalable/apps/cablecell.svg \
          usr/share/mime/packages/cablecell.xml usr/share/man/man1/cablecell.1.gz \
          usr/share/cablecell/cells/paper-2014.json usr/share/doc/cablecell/copyright \
-         usr/share/doc/cablecell/user-guide.md; do
+         usr/share/doc/cablecell/user-guide.md usr/share/bash-completion/completions/cablecell \
+         usr/share/zsh/vendor-completions/_cablecell; do
   test -s "$root/$f" || { echo "test-package: $f missing from the package" >&2; exit 1; }
 done
 # Every picture the installed guide links to is installed beside it.
