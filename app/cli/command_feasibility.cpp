@@ -51,29 +51,6 @@ nlohmann::json stiffness_json(const analysis::PerformanceStiffness& s,
   return j;
 }
 
-// The failures to list: the `max_failures` worst of each kind (0: all), tension failures (rank
-// deficient ones first, then by margin) before interferences (by clearance); ties in pose order.
-std::vector<compute::FailingCase> worst_failures(std::vector<compute::FailingCase> all,
-                                                 std::size_t max_failures, std::size_t& tension_listed,
-                                                 std::size_t& interference_listed) {
-  const auto is_interference = [](const compute::FailingCase& f) {
-    return f.kind == compute::FailureKind::Interference;
-  };
-  std::stable_sort(all.begin(), all.end(), [&](const compute::FailingCase& a, const compute::FailingCase& b) {
-    if (is_interference(a) != is_interference(b)) return !is_interference(a);
-    return a.margin < b.margin;
-  });
-  std::vector<compute::FailingCase> listed;
-  tension_listed = interference_listed = 0;
-  for (const auto& f : all) {
-    std::size_t& count = is_interference(f) ? interference_listed : tension_listed;
-    if (max_failures != 0 && count >= max_failures) continue;
-    ++count;
-    listed.push_back(f);
-  }
-  return listed;
-}
-
 void print_pose(const compute::Pose& pose, std::ostream& o) {
   o << std::setprecision(2) << "(" << pose.position.x() << ", " << pose.position.y() << ", "
     << pose.position.z() << "; " << pose.angles.x() * 57.29577951308232 << ", "
@@ -121,8 +98,9 @@ int run_feasibility(const Arguments& args, Context& ctx) {
       return kBadInput;
     }
   }
-  // Every failure is kept so that the worst can be chosen; the counts cover them all anyway.
-  options.max_listed = std::numeric_limits<std::size_t>::max();
+  // The worst of each kind; the counts cover every failure whatever is listed.
+  options.list_worst = true;
+  options.max_listed = max_failures == 0 ? std::numeric_limits<std::size_t>::max() : max_failures;
   compute::NullProgress progress;
   const auto t0 = std::chrono::steady_clock::now();
   const compute::FeasibilityReport report = analysis::check_performance_set(*workcell, *r, options, progress);
@@ -131,13 +109,14 @@ int run_feasibility(const Arguments& args, Context& ctx) {
       analysis::check_performance_stiffness(*workcell, *r, *cable_model, progress);
   const auto& cases = workcell->evaluator().cases();
   const auto& g = workcell->geometry();
-  std::size_t tension_listed = 0, interference_listed = 0;
-  const std::vector<compute::FailingCase> listed =
-      worst_failures(report.failures, max_failures, tension_listed, interference_listed);
-  const std::size_t interference_entries = static_cast<std::size_t>(std::count_if(
-      report.failures.begin(), report.failures.end(),
-      [](const compute::FailingCase& f) { return f.kind == compute::FailureKind::Interference; }));
-  const std::size_t tension_entries = report.failures.size() - interference_entries;
+  const std::vector<compute::FailingCase>& listed = report.failures;
+  const std::size_t interference_listed =
+      static_cast<std::size_t>(std::count_if(listed.begin(), listed.end(), [](const compute::FailingCase& f) {
+        return f.kind == compute::FailureKind::Interference;
+      }));
+  const std::size_t tension_listed = listed.size() - interference_listed;
+  const std::size_t tension_entries = report.tension_failures;
+  const std::size_t interference_entries = report.interference_contacts;
 
   if (args.has("--json")) {
     nlohmann::json j = json_document("feasibility", 1);
@@ -153,7 +132,8 @@ int run_feasibility(const Arguments& args, Context& ctx) {
     j["interference_margin_m"] =
         options.check_interference ? nlohmann::json(report.interference_margin) : nlohmann::json(nullptr);
     j["seconds"] = seconds;
-    j["failures_total"] = report.failures.size();
+    j["interference_contacts"] = report.interference_contacts;
+    j["failures_total"] = report.tension_failures + report.interference_contacts;
     j["failures_listed"] = listed.size();
     j["max_failures"] = max_failures;
     auto failures = nlohmann::json::array();

@@ -76,10 +76,30 @@ struct PoseOutcome {
   std::vector<FailingCase> failures;  // capped per pose
   std::size_t tension_failures = 0;
   bool interference_failure = false;
+  std::size_t contacts = 0;
   double tension_margin = std::numeric_limits<double>::infinity();
   double interference_margin = std::numeric_limits<double>::infinity();
   bool evaluated = false;
 };
+
+// Keeps the `count` worst failures of each kind: tension and rank-deficient ones (by margin, the
+// latter at minus infinity) first, then interferences (by clearance); ties keep their order.
+void keep_worst(std::vector<FailingCase>& failures, std::size_t count) {
+  const auto interference = [](const FailingCase& f) { return f.kind == FailureKind::Interference; };
+  std::stable_sort(failures.begin(), failures.end(), [&](const FailingCase& a, const FailingCase& b) {
+    if (interference(a) != interference(b)) return !interference(a);
+    return a.margin < b.margin;
+  });
+  std::array<std::size_t, 2> kept{};
+  std::vector<FailingCase> worst;
+  for (const FailingCase& f : failures) {
+    std::size_t& n = kept[interference(f) ? 1 : 0];
+    if (n >= count) continue;
+    ++n;
+    worst.push_back(f);
+  }
+  failures = std::move(worst);
+}
 
 std::uint32_t mask_of(int a, int b) {
   std::uint32_t m = 0;
@@ -142,7 +162,7 @@ FeasibilityReport FeasibilityEvaluator::evaluate(const ParameterVector& r, const
           failure.margin = d.margin;
         }
         ++out.tension_failures;
-        if (out.failures.size() < options.max_listed) out.failures.push_back(failure);
+        if (options.list_worst || out.failures.size() < options.max_listed) out.failures.push_back(failure);
         if (options.first_failure_only) {
           failed = true;
           return;
@@ -154,8 +174,9 @@ FeasibilityReport FeasibilityEvaluator::evaluate(const ParameterVector& r, const
       out.interference_margin = contact.margin;
       if (!contact.free()) {
         out.interference_failure = true;
+        out.contacts = contact.contacts.size();
         for (const Contact& c : contact.contacts) {
-          if (out.failures.size() >= options.max_listed) break;
+          if (!options.list_worst && out.failures.size() >= options.max_listed) break;
           FailingCase failure;
           failure.kind = FailureKind::Interference;
           failure.pose = static_cast<int>(p);
@@ -169,6 +190,7 @@ FeasibilityReport FeasibilityEvaluator::evaluate(const ParameterVector& r, const
         if (options.first_failure_only) failed = true;
       }
     }
+    if (options.list_worst) keep_worst(out.failures, options.max_listed);
   };
 
   detail::parallel_for_index(pose_count, evaluate_pose);
@@ -186,12 +208,14 @@ FeasibilityReport FeasibilityEvaluator::evaluate(const ParameterVector& r, const
     }
     report.tension_failures += out.tension_failures;
     report.interference_failures += out.interference_failure ? 1 : 0;
+    report.interference_contacts += out.contacts;
     report.tension_margin = std::min(report.tension_margin, out.tension_margin);
     report.interference_margin = std::min(report.interference_margin, out.interference_margin);
     for (const FailingCase& f : out.failures) {
-      if (report.failures.size() < options.max_listed) report.failures.push_back(f);
+      if (options.list_worst || report.failures.size() < options.max_listed) report.failures.push_back(f);
     }
   }
+  if (options.list_worst) keep_worst(report.failures, options.max_listed);
   if (options.first_failure_only && report.tension_failures + report.interference_failures > 0) {
     // The answer (infeasible) is final, but counts and margins cover only what was evaluated.
     report.complete = false;

@@ -267,6 +267,8 @@ TEST(FeasibilityCommand, ListsTheWorstFailuresOfEachKind) {
   ASSERT_GT(tension.size(), 20U);
   ASSERT_GT(clearance.size(), 3U);
   EXPECT_GE(clearance.size(), all["interference_failures"].get<std::size_t>());  // a pose may have several
+  EXPECT_EQ(clearance.size(), all["interference_contacts"].get<std::size_t>());
+  EXPECT_EQ(three["interference_contacts"], all["interference_contacts"]);
   std::sort(tension.begin(), tension.end());
   std::sort(clearance.begin(), clearance.end());
   // Three of each kind: the three least margins, then the three least clearances, in that order.

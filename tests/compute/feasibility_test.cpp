@@ -13,6 +13,7 @@
 #include <tbb/global_control.h>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace cablecell::compute {
 namespace {
@@ -105,6 +106,42 @@ TEST(Feasibility, PaperCellWithBasesPushedTogetherFailsAndTheReportIsThreadCount
   const FeasibilityReport quick = s.evaluator.evaluate(r, first);
   EXPECT_FALSE(quick.feasible());
   EXPECT_FALSE(quick.complete);
+}
+
+// list_worst keeps the same counts and lists, of each kind, the failures with the least margin or
+// clearance: the same as sorting the full list (every failure listed in pose order).
+TEST(Feasibility, ListWorstGivesTheLeastMarginsOfTheFullList) {
+  testing::CellAnalysis s(testing::paper_cell());
+  const ParameterVector r = testing::parameters({7.5, 7.5, 7.5, 7.5});
+  FeasibilityOptions everything;
+  everything.max_listed = std::numeric_limits<std::size_t>::max();
+  const FeasibilityReport full = s.evaluator.evaluate(r, everything);
+  std::vector<double> margins, clearances;
+  for (const FailingCase& f : full.failures)
+    (f.kind == FailureKind::Interference ? clearances : margins).push_back(f.margin);
+  ASSERT_EQ(margins.size(), full.tension_failures);
+  ASSERT_GT(margins.size(), 5u);
+  ASSERT_GT(clearances.size(), 5u);
+  std::sort(margins.begin(), margins.end());
+  std::sort(clearances.begin(), clearances.end());
+
+  FeasibilityOptions worst;
+  worst.list_worst = true;
+  worst.max_listed = 5;
+  const FeasibilityReport five = s.evaluator.evaluate(r, worst);
+  EXPECT_EQ(five.tension_failures, full.tension_failures);
+  EXPECT_EQ(five.interference_failures, full.interference_failures);
+  EXPECT_EQ(five.interference_contacts, clearances.size());
+  EXPECT_EQ(full.interference_contacts, clearances.size());
+  EXPECT_EQ(five.tension_margin, full.tension_margin);
+  ASSERT_EQ(five.failures.size(), 10u);
+  for (std::size_t k = 0; k < 5; ++k) {
+    EXPECT_NE(five.failures[k].kind, FailureKind::Interference) << k;
+    EXPECT_EQ(five.failures[k].margin, margins[k]) << k;
+    EXPECT_EQ(five.failures[5 + k].kind, FailureKind::Interference) << k;
+    EXPECT_EQ(five.failures[5 + k].margin, clearances[k]) << k;
+  }
+  EXPECT_EQ(five.failures.front().margin, full.tension_margin);
 }
 
 // The report's shortcuts (the pose's part of the required wrench hoisted, summarise() instead

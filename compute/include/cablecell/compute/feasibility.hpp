@@ -33,10 +33,13 @@ struct FeasibilityReport {
   std::size_t pose_count = 0;
   std::size_t tension_failures = 0;       // cases
   std::size_t interference_failures = 0;  // poses
-  std::vector<FailingCase> failures;      // in (pose, motion) order, at most max_listed
-  double tension_margin = 0;              // smallest tension margin over every case (N)
-  double interference_margin = 0;         // smallest clearance over every pose (m)
-  bool complete = true;                   // false when stopped early (first failure or cancel)
+  std::size_t interference_contacts = 0;  // contacts over those poses (a pose may have several)
+  // In (pose, motion) order, at most max_listed; with list_worst the max_listed worst of each
+  // kind: tension and rank-deficient cases by margin, then contacts by clearance.
+  std::vector<FailingCase> failures;
+  double tension_margin = 0;       // smallest tension margin over every case (N)
+  double interference_margin = 0;  // smallest clearance over every pose (m)
+  bool complete = true;            // false when stopped early (first failure or cancel)
   [[nodiscard]] bool feasible() const {
     return tension_failures == 0 && interference_failures == 0 && complete;
   }
@@ -47,6 +50,9 @@ struct FeasibilityOptions {
   bool check_interference = true;
   bool first_failure_only = false;  // yes/no query: stop at the first failure
   std::size_t max_listed = 200;
+  // List the worst failures rather than the first (FeasibilityReport::failures); each pose keeps
+  // its max_listed worst of each kind, so memory grows with poses x max_listed.
+  bool list_worst = false;
 };
 
 class FeasibilityEvaluator {
