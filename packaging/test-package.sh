@@ -20,7 +20,8 @@ for f in usr/share/applications/cablecell.desktop usr/share/icons/hicolor/scalab
          usr/share/metainfo/invalid.example.cablecell.metainfo.xml \
          usr/share/cablecell/cells/paper-2014.cablecell.json usr/share/doc/cablecell/copyright \
          usr/share/doc/cablecell/user-guide.md usr/share/doc/cablecell/schema/cell.schema.json \
-         usr/share/doc/cablecell/schema/config.schema.json; do
+         usr/share/doc/cablecell/schema/config.schema.json usr/share/bash-completion/completions/cablecell \
+         usr/share/zsh/vendor-completions/_cablecell; do
   test -s "$root/$f" || { echo "test-package: $f missing from the package" >&2; exit 1; }
 done
 # Every picture the installed guide links to is installed beside it.

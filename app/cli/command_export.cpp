@@ -62,7 +62,7 @@ int run_export(const Arguments& args, Context& ctx) {
     return kBadInput;
   }
   if (args.has("--json")) {
-    nlohmann::json j;
+    nlohmann::json j = json_document("export", 1);
     j["status"] = "exported";
     j["directory"] = *out;
     j["files"] = written.files;
@@ -105,7 +105,11 @@ Command make_export_command() {
       }(),
       0,
       1,
-      run_export};
+      run_export,
+      {},
+      {{kOk, "the package was written"},
+       {kInfeasible, "the analysis is infeasible: nothing was written"},
+       {kBadInput, "a bad cell, trajectory or option value, a folder that cannot be written, or bad usage"}}};
 }
 
 }  // namespace cablecell::cli

@@ -10,6 +10,7 @@
 #include <ostream>
 #include <streambuf>
 #include <string>
+#include <string_view>
 
 namespace cablecell::cli {
 
@@ -51,12 +52,29 @@ class ControlEscapingBuffer final : public std::streambuf {
   int sequence_length_ = 0;
 };
 
+// The columns UTF-8 text takes on a terminal: one per character (θ, Δ, ², — and the like),
+// none for combining marks and zero-width characters, two for wide East Asian characters and
+// emoji. Bytes that are not valid UTF-8 count one each (they are printed as one mark).
+std::size_t display_width(std::string_view text);
+
+// `text` followed by spaces up to `width` columns (nothing added when it is wider already).
+std::string pad_to_width(std::string_view text, std::size_t width);
+
+// `text` broken at spaces into lines of at most `width` columns (a single word that is wider
+// stays whole), the first line starting after `first_indent` columns already used, the others
+// indented by `indent` spaces. Each line ends in a newline.
+std::string wrap_text(std::string_view text, std::size_t width, std::size_t indent, std::size_t first_indent);
+
 // What `--json` prints when a command fails before it could print its own JSON: the format and
 // version every JSON output carries, the command, the exit code and what it wrote to stderr.
 nlohmann::json error_json(const std::string& command, int exit_code, const std::string& errors);
 
-// JSON as the commands print it: two-space indent; invalid UTF-8 in a string becomes U+FFFD
-// instead of an exception.
+// The head of every JSON document a command prints: {"format": "cablecell-<kind>", "version":
+// N}; json_text() writes those two keys first (docs/cli.md, "JSON output").
+nlohmann::json json_document(std::string_view kind, int version);
+
+// JSON as the commands print it: two-space indent, "format" and "version" first; invalid UTF-8 in
+// a string becomes U+FFFD instead of an exception.
 std::string json_text(const nlohmann::json& j);
 
 }  // namespace cablecell::cli
