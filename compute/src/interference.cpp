@@ -440,7 +440,10 @@ struct InterferenceChecker::Impl {
     // touching: the shapes meet (distance 0) even if the clearance rounds to >= 0.
     bool add(ContactKind kind, int first, int second, double clearance, const Vec3& point,
              bool touching = false) {
-      result.margin = std::min(result.margin, clearance);
+      if (clearance < result.margin) {
+        result.margin = clearance;
+        result.closest = Contact{kind, first, second, clearance, point};
+      }
       if (clearance >= 0 && !touching) return false;
       result.contacts.push_back(Contact{kind, first, second, clearance, point});
       return first_only;

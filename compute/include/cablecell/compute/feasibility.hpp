@@ -63,6 +63,7 @@ class FeasibilityEvaluator {
 
   [[nodiscard]] const PerformanceCases& cases() const { return cases_; }
   [[nodiscard]] const CellGeometry& geometry() const { return geometry_; }
+  [[nodiscard]] const InterferenceChecker& interference() const { return interference_; }
 
  private:
   const CellGeometry& geometry_;

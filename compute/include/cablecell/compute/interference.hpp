@@ -35,6 +35,9 @@ struct Contact {
 struct InterferenceResult {
   std::vector<Contact> contacts;  // empty: interference free
   double margin = 0;              // smallest clearance over every pair checked (m); +inf if none
+  // The pair whose clearance is `margin` (the first checked of equal ones), contact or not; only
+  // meaningful when margin is finite.
+  Contact closest;
   [[nodiscard]] bool free() const { return contacts.empty(); }
 };
 
