@@ -33,6 +33,11 @@ const char* to_string(BindingKind kind) {
 
 namespace {
 
+// How far below the smallest margin so far (N) a case must be proven to stay before its least
+// widening is skipped: far more than the solvers' disagreement (1e-9 of the limits), far less than
+// any margin that matters.
+constexpr double kPruneGap = 1.0;
+
 // The cable and side nearest its limit (or most beyond it) for tensions τ: the argument of
 // TensionDistribution::margin's minimum, the lower limit first and the lower index first on ties.
 void nearest_limit(const CableVector& tension, const CableVector& lo, const CableVector& hi, WorstCase& w) {
@@ -79,6 +84,29 @@ WorstCase worst_case(const FeasibilityEvaluator& evaluator, const ParameterVecto
         w.tension_margin = -std::numeric_limits<double>::infinity();
         w.tension_pose = static_cast<int>(p);
         w.tension_motion = 0;
+      }
+    } else if (w.tension_margin < -kPruneGap && geometry.cable_count() == 8) {
+      // Past an infeasible case only a case that misses its limits by more can lower the margin:
+      // one feasible with every limit widened by δ* − kPruneGap (δ* = −margin) misses them by less
+      // than δ* (the yes/no test's tolerance, 1e-9 of the limits, is far inside the gap), so the
+      // least widening, several times the cost of the two yes/no tests, is left out for it.
+      PolygonHint hint;
+      CableVector lower(loading.chord_min.size()), upper(loading.chord_max.size());
+      for (std::size_t k = 0; k < motion_count; ++k) {
+        const Vec6 f = required(cases.motions[k]) - loading.weight_wrench;
+        if (solver.feasible(f, loading.chord_min, loading.chord_max)) continue;
+        ++w.tension_failures;
+        const double widening = -w.tension_margin - kPruneGap;
+        lower = loading.chord_min.array() - widening;
+        upper = loading.chord_max.array() + widening;
+        if (solver.feasible(f, lower, upper)) continue;
+        const TensionSummary s = solver.summarise(f, loading.chord_min, loading.chord_max, &hint);
+        if (s.margin < w.tension_margin) {
+          w.tension_margin = s.margin;
+          w.tension_pose = static_cast<int>(p);
+          w.tension_motion = static_cast<int>(k);
+          w.conflict_mask = s.feasible() ? 0U : s.conflict_mask;
+        }
       }
     } else {
       PolygonHint hint;
