@@ -30,9 +30,9 @@ std::string_view version() { return CABLECELL_VERSION; }
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> all = {
-      make_validate_command(), make_example_command(),     make_info_command(),
-      make_tensions_command(), make_feasibility_command(), make_bounds_command(),
-      make_offline_command(),  make_report_command(),      make_export_command(),
+      make_validate_command(),    make_example_command(), make_info_command(),    make_tensions_command(),
+      make_feasibility_command(), make_bounds_command(),  make_offline_command(), make_map_command(),
+      make_report_command(),      make_export_command(),
   };
   return all;
 }

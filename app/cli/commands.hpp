@@ -20,6 +20,7 @@ Command make_bounds_command();
 Command make_offline_command();
 Command make_report_command();
 Command make_export_command();
+Command make_map_command();
 
 // The cell argument that means standard input.
 inline constexpr char kStandardInput[] = "-";
