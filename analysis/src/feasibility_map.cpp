@@ -588,20 +588,22 @@ std::string map_svg(const model::Cell& cell, const MapStudy& study) {
 
   // Colour bar and legend.
   const double bx0 = x1 + 30, bw = 22, bar_top = y0 + 10, bar_bottom = y0 + 290;
+  // Two halves of equal height, feasible above and infeasible below: each side has its own scale.
   const int steps = 40;
   const double hi = best > 0 ? best : 1, lo = worst < 0 ? worst : -1;
+  const double middle = 0.5 * (bar_top + bar_bottom), half = 0.5 * (bar_bottom - bar_top);
   for (int k = 0; k < steps; ++k) {
-    const double v = hi - (hi - lo) * (k + 0.5) / steps;
+    const double u = (k + 0.5) / (steps / 2);  // 0 at the top, 1 in the middle, 2 at the bottom
+    const double v = u < 1 ? hi * (1 - u) : lo * (u - 1);
     const double ya0 = bar_top + (bar_bottom - bar_top) * k / steps;
     s << "<rect x=\"" << px(bx0) << "\" y=\"" << px(ya0) << "\" width=\"" << px(bw) << "\" height=\""
       << px((bar_bottom - bar_top) / steps + 0.3) << "\" fill=\"" << margin_colour(v, best, worst)
       << "\"/>\n";
   }
-  auto bar_y = [&](double v) { return bar_top + (hi - v) / (hi - lo) * (bar_bottom - bar_top); };
-  for (const double v : {hi, 0.0, lo}) {
+  for (const auto& [v, y] : {std::pair{hi, bar_top}, std::pair{0.0, middle}, std::pair{lo, middle + half}}) {
     char label[32];
     std::snprintf(label, sizeof label, "%.3g kN", v / 1000);
-    s << "<text x=\"" << px(bx0 + bw + 6) << "\" y=\"" << px(bar_y(v) + 4) << "\" font-size=\"12\">" << label
+    s << "<text x=\"" << px(bx0 + bw + 6) << "\" y=\"" << px(y + 4) << "\" font-size=\"12\">" << label
       << "</text>\n";
   }
   s << "<text x=\"" << px(bx0) << "\" y=\"" << px(bar_top - 8)
