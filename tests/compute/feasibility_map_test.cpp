@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 #include <stdexcept>
 
 namespace cablecell::compute {
@@ -88,6 +89,32 @@ TEST(FeasibilityMap, PaperCellMarginsEqualACaseByCaseSolve) {
   // Low corner feasible (inside the certified box of the paper cell), far corner not.
   EXPECT_TRUE(map.at(1, 1).feasible());
   EXPECT_GT(map.at(1, 1).tension_margin, 0.0);
+}
+
+// Past an infeasible case the map skips the least widening of cases that cannot miss their
+// limits by more; on configurations all over the box the margins stay the full report's bits.
+TEST(WorstCase, EqualsTheFullReportAllOverTheParameterBox) {
+  const auto& s = paper();
+  std::mt19937_64 random(2014);
+  std::uniform_real_distribution<double> in_range(0.0, 8.0);
+  int infeasible = 0;
+  for (int k = 0; k < 24; ++k) {
+    const ParameterVector r =
+        parameters({in_range(random), in_range(random), in_range(random), in_range(random)});
+    const WorstCase w = worst_case(s.evaluator, r, MapOptions{});
+    const FeasibilityReport report = s.evaluator.evaluate(r, FeasibilityOptions{});
+    EXPECT_EQ(w.tension_margin, report.tension_margin) << k;
+    EXPECT_EQ(w.tension_failures, report.tension_failures) << k;
+    EXPECT_EQ(w.clearance, report.interference_margin) << k;
+    EXPECT_EQ(w.feasible(), report.feasible()) << k;
+    // The named worst case has that margin when solved on its own.
+    const PoseTensions at = solve_pose(
+        s.geometry, r, s.evaluator.cases().poses[static_cast<std::size_t>(w.tension_pose)],
+        s.evaluator.cases().motions[static_cast<std::size_t>(w.tension_motion)], model::CableModel::Hefty);
+    EXPECT_NEAR(at.distribution.margin, w.tension_margin, 1e-6 * 31000) << k;
+    infeasible += w.tension_margin < -1.0 ? 1 : 0;
+  }
+  EXPECT_GE(infeasible, 12);  // most of the box: the shortcut is exercised
 }
 
 TEST(FeasibilityMap, TheSameMapForOneAndTwoThreads) {
