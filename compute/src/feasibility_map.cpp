@@ -68,7 +68,7 @@ WorstCase worst_case(const FeasibilityEvaluator& evaluator, const ParameterVecto
   w.evaluated = true;
   const CablePoints exits = geometry.exit_points(r);
   const std::size_t motion_count = cases.motions.size();
-  // The evaluator's full report, pose by pose: the same blocks and hint, hence the same margins.
+  // The evaluator's full report, pose by pose: the same solver calls, hence the same margins.
   constexpr std::size_t kBlock = 64;
   std::array<Vec6, kBlock> wrench;
   std::array<TensionSummary, kBlock> summary;
@@ -96,6 +96,7 @@ WorstCase worst_case(const FeasibilityEvaluator& evaluator, const ParameterVecto
         const Vec6 f = required(cases.motions[k]) - loading.weight_wrench;
         if (solver.feasible(f, loading.chord_min, loading.chord_max)) continue;
         ++w.tension_failures;
+        if (std::isinf(w.tension_margin)) continue;  // a rank-deficient pose: nothing is worse
         const double widening = -w.tension_margin - kPruneGap;
         lower = loading.chord_min.array() - widening;
         upper = loading.chord_max.array() + widening;

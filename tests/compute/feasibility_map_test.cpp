@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -206,6 +207,36 @@ TEST(WorstCase, BindsTheCableWhoseLimitWasTightened) {
     EXPECT_EQ(w.upper, upper);
     EXPECT_NE(w.conflict_mask & (1U << static_cast<unsigned>(cable)), 0U);
     EXPECT_EQ(w.interference_failures, 0u);
+  }
+}
+
+// With the platform at the height of the ring every chord is horizontal and W loses rank; a
+// metre higher the cables pull it down and no tension holds it. The first is the worst case,
+// whichever pose comes first, and every case counts as a failure.
+TEST(WorstCase, ARankDeficientPoseIsWorseThanAnyMiss) {
+  for (const double second : {1.0, -1.0}) {
+    const testing::RingCellSpec spec;
+    model::Cell cell = testing::ring_cell(spec);
+    cell.performance.z = {std::min(spec.height, spec.height + second),
+                          std::max(spec.height, spec.height + second), 2};
+    const testing::CellAnalysis s(cell);
+    ASSERT_EQ(s.evaluator.cases().poses.size(), 2u);
+    MapOptions options;
+    options.cable_model = model::CableModel::Straight;
+    options.check_interference = false;
+    const WorstCase w = worst_case(s.evaluator, parameters({3.0}), options);
+    EXPECT_TRUE(std::isinf(w.tension_margin) && w.tension_margin < 0);
+    EXPECT_EQ(w.binding, BindingKind::RankDeficient);
+    ASSERT_GE(w.tension_pose, 0);
+    EXPECT_EQ(s.evaluator.cases().poses[static_cast<std::size_t>(w.tension_pose)].position.z(), spec.height);
+    FeasibilityOptions report_options;
+    report_options.cable_model = model::CableModel::Straight;
+    report_options.check_interference = false;
+    const FeasibilityReport report = s.evaluator.evaluate(parameters({3.0}), report_options);
+    EXPECT_EQ(w.tension_failures, report.tension_failures);
+    EXPECT_EQ(w.feasible(), report.feasible());
+    // The report lists the rank-deficient cases as failures but leaves them out of its margin.
+    EXPECT_TRUE(std::isfinite(report.tension_margin));
   }
 }
 

@@ -30,7 +30,8 @@ const char* to_string(BindingKind kind);
 struct WorstCase {
   // Smallest TensionSummary::margin over every case (N): the smallest distance of the tensions to
   // their limits, negative by how far the least-violating tensions miss them; -infinity when W is
-  // rank deficient at some pose. The evaluator's FeasibilityReport::tension_margin, bit for bit.
+  // rank deficient at some pose. FeasibilityReport::tension_margin, bit for bit, but for that case:
+  // the report lists a rank-deficient pose's cases as failures and leaves them out of its margin.
   double tension_margin = std::numeric_limits<double>::infinity();
   int tension_pose = -1;            // the first case (pose-major order) with that margin
   int tension_motion = -1;          // its motion (0 for a rank-deficient pose)
