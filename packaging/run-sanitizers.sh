@@ -54,10 +54,11 @@ if wanted tsan; then
   # ParallelForDeathTest checks that a race in a loop body is still reported. The offline optimum
   # is tested in bounds_test.cpp (after the box it lies in), online reconfiguration in online_test.cpp.
   # The designer's job runner is built with its document against Debian's Qt (tests/CMakeLists.txt).
-  stage "ThreadSanitizer build: parallel feasibility, bounds, offline and trajectory optima, online reconfiguration, job runner"
+  stage "ThreadSanitizer build: parallel feasibility and its maps, bounds, offline and trajectory optima, online reconfiguration, job runner"
   cmake --preset tsan -B "$tsan_dir" >/dev/null
-  cmake --build "$tsan_dir" -j"$jobs" --target compute_feasibility_test compute_bounds_test \
-    compute_online_test compute_trajectory_optimum_test compute_parallel_for_test widgets_job_runner_test
+  cmake --build "$tsan_dir" -j"$jobs" --target compute_feasibility_test compute_feasibility_map_test \
+    compute_bounds_test compute_online_test compute_trajectory_optimum_test compute_parallel_for_test \
+    widgets_job_runner_test
   stage "ThreadSanitizer tests"
   TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1" QT_QPA_PLATFORM=offscreen \
     ctest --test-dir "$tsan_dir" -R 'compute\.(Feasibility|Bounds|Online|TrajectoryOptimum|ParallelFor)|widgets\.JobRunner' \
