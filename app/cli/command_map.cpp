@@ -3,6 +3,7 @@
 // along a line through r-space with --profile: the worst-case tension margin and clearance over
 // the performance set at every point, and what binds there.
 #include "cablecell/analysis/feasibility_map.hpp"
+#include "cablecell/model/json_document.hpp"
 #include "cli/analysis_support.hpp"
 #include "cli/commands.hpp"
 #include "cli/terminal_progress.hpp"
@@ -341,7 +342,7 @@ int run_grid(const Arguments& args, Context& ctx, const LoadedCell& loaded,
 
   std::map<std::string, std::string> files;
   if (args.has("--out")) {
-    files = {{"map.json", analysis::map_json(cell, study).dump(1) + "\n"},
+    files = {{"map.json", model::json_document_text(analysis::map_json(cell, study), 1) + "\n"},
              {"map.csv", analysis::map_csv(cell, study)},
              {"map.svg", analysis::map_svg(cell, study)}};
   }
@@ -487,7 +488,7 @@ int run_profile(const Arguments& args, Context& ctx, const LoadedCell& loaded,
 
   std::map<std::string, std::string> files;
   if (args.has("--out")) {
-    files = {{"map.json", analysis::profile_json(cell, study).dump(1) + "\n"},
+    files = {{"map.json", model::json_document_text(analysis::profile_json(cell, study), 1) + "\n"},
              {"map.csv", analysis::profile_csv(cell, study)},
              {"map.svg", analysis::profile_svg(cell, study)}};
   }
@@ -570,7 +571,11 @@ Command make_map_command() {
        {"--json", "", "print JSON (format cablecell-map, docs/cli.md)"}},
       0,
       1,
-      run_map};
+      run_map,
+      {},
+      {{kOk, "at least one point of the map or profile is feasible (the files are written)"},
+       {kInfeasible, "no point is feasible: the region mapped holds no feasible configuration"},
+       {kBadInput, "a bad cell, option value or usage, or an output folder that is not ours"}}};
 }
 
 }  // namespace cablecell::cli

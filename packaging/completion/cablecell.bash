@@ -5,7 +5,7 @@ _cablecell() {
   local cur=${COMP_WORDS[COMP_CWORD]} prev=${COMP_WORDS[COMP_CWORD - 1]}
   COMPREPLY=()
   if ((COMP_CWORD == 1)); then
-    COMPREPLY=($(compgen -W 'validate example info tensions feasibility bounds offline report export open --help --version' -- "$cur"))
+    COMPREPLY=($(compgen -W 'validate example info tensions feasibility bounds offline map report export open --help --version' -- "$cur"))
     return
   fi
   local command=${COMP_WORDS[1]}
@@ -43,8 +43,25 @@ _cablecell() {
     'offline --progress') ;;
     'offline --json') ;;
     'offline --trajectory') return ;;
-    'offline --criterion') COMPREPLY=($(compgen -W 'energy tensions' -- "$cur")); return ;;
+    'offline --criterion') COMPREPLY=($(compgen -W 'tensions compliance energy' -- "$cur")); return ;;
     'offline --energy') COMPREPLY=($(compgen -W 'absolute motoring regenerative' -- "$cur")); return ;;
+    'map --example') COMPREPLY=($(compgen -W 'paper-2014 paper-2014-movable-cranes' -- "$cur")); return ;;
+    'map --params') return ;;
+    'map --grid') return ;;
+    'map --fix') return ;;
+    'map --range') return ;;
+    'map --profile') ;;
+    'map --from') return ;;
+    'map --direction') COMPREPLY=($(compgen -W 'ID=V,... group:ID' -- "$cur")); return ;;
+    'map --samples') return ;;
+    'map --span') return ;;
+    'map --model') COMPREPLY=($(compgen -W 'straight hefty catenary' -- "$cur")); return ;;
+    'map --no-interference') ;;
+    'map --no-bounds') ;;
+    'map --general') ;;
+    'map --out') COMPREPLY=($(compgen -d -- "$cur")); return ;;
+    'map --progress') ;;
+    'map --json') ;;
     'report --example') COMPREPLY=($(compgen -W 'paper-2014 paper-2014-movable-cranes' -- "$cur")); return ;;
     'report --trajectory') return ;;
     'report --model') COMPREPLY=($(compgen -W 'straight hefty catenary' -- "$cur")); return ;;
@@ -75,6 +92,7 @@ _cablecell() {
     feasibility) options='--example --r --model --no-interference --max-failures --json --help' ;;
     bounds) options='--example --model --general --progress --json --help' ;;
     offline) options='--example --model --general --progress --json --trajectory --criterion --energy --help' ;;
+    map) options='--example --params --grid --fix --range --profile --from --direction --samples --span --model --no-interference --no-bounds --general --out --progress --json --help' ;;
     report) options='--example --trajectory --model --energy --iterations --step --out --progress --json --help' ;;
     export) options='--example --out --mode --trajectory --model --energy --iterations --step --ros2 --progress --json --help' ;;
     open) COMPREPLY=($(compgen -f -X '!*.json' -- "$cur") $(compgen -d -- "$cur")); return ;;
@@ -86,7 +104,7 @@ _cablecell() {
   fi
   case $command in
     example) COMPREPLY=($(compgen -W 'paper-2014 paper-2014-movable-cranes' -- "$cur")) ;;
-    validate|info|tensions|feasibility|bounds|offline|report|export) COMPREPLY=($(compgen -f -X '!*.json' -- "$cur") $(compgen -d -- "$cur")) ;;
+    validate|info|tensions|feasibility|bounds|offline|map|report|export) COMPREPLY=($(compgen -f -X '!*.json' -- "$cur") $(compgen -d -- "$cur")) ;;
   esac
 }
 complete -F _cablecell -o filenames cablecell

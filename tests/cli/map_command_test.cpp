@@ -76,8 +76,8 @@ TEST(MapCommand, PaperCellTwoByTwoEqualsTheFeasibilityCommandAtEveryPoint) {
     for (std::size_t col = 0; col < 2; ++col) {
       const double r1 = col == 0 ? 2.5 : 4.5, r4 = row == 0 ? 2.5 : 4.5;
       const json f = feasibility_at({r1, 3.3, 3.3, r4});
-      EXPECT_EQ(j["tension_margin_N"][row][col].get<double>(), f["tension_margin"].get<double>());
-      EXPECT_EQ(j["clearance_m"][row][col].get<double>(), f["interference_margin"].get<double>());
+      EXPECT_EQ(j["tension_margin_N"][row][col].get<double>(), f["tension_margin_N"].get<double>());
+      EXPECT_EQ(j["clearance_m"][row][col].get<double>(), f["interference_margin_m"].get<double>());
       EXPECT_EQ(j["feasible"][row][col].get<bool>(), f["feasible"].get<bool>());
       EXPECT_NEAR(j["tension_margin_N"][row][col].get<double>(), expected_margin[row][col], 0.05);
     }
@@ -122,7 +122,7 @@ TEST(MapCommand, ProfileAlongTheCoupledPairEqualsTheFeasibilityCommand) {
     EXPECT_EQ(rk["r2"].get<double>(), 3.3);
     const json f = feasibility_at(
         {rk["r1"].get<double>(), rk["r2"].get<double>(), rk["r3"].get<double>(), rk["r4"].get<double>()});
-    EXPECT_EQ(j["tension_margin_N"][k].get<double>(), f["tension_margin"].get<double>()) << k;
+    EXPECT_EQ(j["tension_margin_N"][k].get<double>(), f["tension_margin_N"].get<double>()) << k;
     EXPECT_EQ(j["feasible"][k].get<bool>(), f["feasible"].get<bool>()) << k;
     feasible += f["feasible"].get<bool>() ? 1 : 0;
   }
