@@ -13,7 +13,7 @@ TerminalProgress::~TerminalProgress() { finish(); }
 void TerminalProgress::stage(std::string_view name) {
   if (!enabled_) return;
   const std::lock_guard lock(mutex_);
-  if (drawn_) err_ << '\n';
+  complete_stage();
   stage_ = std::string(name);
   drawn_ = false;
   draw(0.0);
@@ -40,11 +40,19 @@ void TerminalProgress::draw(double fraction) {
   drawn_ = true;
 }
 
+// A stage that is left is done: its line ends at 100 %, not wherever the last throttled redraw
+// happened to leave it.
+void TerminalProgress::complete_stage() {
+  if (!drawn_) return;
+  draw(1.0);
+  err_ << '\n' << std::flush;
+  drawn_ = false;
+}
+
 void TerminalProgress::finish() {
   if (!enabled_) return;
   const std::lock_guard lock(mutex_);
-  if (drawn_) err_ << '\n' << std::flush;
-  drawn_ = false;
+  complete_stage();
 }
 
 }  // namespace cablecell::cli

@@ -24,6 +24,7 @@ class TerminalProgress final : public compute::ProgressSink {
 
  private:
   void draw(double fraction);
+  void complete_stage();
   std::ostream& err_;
   bool enabled_;
   bool drawn_ = false;
