@@ -5,6 +5,8 @@
 #include "cablecell/analysis/svg_plot.hpp"
 #include "cablecell/model/names.hpp"
 
+#include "svg_text.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -421,34 +423,8 @@ std::string profile_csv(const model::Cell& cell, const ProfileStudy& study) {
 
 namespace {
 
-std::string escape(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
-std::string px(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.2f", v);
-  return buffer;
-}
+using detail::xml_escape;
+std::string px(double v) { return detail::svg_number(v); }
 
 std::string rgb(double r, double g, double b) {
   char buffer[16];
@@ -500,7 +476,7 @@ std::string map_svg(const model::Cell& cell, const MapStudy& study) {
     << "\" font-family=\"DejaVu Sans, Arial, sans-serif\">\n";
   s << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   s << "<text x=\"" << px((x0 + x1) / 2) << "\" y=\"28\" font-size=\"16\" text-anchor=\"middle\">"
-    << escape("Worst-case tension margin over the performance set, " + xid + " × " + yid) << "</text>\n";
+    << xml_escape("Worst-case tension margin over the performance set, " + xid + " × " + yid) << "</text>\n";
   s << "<defs><clipPath id=\"plot\"><rect x=\"" << px(x0) << "\" y=\"" << px(y0) << "\" width=\""
     << px(x1 - x0) << "\" height=\"" << px(y1 - y0) << "\"/></clipPath>\n"
     << "<pattern id=\"interference\" width=\"6\" height=\"6\" patternUnits=\"userSpaceOnUse\" "
@@ -562,9 +538,9 @@ std::string map_svg(const model::Cell& cell, const MapStudy& study) {
       << "\" font-size=\"12\" text-anchor=\"end\">" << tick_label(t, ys) << "</text>\n";
   }
   s << "<text x=\"" << px((x0 + x1) / 2) << "\" y=\"" << px(y1 + 42)
-    << "\" font-size=\"14\" text-anchor=\"middle\">" << escape(xid + " (m)") << "</text>\n";
+    << "\" font-size=\"14\" text-anchor=\"middle\">" << xml_escape(xid + " (m)") << "</text>\n";
   s << "<text transform=\"translate(24," << px((y0 + y1) / 2) << ") rotate(-90)\" font-size=\"14\" "
-    << "text-anchor=\"middle\">" << escape(yid + " (m)") << "</text>\n";
+    << "text-anchor=\"middle\">" << xml_escape(yid + " (m)") << "</text>\n";
 
   // The fixed values.
   std::ostringstream fixed;
@@ -578,12 +554,12 @@ std::string map_svg(const model::Cell& cell, const MapStudy& study) {
     any = true;
   }
   if (!any) fixed << " none";
-  s << "<text x=\"" << px(x0) << "\" y=\"" << px(y1 + 70) << "\" font-size=\"12\">" << escape(fixed.str())
+  s << "<text x=\"" << px(x0) << "\" y=\"" << px(y1 + 70) << "\" font-size=\"12\">" << xml_escape(fixed.str())
     << "</text>\n";
   s << "<text x=\"" << px(x0) << "\" y=\"" << px(y1 + 88) << "\" font-size=\"12\">"
-    << escape(std::to_string(feasible_count(m.points)) + " of " + std::to_string(m.points.size()) +
-              " points feasible; cable model " + model::to_string(c.cable_model) +
-              (c.check_interference ? "" : "; interference not checked"))
+    << xml_escape(std::to_string(feasible_count(m.points)) + " of " + std::to_string(m.points.size()) +
+                  " points feasible; cable model " + model::to_string(c.cable_model) +
+                  (c.check_interference ? "" : "; interference not checked"))
     << "</text>\n";
 
   // Colour bar and legend.
@@ -611,7 +587,7 @@ std::string map_svg(const model::Cell& cell, const MapStudy& study) {
   double ly = bar_bottom + 30;
   auto legend = [&](const std::string& swatch, const std::string& text) {
     s << swatch << "<text x=\"" << px(bx0 + 30) << "\" y=\"" << px(ly + 4) << "\" font-size=\"12\">"
-      << escape(text) << "</text>\n";
+      << xml_escape(text) << "</text>\n";
     ly += 22;
   };
   legend("<rect x=\"" + px(bx0) + "\" y=\"" + px(ly - 7) +

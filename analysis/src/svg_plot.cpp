@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cablecell/analysis/svg_plot.hpp"
 
+#include "svg_text.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -14,35 +16,8 @@ namespace {
 constexpr std::array<const char*, 8> kPalette = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e",
                                                  "#9467bd", "#8c564b", "#e377c2", "#17becf"};
 
-std::string escape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
-std::string number(double v) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.2f", v);
-  return buffer;
-}
+using detail::xml_escape;
+std::string number(double v) { return detail::svg_number(v); }
 
 struct Range {
   double lo = std::numeric_limits<double>::infinity();
@@ -81,7 +56,7 @@ void render_panel(std::ostringstream& svg, const LinePlot& plot, int id, double 
 
   svg << "<g>\n";
   svg << "<text x=\"" << number((x0 + x1) / 2) << "\" y=\"" << number(top + 22)
-      << "\" text-anchor=\"middle\" font-size=\"16\" font-weight=\"bold\">" << escape(plot.title)
+      << "\" text-anchor=\"middle\" font-size=\"16\" font-weight=\"bold\">" << xml_escape(plot.title)
       << "</text>\n";
   // Grid, ticks and tick labels.
   const double xs = xt.size() > 1 ? xt[1] - xt[0] : 1.0;
@@ -93,7 +68,7 @@ void render_panel(std::ostringstream& svg, const LinePlot& plot, int id, double 
     svg << "<line x1=\"" << number(x) << "\" y1=\"" << number(y1) << "\" x2=\"" << number(x) << "\" y2=\""
         << number(y1 + 5) << "\" stroke=\"black\"/>\n";
     svg << "<text x=\"" << number(x) << "\" y=\"" << number(y1 + 19)
-        << "\" text-anchor=\"middle\" font-size=\"12\">" << escape(tick_label(t, xs)) << "</text>\n";
+        << "\" text-anchor=\"middle\" font-size=\"12\">" << xml_escape(tick_label(t, xs)) << "</text>\n";
   }
   for (const double t : yt) {
     const double y = py(t);
@@ -102,16 +77,16 @@ void render_panel(std::ostringstream& svg, const LinePlot& plot, int id, double 
     svg << "<line x1=\"" << number(x0 - 5) << "\" y1=\"" << number(y) << "\" x2=\"" << number(x0)
         << "\" y2=\"" << number(y) << "\" stroke=\"black\"/>\n";
     svg << "<text x=\"" << number(x0 - 8) << "\" y=\"" << number(y + 4)
-        << "\" text-anchor=\"end\" font-size=\"12\">" << escape(tick_label(t, ys)) << "</text>\n";
+        << "\" text-anchor=\"end\" font-size=\"12\">" << xml_escape(tick_label(t, ys)) << "</text>\n";
   }
   svg << "<rect x=\"" << number(x0) << "\" y=\"" << number(y0) << "\" width=\"" << number(x1 - x0)
       << "\" height=\"" << number(y1 - y0) << "\" fill=\"none\" stroke=\"black\"/>\n";
   svg << "<text x=\"" << number((x0 + x1) / 2) << "\" y=\"" << number(y1 + 40)
-      << "\" text-anchor=\"middle\" font-size=\"13\">" << escape(plot.x_label) << "</text>\n";
+      << "\" text-anchor=\"middle\" font-size=\"13\">" << xml_escape(plot.x_label) << "</text>\n";
   const double yc = (y0 + y1) / 2;
   svg << "<text x=\"18\" y=\"" << number(yc)
       << "\" text-anchor=\"middle\" font-size=\"13\" transform=\"rotate(-90 18 " << number(yc) << ")\">"
-      << escape(plot.y_label) << "</text>\n";
+      << xml_escape(plot.y_label) << "</text>\n";
 
   // Series, clipped to the plot box. fill="none": QtSvg (SVG Tiny) has no clipPath and would draw
   // its rectangle filled black over the plot (the PNG copies are rendered by QtSvg).
@@ -156,7 +131,7 @@ void render_panel(std::ostringstream& svg, const LinePlot& plot, int id, double 
           << "\" y2=\"" << number(ly - 4) << "\" stroke=\"" << color << "\" stroke-width=\"2\""
           << (s->dashed ? " stroke-dasharray=\"7 4\"" : "") << "/>\n";
       svg << "<text x=\"" << number(bx + 38) << "\" y=\"" << number(ly) << "\" font-size=\"12\">"
-          << escape(s->name) << "</text>\n";
+          << xml_escape(s->name) << "</text>\n";
       ly += 18;
     }
   }
