@@ -188,33 +188,9 @@ void mutate_everywhere(const std::string& name, Agreement& tally) {
                                   json::object(),
                                   json::array({1, 2, 3}),
                                   std::string(65, 'a')};
-  const json leaves = cell.flatten();
-  for (const auto& [pointer, original] : leaves.items()) {
-    for (const auto& value : hostile) {
-      json mutated = cell;
-      mutated[json::json_pointer(pointer)] = value;
-      expect_agreement(mutated.dump(), {}, name + ": " + pointer + " = " + value.dump(), tally);
-    }
-  }
-  // Deleting every object field (array elements stay: an array one shorter is another cell).
-  std::vector<std::string> fields;
-  const auto collect = [&](const auto& self, const json& j, const std::string& at) -> void {
-    if (j.is_object()) {
-      for (const auto& [key, child] : j.items()) {
-        fields.push_back(at + "/" + key);
-        self(self, child, at + "/" + key);
-      }
-    } else if (j.is_array()) {
-      for (std::size_t i = 0; i < j.size(); ++i) self(self, j[i], at + "/" + std::to_string(i));
-    }
-  };
-  collect(collect, cell, "");
-  for (const auto& field : fields) {
-    json mutated = cell;
-    const json::json_pointer at(field);
-    mutated[at.parent_pointer()].erase(at.back());
-    expect_agreement(mutated.dump(), {}, name + ": without " + field, tally);
-  }
+  testing::for_each_mutation(cell, hostile, [&](const json& mutated, const std::string& what) {
+    expect_agreement(mutated.dump(), {}, name + ": " + what, tally);
+  });
 }
 
 TEST(CellSchema, AgreesWithTheLoaderOnEveryFieldMutated) {

@@ -127,32 +127,7 @@ TEST(ConfigSchema, AgreesWithTheReaderOnEveryFieldMutated) {
       if (read.ok()) ++accepted_by_both;
     }
   };
-  const json leaves = config.flatten();
-  for (const auto& [pointer, original] : leaves.items()) {
-    for (const auto& value : hostile) {
-      json mutated = config;
-      mutated[json::json_pointer(pointer)] = value;
-      check(mutated, pointer + " = " + value.dump());
-    }
-  }
-  std::vector<std::string> fields;
-  const auto collect = [&](const auto& self, const json& j, const std::string& at) -> void {
-    if (j.is_object()) {
-      for (const auto& [key, child] : j.items()) {
-        fields.push_back(at + "/" + key);
-        self(self, child, at + "/" + key);
-      }
-    } else if (j.is_array()) {
-      for (std::size_t i = 0; i < j.size(); ++i) self(self, j[i], at + "/" + std::to_string(i));
-    }
-  };
-  collect(collect, config, "");
-  for (const auto& field : fields) {
-    json mutated = config;
-    const json::json_pointer at(field);
-    mutated[at.parent_pointer()].erase(at.back());
-    check(mutated, "without " + field);
-  }
+  testing::for_each_mutation(config, hostile, check);
   EXPECT_GE(refused_by_both, 500);
   EXPECT_GE(accepted_by_both, 100);
 }

@@ -15,6 +15,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace cablecell::testing {
 
@@ -56,5 +57,40 @@ class JsonSchema {
   nlohmann::json document_;
   valijson::Schema schema_;
 };
+
+// Every value of `hostile` at every leaf of `document`, then `document` without each object
+// field in turn (array elements stay: an array one shorter is another document), each given to
+// visit(mutated, what) with what naming the change ("/a/b = 1", "without /a/b").
+template <class Visit>
+void for_each_mutation(const nlohmann::json& document, const std::vector<nlohmann::json>& hostile,
+                       Visit&& visit) {
+  using json = nlohmann::json;
+  const json leaves = document.flatten();
+  for (const auto& [pointer, original] : leaves.items()) {
+    for (const auto& value : hostile) {
+      json mutated = document;
+      mutated[json::json_pointer(pointer)] = value;
+      visit(mutated, pointer + " = " + value.dump());
+    }
+  }
+  std::vector<std::string> fields;
+  const auto collect = [&](const auto& self, const json& j, const std::string& at) -> void {
+    if (j.is_object()) {
+      for (const auto& [key, child] : j.items()) {
+        fields.push_back(at + "/" + key);
+        self(self, child, at + "/" + key);
+      }
+    } else if (j.is_array()) {
+      for (std::size_t i = 0; i < j.size(); ++i) self(self, j[i], at + "/" + std::to_string(i));
+    }
+  };
+  collect(collect, document, "");
+  for (const auto& field : fields) {
+    json mutated = document;
+    const json::json_pointer at(field);
+    mutated[at.parent_pointer()].erase(at.back());
+    visit(mutated, "without " + field);
+  }
+}
 
 }  // namespace cablecell::testing
