@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // End-to-end test of `cablecell report` on the paper cell: exit code, JSON fields checked
 // against each other, the files written, and the paper's ordering of the three energies.
+#include "cablecell/compute/energy.hpp"
+#include "cablecell/compute/feasibility.hpp"
+#include "cablecell/compute/trajectory.hpp"
 #include "cablecell/model/examples.hpp"
 #include "run_process.hpp"
 #include "text_file.hpp"
@@ -8,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +24,32 @@ using cablecell::testing::run_cablecell;
 namespace fs = std::filesystem;
 using cablecell::testing::read_text_file;
 using nlohmann::json;
+
+// E_Σ(r) = Σ_{s≥1} Σ_i τ_i(s) |l_i(s) − l_i(s−1)| with r fixed, sample by sample from the tension
+// distribution of each sample's motion: the report's "absolute" count, computed without its
+// energy code. NaN when a sample is infeasible.
+double energy_by_hand(const json& r_json) {
+  using namespace cablecell;
+  const model::Cell cell = model::example_cell("paper-2014");
+  const compute::CellGeometry geometry(cell);
+  const auto sampled = compute::sample_trajectory(cell.trajectories.front());
+  compute::ParameterVector r(static_cast<Eigen::Index>(r_json.size()));
+  for (std::size_t k = 0; k < r_json.size(); ++k) r[static_cast<Eigen::Index>(k)] = r_json[k].get<double>();
+  double sum = 0;
+  compute::CableVector previous;
+  for (std::size_t s = 0; s < sampled.value->samples.size(); ++s) {
+    const auto& x = sampled.value->samples[s];
+    const auto solved = compute::solve_pose(geometry, r, x.platform_pose(), compute::sample_motion(x),
+                                            cell.analysis.cable_model);
+    if (!solved.distribution.feasible()) return std::nan("");
+    if (s > 0) {
+      for (Eigen::Index i = 0; i < previous.size(); ++i)
+        sum += solved.distribution.tension[i] * std::abs(solved.chords.lengths[i] - previous[i]);
+    }
+    previous = solved.chords.lengths;
+  }
+  return sum;
+}
 
 class Report : public ::testing::Test {
  protected:
@@ -51,9 +81,10 @@ TEST_F(Report, PaperExampleJsonFilesAndOrdering) {
   const double e_min = j["E_OffM_J"], e_opt = j["E_Offline_J"], e_on = j["E_Online_J"];
   EXPECT_EQ(j["energy"]["r_min"]["total_J"].get<double>(), e_min);
   EXPECT_EQ(j["energy"]["online"]["total_J"].get<double>(), e_on);
-  // The paper's energies are ~4e5 J; a reconstruction of the same cell lands in that decade.
-  EXPECT_GT(e_min, 1e5);
-  EXPECT_LT(e_min, 1e6);
+  // The energies at r_min and r_opt, counted again sample by sample outside the energy code.
+  EXPECT_EQ(j["energy_mode"], "absolute");
+  EXPECT_NEAR(e_min, energy_by_hand(j["bounds"]["r_min"]), 1e-9 * e_min);
+  EXPECT_NEAR(e_opt, energy_by_hand(j["offline"]["r_opt"]), 1e-9 * e_opt);
   EXPECT_NEAR(j["saving_offline"].get<double>(), (e_min - e_opt) / e_min, 1e-12);
   EXPECT_NEAR(j["saving_online"].get<double>(), (e_opt - e_on) / e_opt, 1e-12);
   EXPECT_EQ(j["paper"]["E_OffM_J"].get<double>(), 4.5556e5);
